@@ -40,7 +40,7 @@ def main(argv=None) -> int:
     model = load_model(args.loadcase)
     t0 = time.perf_counter()
     system = fe.build_system(model, M.Preset(rung=args.rung, budget=1e12, keyseat=1.0, plain=args.plain))
-    print(f"{model.name}: rung {args.rung}, {system.fm.skm.t.shape[1]} P2 tets, {system.fm.ndofs} DOFs, "
+    print(f"{model.name}: rung {args.rung}, {len(system.fm.tets)} P2 tets, {system.fm.ndofs} DOFs, "
           f"built in {time.perf_counter() - t0:.1f} s {system.timings}, peak {peak_gb():.2f} GB", flush=True)
     out = {}
     for solver in ["amg"] + (["pardiso"] if args.pardiso else []):

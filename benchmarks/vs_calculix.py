@@ -44,7 +44,7 @@ def equilibrated_load(system: fe.FESystem, case) -> np.ndarray:
 
 def write_deck(path: Path, system: fe.FESystem, g: np.ndarray, pins: np.ndarray) -> None:
     nodes = system.fm.nodes
-    cells = system.fm.basis.element_dofs.T
+    cells = system.fm.tets
     mesh_file = path.with_suffix(".msh.inp")
     meshio.abaqus.write(str(mesh_file), meshio.Mesh(nodes, [("tetra10", cells)]), float_fmt=".12e")
     mat = system.model.material
@@ -87,40 +87,42 @@ def read_frd(path: Path, n: int) -> tuple[np.ndarray, np.ndarray]:
 
 
 def ccx_style_stress(fm, U: np.ndarray, E: float, nu: float) -> np.ndarray:
-    """Vertex stresses the way ccx recovers them for C3D10: strain at the 4 Gauss points,
-    extrapolated linearly to the corners, averaged over the elements at a vertex."""
-    from skfem import Basis, ElementTetP2
+    """Node stresses (N, 6) the way ccx recovers them for C3D10, set at the vertices (other rows
+    zero): strain at the 4 Gauss points, extrapolated linearly to the corners, averaged over
+    the elements at a vertex."""
+    from shaftfem.fe.assembly import quadrature, reference_gradients, shape_gradients
 
     lam, mu = fe.lame(E, nu)
-    b = Basis(fm.skm, ElementTetP2(), intorder=2)  # the 4-point rule ccx uses for C3D10
-    Xg = b.X  # (3, 4) reference Gauss points
+    Xg, _ = quadrature(2)  # the 4-point rule ccx uses for C3D10, (3, 4) reference points
     N1 = np.column_stack([1 - Xg.sum(axis=0), Xg[0], Xg[1], Xg[2]])  # P1 values (gp, vertex)
     extra = np.linalg.inv(N1)  # gauss values -> corner values
     u = U.reshape(-1, 3)
-    g = np.stack([b.basis[i][0].grad for i in range(10)])  # (10, 3, nel, 4)
-    H = np.einsum("iec,ideq->eqcd", u[b.element_dofs], g)
+    g = shape_gradients(fm.nodes[fm.tets], reference_gradients(Xg))  # (nel, gp, d, i)
+    H = np.einsum("eic,eqdi->eqcd", u[fm.tets], g)
     tr = H[..., 0, 0] + H[..., 1, 1] + H[..., 2, 2]
     sg = np.stack([2 * mu * H[..., 0, 0] + lam * tr, 2 * mu * H[..., 1, 1] + lam * tr,
                    2 * mu * H[..., 2, 2] + lam * tr, mu * (H[..., 0, 1] + H[..., 1, 0]),
                    mu * (H[..., 1, 2] + H[..., 2, 1]), mu * (H[..., 0, 2] + H[..., 2, 0])], -1)  # (nel, gp, 6)
     corner = np.einsum("vq,eqk->evk", extra, sg)
-    nv = int(fm.skm.t.max()) + 1
-    acc = np.zeros((nv, 6))
-    np.add.at(acc, b.element_dofs[:4].T.ravel(), corner.reshape(-1, 6))
-    return acc / np.bincount(b.element_dofs[:4].ravel(), minlength=nv)[:, None]
+    acc = np.zeros((fm.N, 6))
+    np.add.at(acc, fm.tets[:, :4].ravel(), corner.reshape(-1, 6))
+    return acc / np.maximum(np.bincount(fm.tets[:, :4].ravel(), minlength=fm.N), 1)[:, None]
+
+
+def vertices(fm) -> np.ndarray:
+    """The nodes that are element vertices (ccx interpolates its mid-edge stresses from them)."""
+    return np.unique(fm.tets[:, :4])
 
 
 def curved_vertices(fm) -> np.ndarray:
-    """Vertices of elements with a mid-edge node off its chord's midpoint."""
-    X = fm.basis.doflocs.T
-    d = fm.basis.element_dofs
+    """(N,) mask: vertices of elements with a mid-edge node off its chord's midpoint."""
+    X, d = fm.nodes, fm.tets.T
     edges = ((0, 1), (1, 2), (0, 2), (0, 3), (1, 3), (2, 3))
     off = np.zeros(d.shape[1], bool)
     for k, (a, b) in enumerate(edges):
         mid = (X[d[a]] + X[d[b]]) / 2
         off |= np.linalg.norm(X[d[4 + k]] - mid, axis=1) > 1e-9 * np.linalg.norm(X[d[a]] - X[d[b]], axis=1)
-    nv = int(fm.skm.t.max()) + 1
-    out = np.zeros(nv, bool)
+    out = np.zeros(fm.N, bool)
     out[np.unique(d[:4, off])] = True
     return out
 
@@ -145,7 +147,7 @@ def main(argv=None) -> int:
     t["build_total"] = time.perf_counter() - t0
     g = equilibrated_load(system, case)
     nodes = system.fm.nodes
-    pins = linsolve._pins(nodes)
+    pins = linsolve.default_pins(nodes)
     t0 = time.perf_counter()
     sol = fe.solve_constrained(system.Ku, g[:, None], None, nodes, pins=pins)
     t["shaftfem_factor"] = sol.info["timings"]["factor"]
@@ -172,8 +174,8 @@ def main(argv=None) -> int:
     U_cx, S_cx = read_frd(work / "shaft.frd", len(nodes))
 
     # ccx's mid-edge stresses are interpolated from the corners: compare at the vertices
-    nv = int(system.fm.skm.t.max()) + 1
-    S_cx_v, S_sf_v = S_cx[:nv], S_sf[:nv]
+    vx = vertices(system.fm)
+    S_cx_v, S_sf_v = S_cx[vx], S_sf[vx]
     vm_cx, vm_sf = von_mises(S_cx_v), von_mises(S_sf_v)
     # shaftfem returns the solution without its rigid-body part, ccx the pinned one
     Usf = sol.U.reshape(-1, 3)
@@ -181,9 +183,9 @@ def main(argv=None) -> int:
     diff = (U_cx - Usf).ravel()
     alpha = np.linalg.lstsq(R, diff, rcond=None)[0]
     du = np.abs(diff - R @ alpha).max() / np.abs(Usf).max()
-    i = int(np.argmax(vm_sf))
+    i = int(vx[np.argmax(vm_sf)])
     print(f"model {model.name}, case {case.name}, mesh {args.mesh}: {len(nodes)} nodes, "
-          f"{system.fm.skm.t.shape[1]} C3D10, {3 * len(nodes)} DOFs")
+          f"{len(system.fm.tets)} C3D10, {3 * len(nodes)} DOFs")
     print("wall times (s):")
     for k in ("geometry", "mesh", "assembly", "shaftfem_factor", "shaftfem_solve_1rhs", "shaftfem_stress",
               "shaftfem_all_unit_loads", "deck_write", "ccx"):
@@ -195,11 +197,11 @@ def main(argv=None) -> int:
     print(f"von Mises at vertices: peak shaftfem {vm_sf.max() / 1e6:.4f} MPa at {np.round(nodes[i] * 1e3, 2)} mm, "
           f"ccx {vm_cx.max() / 1e6:.4f} MPa (diff {(vm_cx.max() - vm_sf.max()) / 1e6:+.4f} MPa, "
           f"{vm_cx.max() / vm_sf.max() - 1:+.2e})")
-    curved = curved_vertices(system.fm)
+    curved = curved_vertices(system.fm)[vx]
     dS = np.abs(S_cx_v - S_sf_v).max(axis=1)
     print(f"  max |Δσ| at vertices of straight elements {dS[~curved].max() / 1e6:.4f} MPa, touching curved "
           f"ones {dS[curved].max() / 1e6:.4f} MPa (of {np.abs(S_sf_v).max() / 1e6:.1f} MPa): recovery, not solution:")
-    S_like = ccx_style_stress(system.fm, sol.U, model.material.E, model.material.nu)
+    S_like = ccx_style_stress(system.fm, sol.U, model.material.E, model.material.nu)[vx]
     print(f"  shaftfem's solution recovered as ccx does (Gauss points extrapolated to corners): max |Δσ| "
           f"{np.abs(S_cx_v - S_like).max() / 1e6:.4f} MPa, peak {von_mises(S_like).max() / 1e6:.4f} MPa")
     print(f"  the same case from the unit-load superposition: peak {von_mises(field.stress(case)).max() / 1e6:.4f} MPa")

@@ -16,10 +16,9 @@ import math
 import numpy as np
 import pytest
 
-import shaftfem
 from shaftfem.cli import main
 import shaftfem.fe.mesh as M
-from shaftfem.fe.assembly import facet_quad, load_vector, rigid_modes, stiffness, to_skfem
+from shaftfem.fe.assembly import Faces, facet_quad, from_shaft_mesh, load_vector, rigid_modes, stiffness
 from shaftfem.fe.convergence import FS_THREE, richardson
 from shaftfem.fe.field import von_mises
 from shaftfem.fe.linsolve import solve_constrained
@@ -72,11 +71,10 @@ def _lame_peak(plain: float) -> tuple[float, int]:
     a, b, L, p = 0.010, 0.020, 0.020, 1e6
     sm = M.generate(Shaft("lame", (Segment(0.0, L, 2 * b, 2 * a),)),
                     M.Preset(rung=0, budget=1e12, keyseat=1.0, plain=plain))
-    fm = to_skfem(sm)
-    bf = fm.skm.boundary_facets()
-    V = fm.skm.p[:, fm.skm.facets[:, bf]]
-    bore = bf[np.all(np.abs(np.hypot(V[1], V[2]) - a) < 1e-7, axis=0)]
-    q = facet_quad(fm, bore)
+    fm = from_shaft_mesh(sm)
+    V = fm.nodes[fm.face_nodes(fm.boundary)[:, :3]]            # (nf, 3 vertices, xyz)
+    on_bore = np.all(np.abs(np.hypot(V[..., 1], V[..., 2]) - a) < 1e-7, axis=1)
+    q = facet_quad(fm, Faces(fm.boundary.tet[on_bore], fm.boundary.local[on_bore]))
     F = load_vector(fm, q, -p * q.normals)[:, None]          # pressure: traction −p·n (n outward)
     R = rigid_modes(fm.nodes)
     assert np.abs(R.T @ F).max() < 1e-9 * p * q.area          # a closed ring of pressure: balanced

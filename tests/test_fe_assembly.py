@@ -5,8 +5,8 @@ matmul for all gradient products, node-pair blocks summed by one key sort + binc
 against 34-39 s for scikit-fem's generic `linear_elasticity` form (same matrix to
 3.5e-16)"), and the module docstring of the FE stage ("the same matrix as scikit-fem's
 generic form"). These tests hold that claim without gmsh: the meshes are built directly in
-scikit-fem, the FEMesh around them the way ``to_skfem`` builds it (a MeshTet2 and a scalar
-P2 ``Basis`` at shaftfem's ``intorder``), and the reference is
+scikit-fem (a MeshTet2), shaftfem's FEMesh is made of its P2 nodes and elements (``fe_mesh``),
+and the reference is
 ``asm(linear_elasticity(*lame_parameters(E, nu)), Basis(mesh, ElementVector(ElementTetP2()),
 intorder=...))`` on the same mesh and quadrature.
 
@@ -46,12 +46,12 @@ import scipy.sparse.linalg as spla
 from skfem import Basis, ElementTetP2, ElementVector, MeshTet, MeshTet1, MeshTet2, asm
 from skfem.models.elasticity import lame_parameters, linear_elasticity
 
-from shaftfem.fe.assembly import FEMesh, full_from_upper, lame, rigid_modes, stiffness, to_skfem
-from shaftfem.fe.linsolve import pardiso_available, solve_constrained, upper_blocks
+from shaftfem.fe.assembly import INTORDER, FEMesh, fe_mesh, full_from_upper, lame, rigid_modes, stiffness
+from shaftfem.fe.linsolve import blocks_of, pardiso_available, pinned, solve_constrained
 
 E, NU = 210e9, 0.3  # arbitrary (steel-like); the comparison holds for any E, nu
 RTOL = 1e-12        # relative to max|K| and ||K||_F; see the module docstring
-INTORDER = inspect.signature(to_skfem).parameters["intorder"].default  # shaftfem's (2)
+assert INTORDER == inspect.signature(stiffness).parameters["intorder"].default == 2  # shaftfem's
 
 
 def _p2_mesh(m1: MeshTet1, seed: int, jitter: float, curve: float = 0.0) -> MeshTet2:
@@ -81,16 +81,17 @@ def _det(m2: MeshTet2) -> np.ndarray:
 
 
 def _shaftfem_mesh(m2: MeshTet2) -> FEMesh:
-    """The FEMesh that to_skfem would make of this mesh (no gmsh ShaftMesh behind it)."""
-    basis = Basis(m2, ElementTetP2(), intorder=INTORDER)
-    return FEMesh(skm=m2, basis=basis, node_of=np.arange(basis.N), groups={}, source=None)
+    """shaftfem's FEMesh of this mesh: its P2 nodes (scikit-fem's DOF locations) and elements
+    (the scalar P2 basis's element DOFs: vertices, then edges 01, 12, 02, 03, 13, 23)."""
+    sb = Basis(m2, ElementTetP2(), intorder=INTORDER)
+    return fe_mesh(sb.doflocs.T, sb.element_dofs.T)
 
 
 def _reference(m2: MeshTet2, fm: FEMesh) -> sp.csr_matrix:
     """scikit-fem's generic form, renumbered to shaftfem's DOF = 3·node + component."""
     vb = Basis(m2, ElementVector(ElementTetP2()), intorder=INTORDER)
-    sb = fm.basis
-    assert vb.X.shape == sb.X.shape and np.allclose(vb.dx, sb.dx, rtol=1e-14, atol=0)
+    sb = Basis(m2, ElementTetP2(), intorder=INTORDER)
+    assert np.array_equal(sb.element_dofs.T, fm.tets) and np.array_equal(sb.doflocs.T, fm.nodes)
     assert vb.N == 3 * sb.N == fm.ndofs
     perm = np.full(vb.N, -1, dtype=np.int64)  # scikit-fem DOF -> shaftfem DOF
     for i in range(10):
@@ -113,8 +114,16 @@ def _compare(m2: MeshTet2) -> dict:
     assert kmax > 0
     rel_max = abs(K - Kref).max() / kmax
     rel_fro = sp.linalg.norm(K - Kref) / sp.linalg.norm(Kref)
-    # stiffness() returns the upper triangle itself (what PARDISO is given)
-    rel_upper = abs(Ku - sp.triu(Kref)).max() / kmax
+    # stiffness() returns the upper block triangle itself (what PARDISO is given): the 3x3
+    # blocks of node pairs p <= q, diagonal blocks whole
+    B = Kref.tobsr(blocksize=(3, 3))
+    B.sort_indices()
+    rows = np.repeat(np.arange(fm.N), np.diff(B.indptr))
+    up = B.indices >= rows
+    Bu = sp.bsr_matrix((B.data[up], B.indices[up], np.concatenate([[0], np.cumsum(np.bincount(rows[up], minlength=fm.N))])),
+                       shape=B.shape)
+    assert Ku.blocksize == (3, 3)
+    rel_upper = abs(Ku.tocsr() - Bu.tocsr()).max() / kmax
     return {"ndofs": fm.ndofs, "nel": m2.t.shape[1], "rel_max": rel_max, "rel_fro": rel_fro,
             "rel_upper": rel_upper}
 
@@ -178,8 +187,9 @@ def test_pardiso_on_node_blocks_solves_as_scipy_superlu():
     U[free] = spla.splu(K[free][:, free].tocsc()).solve(F[free])
     U -= R @ np.linalg.lstsq(R.T @ R, R.T @ U, rcond=None)[0]   # the same rigid-body part removed
     assert np.abs(sol.U - U).max() <= 1e-9 * np.abs(U).max()
-    Kb = upper_blocks(Ku)
+    Kb = blocks_of(Ku)
     assert Kb[0].shape[1:] == (3, 3) and np.all(Kb[2] >= np.repeat(np.arange(len(Kb[1]) - 1), np.diff(Kb[1])))
+    assert Kb[1].dtype == Kb[2].dtype == np.int32
 
 
 @pytest.mark.skipif(not pardiso_available(), reason="MKL PARDISO not available on this machine")
@@ -211,8 +221,29 @@ def test_node_gradients_are_scikit_fems_isoparametric_ones():
 
     m2 = _p2_mesh(MeshTet().refined(1), seed=5, jitter=0.15, curve=0.03)
     fm = _shaftfem_mesh(m2)
-    nb = Basis(fm.skm, ElementTetP2(), quadrature=(ElementTetP2.doflocs.T, np.full(10, 1 / 60)))
+    nb = Basis(m2, ElementTetP2(), quadrature=(ElementTetP2.doflocs.T, np.full(10, 1 / 60)))
     ref = np.stack([nb.basis[i][0].grad for i in range(10)]).transpose(2, 3, 1, 0)   # (nel, q, d, a)
     ours = shape_gradients(fm.nodes[nb.element_dofs].transpose(1, 0, 2), node_reference_gradients())
     assert ours.shape == ref.shape
     assert np.abs(ours - ref).max() <= 1e-9 * np.abs(ref).max()
+
+
+def test_pins_are_applied_in_place_and_restored():
+    """``pinned`` zeroes the rows and columns of the pinned DOFs but keeps their diagonal - the
+    DOF-level rule, K_ij = 0 where i or j is pinned and i != j, checked on the whole matrix -
+    and gives every entry back bit for bit afterwards. Pins chosen to hit a diagonal block
+    twice (two components of one node) and a node whose block column holds many blocks."""
+    fm, Ku, _, _ = _box_system(seed=6, nrhs=1)
+    before = Ku.data.copy()
+    pins = np.array([0, 1, 3 * 40 + 2, 3 * (fm.N - 1), 3 * 17 + 1, 3 * 100 + 2])
+    K = full_from_upper(Ku).toarray()
+    with pinned(Ku, pins) as Kp:
+        got = full_from_upper(Kp).toarray()
+    want = K.copy()
+    held = np.zeros(fm.ndofs, dtype=bool)
+    held[pins] = True
+    want[held, :] = 0.0
+    want[:, held] = 0.0
+    want[pins, pins] = K[pins, pins]
+    assert np.array_equal(got, want)
+    assert np.array_equal(Ku.data, before)

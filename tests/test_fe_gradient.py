@@ -19,7 +19,7 @@ import pytest
 
 from shaftfem import fe
 from shaftfem.fe import mesh as M
-from shaftfem.fe.assembly import to_skfem
+from shaftfem.fe.assembly import from_shaft_mesh
 from shaftfem.fe.field import FEField, von_mises_coordinates
 from shaftfem.fe.gradient import normal_gradient
 
@@ -29,9 +29,8 @@ from test_fe_plain import ID, OD, plain_model
 @pytest.fixture(scope="module")
 def tube_mesh():
     sm = M.generate(plain_model(), "coarse")
-    fm = to_skfem(sm)
-    surface = np.unique(fm.basis.get_dofs(fm.skm.boundary_facets()).flatten())
-    return fm.nodes.copy(), fm.basis.element_dofs.T.copy(), surface, sm.info["h_plain_mm"] * 1e-3
+    fm = from_shaft_mesh(sm)
+    return fm.nodes.copy(), fm.tets.copy(), fm.nodes_of(fm.boundary), sm.info["h_plain_mm"] * 1e-3
 
 
 def _middle(nodes, surface):

@@ -169,15 +169,14 @@ def test_lame_thick_cylinder_hoop_stress():
     a, b, p = 0.015, 0.030, 100e6
     shaft = Shaft("lame", (Segment(0.0, 0.080, 2 * b, 2 * a),))
     sm = M.generate(shaft, M.Preset(rung=1, budget=1e9, keyseat=1.0, plain=0.25))
-    fm = fe.to_skfem(sm)
+    fm = fe.from_shaft_mesh(sm)
     Ku = fe.stiffness(fm, STEEL.E, STEEL.nu)
     q = fe.facet_quad(fm, fm.groups["bore"])
     f = fe.load_vector(fm, q, -p * q.normals)
     sol = fe.solve_constrained(Ku, f[:, None], None, fm.nodes)
     S = fe.nodal_stress(fm, sol.U, STEEL.E, STEEL.nu)[:, :, 0]
     X = fm.nodes
-    bore = fm.basis.get_dofs(fm.groups["bore"]).flatten()
-    bore = np.unique(bore)
+    bore = fm.nodes_of(fm.groups["bore"])
     bore = bore[np.abs(X[bore, 0] - 0.040) < 0.015]
     y, z = X[bore, 1], X[bore, 2]
     r = np.hypot(y, z)

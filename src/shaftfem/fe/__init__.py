@@ -6,12 +6,13 @@ returns the :class:`~shaftfem.fe.field.FEField` of unit-load stress fields.
 from shaftfem.fe.assembly import (
            FEMesh,
            facet_quad,
+           fe_mesh,
+           from_shaft_mesh,
            full_from_upper,
            lame,
            load_vector,
            rigid_modes,
            stiffness,
-           to_skfem,
 )
 from shaftfem.fe.field import FEField
 from shaftfem.fe.linsolve import solve_constrained
@@ -20,4 +21,4 @@ from shaftfem.fe.system import FESystem, build_system, run, solve_system
 
 __all__ = ["FEField", "FEMesh", "FESystem", "build_system", "facet_quad", "full_from_upper", "lame",
            "load_vector", "nodal_stress", "rigid_modes", "run", "solve_constrained", "solve_system", "stiffness",
-           "to_skfem"]
+           "fe_mesh", "from_shaft_mesh"]

@@ -1,12 +1,18 @@
-"""Assembly: scikit-fem P2 mesh, vectorised element stiffness, seat traction patterns.
+"""Assembly: the P2 mesh, vectorised element stiffness, seat traction patterns.
 
-The stiffness kernel computes all shape-function gradient products from one batched matmul
-in node-pair blocks: the same matrix as scikit-fem's generic ``linear_elasticity`` form
-(tests/test_fe_assembly.py), about 20x faster. Seat patterns: see :mod:`shaftfem.fe.system`.
+scikit-fem supplies the element (ElementTetP2's shape functions) and the quadrature rules; the
+mesh keeps gmsh's node numbering, and faces are found by one sort of vertex-triple keys. A
+MeshTet2 and its Basis (edges and facets sorted twice, basis values kept for every element)
+had cost 2.2 s and 128 MB on the CVT axle's 98k tets, the FEMesh here 0.07 s. The stiffness
+kernel computes all shape-function gradient products from one batched matmul in node-pair
+blocks and returns them as 3x3 blocks, PARDISO's input: the same matrix as scikit-fem's
+generic ``linear_elasticity`` form (tests/test_fe_assembly.py), about 20x faster. Seat
+patterns: see :mod:`shaftfem.fe.system`.
 """
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import NamedTuple
 
 import numpy as np
 import scipy.sparse as sp
@@ -14,77 +20,130 @@ import scipy.sparse as sp
 import shaftfem.fe.mesh as M
 from shaftfem.fe.threads import run_all
 
-# --------------------------------------------------------------------------- mesh → scikit-fem
+# --------------------------------------------------------------------------- the FE mesh
+
+# scikit-fem's reference tet (its ElementTetP2 = VTK tetra10): faces by their vertices, and the
+# P2 node of each edge 01, 12, 02, 03, 13, 23
+TET_FACES = np.array([[0, 1, 2], [0, 1, 3], [0, 2, 3], [1, 2, 3]])
+_EDGE_NODE = {(0, 1): 4, (1, 2): 5, (0, 2): 6, (0, 3): 7, (1, 3): 8, (2, 3): 9}
+# the six P2 nodes of each face: its vertices, then its edges' nodes
+FACE_NODES = np.array([[*f, _EDGE_NODE[f[0], f[1]], _EDGE_NODE[f[1], f[2]], _EDGE_NODE[f[0], f[2]]]
+                       for f in TET_FACES.tolist()])
+
+
+class Faces(NamedTuple):
+    """Boundary faces, each as (tet, local face k of :data:`TET_FACES`)."""
+
+    tet: np.ndarray
+    local: np.ndarray
 
 
 @dataclass
 class FEMesh:
-    """scikit-fem view of a :class:`mesh.ShaftMesh`.
+    """The FE stage's P2 mesh (SI).
 
-    skm: MeshTet2 with every physical group as a boundary tag (its facets) and a
-    subdomain tag (the elements touching them; "shaft" = all); basis: scalar P2 Basis at
-    intorder 2; node_of: ShaftMesh node index -> scalar DOF index; groups: name ->
-    boundary facet indices.
+    nodes (N, 3) m; tets (nel, 10) node indices in scikit-fem's ElementTetP2 order (= VTK
+    tetra10's: vertices, then the nodes of edges 01, 12, 02, 03, 13, 23); groups: physical
+    surface name -> its :class:`Faces`; boundary: every boundary face; source: the
+    :class:`mesh.ShaftMesh` it came from (None when built otherwise). DOF = 3·node + component.
     """
 
-    skm: object
-    basis: object
-    node_of: np.ndarray
+    nodes: np.ndarray
+    tets: np.ndarray
     groups: dict
-    source: M.ShaftMesh
+    boundary: Faces
+    source: M.ShaftMesh | None = None
 
     @property
-    def nodes(self) -> np.ndarray:
-        return self.basis.doflocs.T
+    def N(self) -> int:
+        return len(self.nodes)
 
     @property
     def ndofs(self) -> int:
-        return 3 * self.basis.N
+        return 3 * len(self.nodes)
+
+    def face_nodes(self, faces: Faces) -> np.ndarray:
+        """(nf, 6) node indices of ``faces`` (vertices, then mid-edge nodes)."""
+        return self.tets[faces.tet[:, None], FACE_NODES[faces.local]]
+
+    def nodes_of(self, faces: Faces) -> np.ndarray:
+        """The sorted nodes on ``faces``."""
+        return np.unique(self.face_nodes(faces))
 
 
-def to_skfem(sm: M.ShaftMesh, intorder: int = 2) -> FEMesh:
-    """Build the scikit-fem P2 mesh from gmsh's nodes and tets (DOF order given explicitly).
+def _face_keys(tri: np.ndarray, n: int) -> np.ndarray:
+    """One int64 key per vertex triple (rows of ``tri``), whatever the vertices' order."""
+    f = np.sort(tri, axis=1).astype(np.int64)
+    return (f[:, 0] * n + f[:, 1]) * n + f[:, 2]
 
-    intorder 2 integrates the P2 stiffness exactly on straight tets (FE-NOTES).
+
+def fe_mesh(nodes: np.ndarray, tets: np.ndarray, groups: dict | None = None, source=None) -> FEMesh:
+    """The FEMesh of P2 ``nodes`` (N, 3) and ``tets`` (nel, 10, scikit-fem node order), with
+    ``groups``: name -> (nf, 3 or 6) node indices of triangles that are faces of the tets.
+
+    Faces are matched by one sort of the tets' vertex-triple keys; a face met once is on the
+    boundary. Raises RuntimeError for a group triangle that is no boundary face.
     """
-    from skfem import Basis, ElementTetP2, MeshTet1, MeshTet2
-
-    vert, t = np.unique(sm.tets[:, :4].T, return_inverse=True)
-    t = t.reshape(4, -1).astype(np.int64)
-    m1 = MeshTet1(np.ascontiguousarray(sm.nodes[vert].T), t)
-    nv, t2e = len(vert), m1.t2e
-    doflocs = np.zeros((3, nv + m1.edges.shape[1]))
-    doflocs[:, :nv] = sm.nodes[vert].T
-    node_of = np.full(len(sm.nodes), -1, dtype=np.int64)
-    node_of[vert] = np.arange(nv)
-    for k in range(6):
-        doflocs[:, nv + t2e[k]] = sm.nodes[sm.tets[:, 4 + k]].T
-        node_of[sm.tets[:, 4 + k]] = nv + t2e[k]
-    skm = MeshTet2(doflocs, t)
-    # boundary facets of each physical group: match their vertex triples
-    fkey = _tri_key(np.sort(skm.facets, axis=0), nv)
-    order = np.argsort(fkey)
-    groups = {}
-    for name, tri in sm.groups.items():
-        if len(tri) == 0:
-            groups[name] = np.zeros(0, dtype=np.int64)
+    n = len(nodes)
+    keys = _face_keys(tets[:, TET_FACES].reshape(-1, 3), n)     # tet-major: 4·e + k
+    order = np.argsort(keys, kind="stable")
+    sk = keys[order]
+    once = np.ones(len(sk), dtype=bool)
+    same = sk[1:] == sk[:-1]
+    once[1:] &= ~same
+    once[:-1] &= ~same
+    b = order[once]
+    boundary = Faces(b // 4, b % 4)
+    bkeys = sk[once]
+    out = {}
+    for name, tri in (groups or {}).items():
+        tri = np.asarray(tri, dtype=np.int64).reshape(-1, np.shape(tri)[-1] if len(tri) else 3)
+        if not len(tri):
+            out[name] = Faces(np.zeros(0, dtype=np.int64), np.zeros(0, dtype=np.int64))
             continue
-        key = _tri_key(np.sort(node_of[tri[:, :3]].T, axis=0), nv)
-        pos = np.searchsorted(fkey, key, sorter=order)
-        idx = order[np.clip(pos, 0, len(order) - 1)]
-        if not np.all(fkey[idx] == key):
-            raise RuntimeError(f"group {name!r}: triangles that are not mesh facets")
-        groups[name] = idx
-    subdomains = {name: np.unique(skm.f2t[0, f]) for name, f in groups.items()}
-    subdomains["shaft"] = np.arange(skm.t.shape[1])
-    skm = skm.with_boundaries(groups).with_subdomains(subdomains)
-    basis = Basis(skm, ElementTetP2(), intorder=intorder)
-    return FEMesh(skm=skm, basis=basis, node_of=node_of, groups=groups, source=sm)
+        key = _face_keys(tri[:, :3], n)
+        pos = np.clip(np.searchsorted(bkeys, key), 0, len(bkeys) - 1)
+        if not np.all(bkeys[pos] == key):
+            raise RuntimeError(f"group {name!r}: triangles that are not boundary faces of the mesh")
+        out[name] = Faces(boundary.tet[pos], boundary.local[pos])
+    return FEMesh(nodes=np.ascontiguousarray(nodes, dtype=np.float64), tets=np.asarray(tets, dtype=np.int64),
+                  groups=out, boundary=boundary, source=source)
 
 
-def _tri_key(f: np.ndarray, n: int) -> np.ndarray:
-    f = f.astype(np.int64)
-    return (f[0] * n + f[1]) * n + f[2]
+def from_shaft_mesh(sm: M.ShaftMesh) -> FEMesh:
+    """The FEMesh of gmsh's mesh (its node numbering kept)."""
+    return fe_mesh(sm.nodes, sm.tets, sm.groups, source=sm)
+
+
+# --------------------------------------------------------------------------- P2 kinematics
+
+
+def reference_gradients(points: np.ndarray) -> np.ndarray:
+    """dN[q, a, j]: derivative of P2 shape function a along reference axis j at the reference
+    ``points`` (3, nq) (scikit-fem's ElementTetP2)."""
+    from skfem import ElementTetP2
+
+    el = ElementTetP2()
+    return np.stack([el.lbasis(points, a)[1] for a in range(10)]).transpose(2, 0, 1)
+
+
+def quadrature(intorder: int = 2) -> tuple[np.ndarray, np.ndarray]:
+    """scikit-fem's rule on the reference tet: points (3, nq), weights (nq,)."""
+    from skfem.quadrature import get_quadrature
+    from skfem.refdom import RefTet
+
+    return get_quadrature(RefTet, intorder)
+
+
+def shape_gradients(Xe: np.ndarray, dNq: np.ndarray, det: bool = False):
+    """(ne, q, d, a): ∂N_a/∂x_d at the reference points q of isoparametric P2 tets with nodes Xe
+    (ne, 10, 3), dNq = :func:`reference_gradients` (q, a, j): J = Σ_a x_a ⊗ ∇_ξ N_a at each
+    point, ∇_x N_a = J^-T ∇_ξ N_a; scikit-fem's isoparametric mapping (tests/test_fe_assembly.py
+    compares them), without its Newton inversion and bookkeeping. With ``det`` also (ne, q)
+    det J."""
+    J = np.matmul(Xe.transpose(0, 2, 1)[:, None], dNq[None])       # (ne, q, i, j) = ∂x_i/∂ξ_j
+    G = np.matmul(dNq[None], np.linalg.inv(J)).transpose(0, 1, 3, 2)
+    return (G, np.linalg.det(J)) if det else G
 
 
 # --------------------------------------------------------------------------- stiffness
@@ -94,20 +153,26 @@ def lame(E: float, nu: float) -> tuple[float, float]:
     return E * nu / ((1 + nu) * (1 - 2 * nu)), E / (2 * (1 + nu))
 
 
-def stiffness(fm: FEMesh, E: float, nu: float, chunk: int = 500) -> sp.csr_matrix:
-    """Upper triangle (CSR) of the P2 elasticity stiffness, DOF = 3·node + component.
+# scikit-fem's order for P2 elasticity: exact on straight tets (FE-NOTES)
+INTORDER = 2
+
+
+def stiffness(fm: FEMesh, E: float, nu: float, chunk: int = 500, intorder: int = INTORDER) -> sp.bsr_matrix:
+    """The P2 elasticity stiffness (N/m) as its upper block triangle: 3x3 node blocks (DOF =
+    3·node + component) K_pq for p <= q, diagonal blocks full; what PARDISO is given
+    (:func:`full_from_upper` makes the whole matrix).
 
     Each element's nodes are sorted first, so its node pairs p <= q are upper blocks of
     the global matrix. One batched matmul per chunk gives every gradient product
-    A[(p,a),(q,b)] = Σ_w ∂_a φ_p ∂_b φ_q, and isotropic elasticity is the 3x3 block
+    A[(p,a),(q,b)] = Σ_w ∂_a φ_p ∂_b φ_q |J| w at scikit-fem's quadrature of ``intorder``,
+    and isotropic elasticity is the 3x3 block
     K_pq[a,b] = λ·A[(p,a),(q,b)] + μ·A[(p,b),(q,a)] + μ·δ_ab·Σ_c A[(p,c),(q,c)].
     Blocks (55 per element) are summed by one sort of their node-pair keys and a
     bincount per component: 9x fewer keys than DOF-level COO, whose conversion dominated.
     """
     lam, mu = lame(E, nu)
-    b = fm.basis
-    dofs = b.element_dofs  # (10, nel) scalar = node
-    nel, N = dofs.shape[1], b.N
+    dofs = fm.tets.T  # (10, nel)
+    nel, N = dofs.shape[1], fm.N
     order = np.argsort(dofs, axis=0)
     sdofs = np.take_along_axis(dofs, order, axis=0)
     P_, Q_ = np.triu_indices(10)
@@ -118,15 +183,19 @@ def stiffness(fm: FEMesh, E: float, nu: float, chunk: int = 500) -> sp.csr_matri
     idx2 = ((3 * P_[:, None] + b_) * 30 + 3 * Q_[:, None] + a_).ravel()
     idx3 = np.repeat(P_ * 10 + Q_, 9)
     same = np.tile((a_ == b_).astype(float), len(P_))
-    grad = np.stack([b.basis[i][0].grad for i in range(10)])  # (10, 3, nel, nq)
+    Xq, Wq = quadrature(intorder)
+    dNq = reference_gradients(Xq)
     vals = np.empty((nel, len(P_) * 9))
 
     def run(s0):
         e = slice(s0, min(s0 + chunk, nel))
-        g = np.take_along_axis(grad[:, :, e, :], order[:, None, e, None], axis=0)
-        ne = g.shape[2]
-        g = g.transpose(2, 3, 0, 1).reshape(ne, -1, 30)   # (ne, nq, (function, derivative))
-        A = np.matmul(g.transpose(0, 2, 1) * b.dx[e][:, None, :], g)  # (ne, 30, 30)
+        loc = order[:, e].T                                          # local node of each sorted slot
+        g, det = shape_gradients(fm.nodes[dofs[:, e].T], dNq, det=True)  # (ne, q, d, a)
+        g = np.take_along_axis(g, loc[:, None, None, :], axis=3)     # functions in sorted order
+        ne = g.shape[0]
+        g = g.transpose(0, 1, 3, 2).reshape(ne, -1, 30)              # (ne, nq, (function, derivative))
+        dx = np.abs(det) * Wq
+        A = np.matmul(g.transpose(0, 2, 1) * dx[:, None, :], g)      # (ne, 30, 30)
         tr = np.einsum("eicjc->eij", A.reshape(ne, 10, 3, 10, 3)).reshape(ne, 100)
         A = A.reshape(ne, 900)
         vals[e] = lam * A[:, idx1] + mu * A[:, idx2] + mu * same * tr[:, idx3]
@@ -138,20 +207,27 @@ def stiffness(fm: FEMesh, E: float, nu: float, chunk: int = 500) -> sp.csr_matri
     keys = sdofs[P_].T.ravel().astype(np.int64) * N + sdofs[Q_].T.ravel()  # element-major
     uniq, where = np.unique(keys, return_inverse=True)
     vals = vals.reshape(-1, 9)
-    data = [np.bincount(where, vals[:, k], minlength=len(uniq)) for k in range(9)]
+    data = np.empty((len(uniq), 9))
+    for k in range(9):
+        data[:, k] = np.bincount(where, vals[:, k], minlength=len(uniq))
+    vals = where = None   # freed before the blocks are laid out
     I, J = uniq // N, uniq % N
     indptr = np.concatenate([[0], np.cumsum(np.bincount(I, minlength=N))]).astype(np.int32)
-    data = np.stack(data, axis=1).reshape(-1, 3, 3)
-    diag = I == J
-    data[diag] = np.triu(data[diag])  # keep the upper triangle of diagonal blocks
-    K = sp.bsr_matrix((data, J.astype(np.int32), indptr), shape=(3 * N, 3 * N)).tocsr()
-    K.eliminate_zeros()
-    K.sort_indices()
-    return K
+    data = data.reshape(-1, 3, 3)
+    diag = np.nonzero(I == J)[0]
+    D = data[diag]   # exactly symmetric: the upper triangle mirrored (its round-off is not)
+    data[diag] = np.triu(D) + np.transpose(np.triu(D, 1), (0, 2, 1))
+    return sp.bsr_matrix((data, J.astype(np.int32), indptr), shape=(3 * N, 3 * N))
 
 
-def full_from_upper(Ku: sp.csr_matrix) -> sp.csr_matrix:
-    return (Ku + sp.triu(Ku, 1).T).tocsr()
+def full_from_upper(Ku: sp.bsr_matrix) -> sp.csr_matrix:
+    """The whole symmetric matrix (CSR) of an upper block triangle (:func:`stiffness`)."""
+    U = Ku.tocsr()
+    rows = np.repeat(np.arange(Ku.shape[0] // 3), np.diff(Ku.indptr))
+    off = Ku.data.copy()
+    off[rows == Ku.indices] = 0.0   # the diagonal blocks once
+    L = sp.bsr_matrix((off, Ku.indices, Ku.indptr), shape=Ku.shape).T
+    return (U + L).tocsr()
 
 
 # --------------------------------------------------------------------------- seat patterns
@@ -173,8 +249,9 @@ class FacetQuad:
         return float(self.dx.sum())
 
 
-def facet_quad(fm: FEMesh, facets: np.ndarray, intorder: int = 4) -> FacetQuad:
-    """Quadrature over boundary facets, mapped from each facet's reference tet face.
+def facet_quad(fm: FEMesh, faces: Faces, intorder: int = 4) -> FacetQuad:
+    """Quadrature over boundary ``faces`` (:attr:`FEMesh.groups`), mapped from each face's
+    reference tet face.
 
     scikit-fem's FacetBasis finds the points by inverting the curved element map with
     Newton, which fails on strongly curved boundary tets; going from the reference face
@@ -184,20 +261,18 @@ def facet_quad(fm: FEMesh, facets: np.ndarray, intorder: int = 4) -> FacetQuad:
     from skfem.quadrature import get_quadrature
     from skfem.refdom import RefTet, RefTri
 
-    skm, el = fm.skm, ElementTetP2()
-    facets = np.asarray(facets, dtype=np.int64)
-    elem = skm.f2t[0, facets]
-    local = np.argmax(skm.t2f[:, elem] == facets[None, :], axis=0)
+    el = ElementTetP2()
+    elem, local = faces
     Xt, Wt = get_quadrature(RefTri, intorder)
     nq = Xt.shape[1]
     V = RefTet.p.T  # (4, 3) reference vertices
-    nf = len(facets)
+    nf = len(elem)
     x = np.zeros((3, nf, nq))
     dx = np.zeros((nf, nq))
     nrm = np.zeros((3, nf, nq))
     phi = np.zeros((10, nf, nq))
-    dofs = fm.basis.element_dofs[:, elem]
-    P = fm.basis.doflocs[:, dofs]  # (3, 10, nf)
+    dofs = fm.tets[elem].T                       # (10, nf)
+    P = fm.nodes.T[:, dofs]  # (3, 10, nf)
     for k, (a, b, c) in enumerate(RefTet.facets):
         sel = np.nonzero(local == k)[0]
         if not len(sel):

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import functools
 import time
+from contextlib import contextmanager
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -64,7 +65,7 @@ class _Pardiso:
     residual), pivot perturbation 1e-8 (10), report fill (18 = -1), two-level parallel
     factorisation (24 = 1), zero-based indices (35 = 1), block size 3 (37 = 3).
 
-    ``blocks``: :func:`upper_blocks` of the matrix (no CSR copy is kept). ``memory_limit``
+    ``blocks``: :func:`blocks_of` the stiffness (read in place, not copied). ``memory_limit``
     (bytes): after the analysis, which predicts the factor's memory, raise
     :class:`PardisoTooLarge` instead of factoring when the prediction exceeds it.
     """
@@ -131,18 +132,16 @@ class _Pardiso:
         self._call(-1, np.zeros(1), np.zeros(1), 1)
 
 
-def upper_blocks(Ku: sp.csr_matrix) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """(data (nb, 3, 3), indptr, indices) int32 of the block upper triangle of a matrix given
-    by its upper triangle (CSR, DOF = 3·node + component): the blocks right of the
-    diagonal as they are, diagonal blocks made full (symmetric)."""
-    B = Ku.tobsr(blocksize=(3, 3))
-    B.sort_indices()
-    rows = np.repeat(np.arange(B.shape[0] // 3), np.diff(B.indptr))
-    data = np.ascontiguousarray(B.data, dtype=np.float64)
-    d = B.indices == rows
-    D = data[d]
-    data[d] = D + np.transpose(np.triu(D, 1), (0, 2, 1))
-    return data, B.indptr.astype(np.int32), B.indices.astype(np.int32)
+def blocks_of(Ku: sp.bsr_matrix) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(data (nb, 3, 3) float64, indptr, indices int32) of an upper block triangle
+    (:func:`assembly.stiffness`): the arrays PARDISO reads, shared with ``Ku`` (no copy)."""
+    if Ku.blocksize != (3, 3):
+        raise ValueError(f"stiffness in {Ku.blocksize} blocks, not 3x3")
+    Ku.sort_indices()
+    for name in ("indptr", "indices"):
+        if getattr(Ku, name).dtype != np.int32:
+            setattr(Ku, name, getattr(Ku, name).astype(np.int32))
+    return Ku.data, Ku.indptr, Ku.indices
 
 
 class _AMG:
@@ -153,10 +152,10 @@ class _AMG:
 
     name = "pyamg smoothed aggregation + CG"
 
-    def __init__(self, Ku, R, tol=1e-8):
+    def __init__(self, A, R, tol=1e-8):
         import pyamg
 
-        self.A = full_from_upper(Ku)
+        self.A = A
         self.tol = tol
         gs = ("gauss_seidel", {"sweep": "symmetric"})
         self.ml = pyamg.smoothed_aggregation_solver(
@@ -192,19 +191,31 @@ def pardiso_available() -> bool:
         return False
 
 
-def _pinned(Ku: sp.csr_matrix, pins: np.ndarray) -> sp.csr_matrix:
-    """Ku (upper CSR, sorted) with the rows and columns of ``pins`` zeroed but their diagonal
-    kept: the same pattern, so the zeroing is a mask on a copy of the data."""
-    Kp = Ku.copy()
-    Kp.sort_indices()
-    pinned = np.zeros(Ku.shape[0], dtype=bool)
-    pinned[pins] = True
-    rows = np.repeat(np.arange(Ku.shape[0]), np.diff(Kp.indptr))
-    Kp.data[(pinned[rows] | pinned[Kp.indices]) & (rows != Kp.indices)] = 0.0
-    return Kp
+@contextmanager
+def pinned(Ku: sp.bsr_matrix, pins: np.ndarray):
+    """``Ku`` (upper block triangle) with the rows and columns of the DOFs ``pins`` zeroed but
+    their diagonal kept, in place for the ``with`` block and restored after it: the same
+    pattern, and no copy of a matrix the size of the factor's input."""
+    data, indptr, indices = blocks_of(Ku)
+    ent, keep = [], set()
+    for n, c in zip(*np.divmod(np.asarray(pins), 3)):
+        diag = indptr[n] + int(np.searchsorted(indices[indptr[n]:indptr[n + 1]], n))
+        keep.add((diag, c, c))
+        for b in range(indptr[n], indptr[n + 1]):     # block row n (blocks right of it): row c
+            ent += [(b, c, j) for j in range(3)]
+        for b in np.nonzero(indices == n)[0]:          # block column n (blocks above it): column c
+            ent += [(int(b), i, c) for i in range(3)]
+    E = np.array(sorted(set(ent) - keep), dtype=np.int64).reshape(-1, 3)
+    at = (E[:, 0], E[:, 1], E[:, 2])
+    saved = data[at].copy()
+    data[at] = 0.0
+    try:
+        yield Ku
+    finally:
+        data[at] = saved
 
 
-def _pins(nodes: np.ndarray) -> np.ndarray:
+def default_pins(nodes: np.ndarray) -> np.ndarray:
     """Six DOFs (3-2-1) that remove the rigid-body modes, far apart for conditioning."""
     a = int(np.argmin(nodes[:, 0]))
     b = int(np.argmax(nodes[:, 0]))
@@ -227,12 +238,13 @@ class Solution:
     info: dict = field(default_factory=dict)
 
 
-def solve_constrained(Ku: sp.csr_matrix, F: np.ndarray, C: np.ndarray | None, nodes: np.ndarray,
+def solve_constrained(Ku: sp.bsr_matrix, F: np.ndarray, C: np.ndarray | None, nodes: np.ndarray,
                       solver: str = "auto", pins: np.ndarray | None = None) -> Solution:
     """Solve K u = f + Cᵀρ, C u = 0 for every column of F.
 
-    K (upper CSR) is singular with the rigid-body modes R of the nodes (N, 3) as its null
-    space; the rows of C (m, n) are the supports' work-conjugate functionals (m >= 6, C R
+    K, given as its upper block triangle (:func:`assembly.stiffness`; the pins are applied in
+    place while it is factored and restored after), is singular with the rigid-body modes R of
+    the nodes (N, 3) as its null space; the rows of C (m, n) are the supports' work-conjugate functionals (m >= 6, C R
     of rank 6), ρ the support forces. With C None (m = 0) every f must be
     self-equilibrated and the rigid-body part of u is removed. ``pins``: the six DOFs
     held while factoring (default 3-2-1 at far-apart nodes); the answer does not depend
@@ -243,74 +255,88 @@ def solve_constrained(Ku: sp.csr_matrix, F: np.ndarray, C: np.ndarray | None, no
     F = F.reshape(n, -1)
     t0 = time.perf_counter()
     R = rigid_modes(nodes)
-    pins = _pins(nodes) if pins is None else np.asarray(pins)
+    pins = default_pins(nodes) if pins is None else np.asarray(pins)
     Rp = R[pins]
     if np.linalg.cond(Rp) > 1e8:
         raise RuntimeError("pin selection does not remove the rigid-body modes")
-    S = None
+    with pinned(Ku, pins) as Kp:   # restored after the solves (PARDISO may refine against it)
+        S = _factor(Kp, R, solver)
+        t_factor = time.perf_counter() - t0
+        t0 = time.perf_counter()
+        try:
+            U, rho, m = _solve(S, F, C, R, pins)
+        finally:
+            info = _solver_info(S)
+            S.free()           # before U is worked on: the factor is the largest thing in memory
+    info.update({"pins": pins.tolist(), "constraints": m,
+                 "timings": {"factor": t_factor, "solve": time.perf_counter() - t0}})
+    return Solution(U=U, rho=rho, info=info)
+
+
+def _factor(Kp: sp.bsr_matrix, R: np.ndarray, solver: str):
+    """PARDISO on the (pinned) blocks if it loads and its factor fits ("auto"), else AMG-CG."""
     if solver == "auto" and pardiso_available():
         import psutil
 
         try:
-            # the pinned CSR copy is a temporary: only PARDISO's blocks live on into the factor
-            S = _Pardiso(upper_blocks(_pinned(Ku, pins)),
-                         memory_limit=PARDISO_MEMORY_SHARE * psutil.virtual_memory().available)
+            return _Pardiso(blocks_of(Kp), memory_limit=PARDISO_MEMORY_SHARE * psutil.virtual_memory().available)
         except PardisoTooLarge:
-            S = None          # the factor would not fit: AMG-CG instead
+            pass          # the factor would not fit: AMG-CG instead
     elif solver == "pardiso":
-        S = _Pardiso(upper_blocks(_pinned(Ku, pins)))
-    if S is None:
-        S = _AMG(_pinned(Ku, pins), R)
-    t_factor = time.perf_counter() - t0
+        return _Pardiso(blocks_of(Kp))
+    return _AMG(full_from_upper(Kp), R)
 
-    def Z(B):  # pinned solve of (equilibrated) loads
-        B = B.copy()
-        B[pins] = 0.0
-        return S.solve(B)
 
-    t0 = time.perf_counter()
+def _solver_info(S) -> dict:
+    info = {"solver": S.name}
+    if isinstance(S, _AMG):
+        info["cg_iterations"] = S.iterations
+    else:
+        info["factor_memory_GB"] = round(S.memory_bytes / 1e9, 3)
+    return info
+
+
+def _solve(S, F: np.ndarray, C: np.ndarray | None, R: np.ndarray, pins: np.ndarray):
+    """(U, rho, m): the displacements and support multipliers of every column of F, one
+    pinned solve of all right-hand sides (see :func:`solve_constrained`)."""
     if C is None or len(C) == 0:
         res = R.T @ F
         scale = np.abs(F).sum(axis=0).max() * np.abs(R).max() + 1e-300
         if np.abs(res).max() > 1e-8 * scale:
             raise RuntimeError("unsupported model with unbalanced loads (a rigid-body mode is loaded)")
-        U = Z(F)
+        B = np.array(F, dtype=np.float64, order="F")
+        B[pins] = 0.0
+        U = S.solve(B)
         U -= R @ np.linalg.lstsq(R.T @ R, R.T @ U, rcond=None)[0]
-        rho = np.zeros((0, F.shape[1]))
-        m = 0
-    else:
-        Gm = C @ R  # (m, 6)
-        sv = np.linalg.svd(Gm, compute_uv=False)
-        if len(sv) < 6 or sv[-1] < 1e-9 * sv[0]:
-            raise RuntimeError("the supports leave a rigid-body mode free")
-        m = len(C)
-        pinvGt = np.linalg.pinv(Gm.T)
-        Nul = _null(Gm.T)  # (m, m-6): self-equilibrated reaction sets
-        rho0 = -pinvGt @ (R.T @ F)
-        Ct = C.T
-        blocks = [F + Ct @ rho0]
-        if Nul.shape[1]:
-            blocks.append(Ct @ Nul)
-        sol = Z(np.hstack(blocks))
-        U0, W = sol[:, :F.shape[1]], sol[:, F.shape[1]:]
-        Amat = np.hstack([C @ W, Gm]) if Nul.shape[1] else Gm
-        coef = np.linalg.solve(Amat, -(C @ U0)) if Amat.shape[0] == Amat.shape[1] else \
-            np.linalg.lstsq(Amat, -(C @ U0), rcond=None)[0]
-        beta, alpha = coef[:Nul.shape[1]], coef[Nul.shape[1]:]
-        U = U0 + R @ alpha
-        rho = rho0
-        if Nul.shape[1]:
-            U += W @ beta
-            rho = rho0 + Nul @ beta
-    t_solve = time.perf_counter() - t0
-    info = {"solver": S.name, "pins": pins.tolist(), "constraints": m,
-            "timings": {"factor": t_factor, "solve": t_solve}}
-    if isinstance(S, _AMG):
-        info["cg_iterations"] = S.iterations
-    else:
-        info["factor_memory_GB"] = round(S.memory_bytes / 1e9, 3)
-    S.free()
-    return Solution(U=U, rho=rho, info=info)
+        return U, np.zeros((0, F.shape[1])), 0
+    Gm = C @ R  # (m, 6)
+    sv = np.linalg.svd(Gm, compute_uv=False)
+    if len(sv) < 6 or sv[-1] < 1e-9 * sv[0]:
+        raise RuntimeError("the supports leave a rigid-body mode free")
+    m, k = len(C), F.shape[1]
+    Nul = _null(Gm.T)  # (m, m-6): self-equilibrated reaction sets
+    rho0 = -np.linalg.pinv(Gm.T) @ (R.T @ F)
+    Ct = C.T
+    # the equilibrated loads and the redundant reaction sets, built column-major (PARDISO's order)
+    B = np.empty((F.shape[0], k + Nul.shape[1]), order="F")
+    B[:, :k] = F
+    B[:, :k] += Ct @ rho0
+    if Nul.shape[1]:
+        B[:, k:] = Ct @ Nul
+    B[pins] = 0.0
+    sol = S.solve(B)
+    del B
+    U0, W = sol[:, :k], sol[:, k:]
+    Amat = np.hstack([C @ W, Gm]) if Nul.shape[1] else Gm
+    coef = np.linalg.solve(Amat, -(C @ U0)) if Amat.shape[0] == Amat.shape[1] else \
+        np.linalg.lstsq(Amat, -(C @ U0), rcond=None)[0]
+    beta, alpha = coef[:Nul.shape[1]], coef[Nul.shape[1]:]
+    U = U0 + R @ alpha
+    rho = rho0
+    if Nul.shape[1]:
+        U += W @ beta
+        rho = rho0 + Nul @ beta
+    return U, rho, m
 
 
 def _null(A: np.ndarray, rtol: float = 1e-10) -> np.ndarray:

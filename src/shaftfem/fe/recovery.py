@@ -4,7 +4,7 @@ from __future__ import annotations
 import numpy as np
 import scipy.sparse as sp
 
-from shaftfem.fe.assembly import FEMesh, lame
+from shaftfem.fe.assembly import FEMesh, lame, reference_gradients, shape_gradients
 from shaftfem.fe.threads import in_order
 
 # --------------------------------------------------------------------------- stress recovery
@@ -15,18 +15,7 @@ def node_reference_gradients() -> np.ndarray:
     (scikit-fem's ElementTetP2, its node order = VTK tetra10's)."""
     from skfem import ElementTetP2
 
-    el = ElementTetP2()
-    X = el.doflocs.T
-    return np.stack([el.lbasis(X, a)[1] for a in range(10)]).transpose(2, 0, 1)
-
-
-def shape_gradients(Xe: np.ndarray, dNq: np.ndarray) -> np.ndarray:
-    """(ne, q, d, a): ∂N_a/∂x_d at the node points q of isoparametric P2 tets with nodes Xe
-    (ne, 10, 3): J = Σ_a x_a ⊗ ∇_ξ N_a at each point, ∇_x N_a = J^-T ∇_ξ N_a; what scikit-fem's
-    isoparametric mapping computes (tests/test_fe_assembly.py compares the two), without the
-    Newton inversion and the bookkeeping a Basis keeps, which cost 1.4 s on 98k tets."""
-    J = np.matmul(Xe.transpose(0, 2, 1)[:, None], dNq[None])       # (ne, q, i, j) = ∂x_i/∂ξ_j
-    return np.matmul(dNq[None], np.linalg.inv(J)).transpose(0, 1, 3, 2)
+    return reference_gradients(ElementTetP2().doflocs.T)
 
 
 def nodal_stress(fm: FEMesh, U: np.ndarray, E: float, nu: float, chunk: int = 4000) -> np.ndarray:
@@ -41,8 +30,8 @@ def nodal_stress(fm: FEMesh, U: np.ndarray, E: float, nu: float, chunk: int = 40
     tensors of two vertices across a curved bore biases the hoop stress by -3 %.
     """
     lam, mu = lame(E, nu)
-    dofs = fm.basis.element_dofs                                  # (10, nel): the P2 nodes of each tet
-    N = fm.basis.N
+    dofs = fm.tets.T                                              # (10, nel): the P2 nodes of each tet
+    N = fm.N
     nrhs = U.reshape(U.shape[0], -1).shape[1]
     Un = U.reshape(N, 3 * nrhs)  # row: node; columns (component, rhs)
     nel = dofs.shape[1]

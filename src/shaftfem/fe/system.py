@@ -1,8 +1,8 @@
 """3D linear elasticity of the shaft with curved P2 tetrahedra: unit-load fields by superposition.
 
-Pipeline: :mod:`shaftfem.mesh` (gmsh) → scikit-fem mesh, bases and facets → a vectorised
-element-stiffness kernel (all shape-function gradient products from one batched matmul,
-node-pair blocks; the same matrix as scikit-fem's generic form, 20x faster) → one
+Pipeline: :mod:`shaftfem.mesh` (gmsh) → the P2 mesh and its faces (:mod:`~shaftfem.fe.assembly`)
+→ a vectorised element-stiffness kernel (all shape-function gradient products from one batched
+matmul, 3x3 node-pair blocks; the same matrix as scikit-fem's generic form, 20x faster) → one
 factorisation → one solve per (load name, component) → nodal stresses (strain evaluated
 at each element's ten nodes, averaged per node).
 
@@ -62,10 +62,10 @@ import shaftfem.fe.mesh as M
 from shaftfem.fe.assembly import (
     FEMesh,
     facet_quad,
+    from_shaft_mesh,
     load_vector,
     seat_patterns,
     stiffness,
-    to_skfem,
 )
 from shaftfem.fe.field import COMPONENTS, FEField
 from shaftfem.fe.flank import describe, flank_loads, flank_torque_vector
@@ -96,7 +96,7 @@ def _load_names(model: Model) -> list:
 class FESystem:
     """The assembled problem of a model: everything before the solve.
 
-    Ku: upper-triangle stiffness; F (ndofs, nrhs): unit load vectors, columns ``keys``
+    Ku: the stiffness's upper block triangle (:func:`assembly.stiffness`); F (ndofs, nrhs): unit load vectors, columns ``keys``
     (load name, component); C (m, ndofs): support functionals, rows ``rows`` (support
     name, component); quads/patterns: facet quadrature and unit traction patterns of
     each seat group.
@@ -105,7 +105,7 @@ class FESystem:
     model: Model
     mesh: M.ShaftMesh
     fm: FEMesh
-    Ku: sp.csr_matrix
+    Ku: sp.bsr_matrix
     F: np.ndarray
     keys: list
     C: np.ndarray
@@ -124,7 +124,7 @@ def build_system(model: Model, mesh: str | M.Preset = "default", progress=None) 
                "mesh": sum(v for k, v in sm.info["timings"].items() if k != "geometry")}
     mat = model.material
     t0 = time.perf_counter()
-    fm = to_skfem(sm)
+    fm = from_shaft_mesh(sm)
     say(f"assembling {fm.ndofs} DOFs")
     Ku = stiffness(fm, mat.E, mat.nu)
     seat_by = {s.group: s for s in G.seats(model)}
@@ -173,7 +173,7 @@ def solve_system(system: FESystem, solver: str = "auto", progress=None) -> FEFie
     say("recovering stresses")
     S = nodal_stress(fm, sol.U, mat.E, mat.nu)
     timings["stress"] = time.perf_counter() - t0
-    N = fm.basis.N
+    N = fm.N
     Un = sol.U.reshape(N, 3, -1)
     unit_reaction = {}
     for k, key in enumerate(keys):
@@ -181,9 +181,9 @@ def solve_system(system: FESystem, solver: str = "auto", progress=None) -> FEFie
         for j, (sname, c) in enumerate(system.rows):
             reac[sname][COMPONENTS.index(c)] = sol.rho[j, k]
         unit_reaction[key] = reac
-    surface = np.unique(fm.basis.get_dofs(fm.skm.boundary_facets()).flatten())
-    regions = {g: np.unique(fm.basis.get_dofs(f).flatten()) for g, f in fm.groups.items()}
-    info = {"nodes": int(N), "elements": int(fm.skm.t.shape[1]), "dofs": int(fm.ndofs), "order": 2,
+    surface = fm.nodes_of(fm.boundary)
+    regions = {g: fm.nodes_of(f) for g, f in fm.groups.items()}
+    info = {"nodes": int(N), "elements": int(len(fm.tets)), "dofs": int(fm.ndofs), "order": 2,
             "preset": sm.info["preset"], "solver": sol.info["solver"],
             "min_scaled_jacobian": sm.info["min_scaled_jacobian"],
             "constraints": sol.info["constraints"], "timings": timings,
@@ -237,6 +237,6 @@ def run(model: Model, mesh: str = "default", progress=None) -> FEField:
 
 def _vtk_cells(fm: FEMesh) -> np.ndarray:
     """(nel, 10) node indices in VTK tetra10 order (= scikit-fem's)."""
-    return fm.basis.element_dofs.T.copy()
+    return fm.tets.copy()
 
 
