@@ -207,3 +207,31 @@ def test_method_notes_give_the_stage_times(made):
     for stage, v in res["timings_s"].items():
         assert f"{v:.2f}" in text, stage
     assert "beam statics" in text and "fatigue (every section and surface node)" in text
+
+
+def _blocks(a: np.ndarray, k: int = 8) -> np.ndarray:
+    h, w = (a.shape[0] // k) * k, (a.shape[1] // k) * k
+    return a[:h, :w].reshape(h // k, k, w // k, k).mean(axis=(1, 3))
+
+
+def test_each_figure_is_drawn_at_its_place_on_its_page(tmp_path):
+    """Every figure's own PDF (plots/) appears in report.pdf at its placement: the page rendered
+    at 72 dpi, cut at the placement, equals the figure rendered alone, in 8x8-pixel block means,
+    within 20 grey levels (of 255). Measured 1-16: the figure lands on a fractional pixel, so its
+    anti-aliased edges differ; the same cut 6 px (2 mm) lower differs by 24-121, and a missing
+    figure by its own darkest block (checked here to be at least twice the tolerance)."""
+    r = shaftfem.check(LOADCASES / "jackshaft.yaml", fe=False)
+    shaftfem.report(r, tmp_path)
+    placements = report.build_pages(r, None, "date", None, [], embed=True).placements
+    assert {p.stem for p in placements} == {p.stem for p in (tmp_path / "plots").glob("*.pdf")}
+    pages = render_pages(tmp_path / "report.pdf", dpi=72)
+    for pl in placements:
+        fig = render_pages(tmp_path / "plots" / f"{pl.stem}.pdf", dpi=72)[0].astype(float)
+        page = pages[pl.page].astype(float)
+        h, w = fig.shape
+        x0, y0 = round(72 * pl.x), page.shape[0] - round(72 * pl.y) - h
+        assert 0 <= x0 and x0 + w <= page.shape[1] and 0 <= y0, f"{pl.stem} runs off page {pl.page + 1}"
+        # a block of the figure darker than white by more than the tolerance: its absence would show
+        assert _blocks(fig).min() < 255 - 2 * 20, f"{pl.stem}: too faint for this test"
+        d = np.abs(_blocks(page[y0:y0 + h, x0:x0 + w]) - _blocks(fig)).max()
+        assert d <= 20, f"{pl.stem} on page {pl.page + 1}: {d:.1f} grey levels from the figure alone"

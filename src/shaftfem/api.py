@@ -14,10 +14,7 @@ import shaftfem.assess.pipeline as pipeline
 import shaftfem.io.results as results
 from shaftfem.io.loadcase import load_model
 from shaftfem.io.results import Result
-from shaftfem.io.stl import write_stl
-from shaftfem.io.vtu import write_vtu
 from shaftfem.model import Model
-from shaftfem.reporting.pdf import write_report
 
 
 def load(path) -> Model:
@@ -114,6 +111,11 @@ def report(result: Result, out_dir, *, pdf: bool = True, plots: bool = True, fie
     >>> sorted(report(r, tempfile.mkdtemp(), pdf=False))
     ['results']
     """
+    # the writers (matplotlib, meshio, trimesh: 0.8 s of imports) only when files are written
+    from shaftfem.io.stl import write_stl
+    from shaftfem.io.vtu import write_vtu
+    from shaftfem.reporting.pdf import write_report
+
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     side, local = [], []

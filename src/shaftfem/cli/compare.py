@@ -16,7 +16,6 @@ import sys
 from pathlib import Path
 
 from shaftfem.cli.common import EXIT_INPUT, EXIT_OK, Progress, load_or_report
-from shaftfem.reporting.compare import text_table, write_outputs
 from shaftfem.studies.compare import compare
 
 
@@ -44,6 +43,8 @@ def cmd_compare(args) -> int:
     if any(m is None for m in models):
         return EXIT_INPUT
     say = Progress(args.quiet)
+    from shaftfem.reporting.compare import text_table, write_outputs   # matplotlib: only here
+
     cmp, _ = compare(args.files, models, fe=args.fe, mesh=args.mesh, progress=say)
     cmp = write_outputs(cmp, args.out)
     if args.format == "json":

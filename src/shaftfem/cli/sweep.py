@@ -12,7 +12,6 @@ from pathlib import Path
 from shaftfem.cli.common import EXIT_INPUT, EXIT_OK, Progress, load_or_report
 from shaftfem.io.sweepdoc import designs, parse_vary, write_outputs
 from shaftfem.io.version import __version__
-from shaftfem.reporting import figures as plots
 from shaftfem.studies.sweep import lightest_feasible, pareto_front, sweep
 
 
@@ -55,6 +54,8 @@ def cmd_sweep(args) -> int:
             "vary": {p: v for p, v in varies}, "fe": args.fe, "mesh": args.mesh if args.fe else None,
             "workers": res.workers, "reused": res.reused, "computed": res.computed,
             "pareto": [res.rows[i]["hash"] for i in front], "lightest_feasible": None if best is None else best["hash"]}
+    from shaftfem.reporting import figures as plots   # matplotlib: only here
+
     js, csv_path = write_outputs(out, res.rows, meta)
     with plots.style():
         fig = plots.fig_pareto(res.rows, front)

@@ -596,7 +596,11 @@ def _render(ax, surf: Surface, values, norm, x0, x1, phi, az, el, shade=0.3, fin
     xy = np.stack([tri @ right, tri @ up], -1)
     pc = PolyCollection(xy[order], facecolors=rgba[order], edgecolors=rgba[order], linewidths=0.15,
                         rasterized=True)
-    ax.add_collection(pc)
+    # limits from the vertices, and the collection out of the layout: matplotlib would otherwise
+    # build a Path per face to find both (0.4 s for the 75k faces of a close-up)
+    pc.set_in_layout(False)
+    ax.add_collection(pc, autolim=False)
+    ax.update_datalim(xy.reshape(-1, 2))
     ax.set_aspect("equal")
     ax.autoscale_view()
     ax.set_axis_off()
@@ -759,8 +763,9 @@ def fig_fe_unrolled(result: Result, surf: Surface | None, case: str, keyseats: l
         for part in (tri[outer], tri[~outer]):        # keyseat faces drawn last, on top
             if len(part):
                 tr = Triangulation(P[:, 0], th, part)
-                ax.tripcolor(tr, np.minimum(v, norm.vmax) if fos_map else v, shading="gouraud", cmap=cmap,
-                             norm=norm, rasterized=True)
+                tc = ax.tripcolor(tr, np.minimum(v, norm.vmax) if fos_map else v, shading="gouraud", cmap=cmap,
+                                  norm=norm, rasterized=True)
+                tc.set_in_layout(False)   # the limits are set below; else a Path per triangle for the layout
         half_w = math.degrees(math.asin(min(1.0, kw / seg_od)))
         ax.add_patch(Rectangle((kx - kl / 2, -half_w), kl, 2 * half_w, fill=False,
                                ec="white", lw=0.6, ls=(0, (2, 2))))

@@ -792,13 +792,33 @@ def _share(items: list[FigItem], side_jobs: int, local_jobs: int = 0) -> tuple[l
 
 
 def _merge_figures(text_pdf: Path, placements, folder: Path, path: Path, meta: dict) -> None:
-    """report.pdf: the text pages with every figure's own PDF merged in at its place (pypdf)."""
-    from pypdf import PdfReader, PdfWriter, Transformation
+    """report.pdf: the text pages with every figure's own PDF placed at its place as a form
+    XObject (pypdf). The figure's content stream is copied as it is, still compressed: pypdf's
+    ``merge_transformed_page`` parses and rewrites both content streams to rename clashing
+    resources, 0.6 s for the CVT axle's 13 figures."""
+    from pypdf import PdfReader, PdfWriter
+    from pypdf.generic import ArrayObject, DictionaryObject, FloatObject, NameObject
 
     writer = PdfWriter(clone_from=PdfReader(text_pdf))
-    for pl in placements:
-        page = PdfReader(folder / f"{pl.stem}.pdf").pages[0]
-        writer.pages[pl.page].merge_transformed_page(page, Transformation().translate(72 * pl.x, 72 * pl.y))
+    ops: dict[int, list[bytes]] = {}   # page -> its figures' drawing operators
+    for k, pl in enumerate(placements):
+        fig = PdfReader(folder / f"{pl.stem}.pdf").pages[0]
+        form = fig["/Contents"].get_object().clone(writer)
+        form.update({NameObject("/Type"): NameObject("/XObject"), NameObject("/Subtype"): NameObject("/Form"),
+                     NameObject("/BBox"): ArrayObject(FloatObject(v) for v in fig.mediabox),
+                     NameObject("/Resources"): fig["/Resources"].get_object().clone(writer)})
+        if pl.page not in ops:       # matplotlib's pages share one resource dictionary: this page's own
+            page = writer.pages[pl.page]
+            res = DictionaryObject(page["/Resources"].get_object())
+            res[NameObject("/XObject")] = DictionaryObject(res.get("/XObject", DictionaryObject()).get_object())
+            page[NameObject("/Resources")] = res
+            ops[pl.page] = []
+        name = f"/ShaftfemFigure{k}"
+        writer.pages[pl.page]["/Resources"]["/XObject"][NameObject(name)] = form.indirect_reference
+        ops[pl.page].append(f"q 1 0 0 1 {72 * pl.x:.4f} {72 * pl.y:.4f} cm {name} Do Q\n".encode())
+    for i, extra in ops.items():
+        cs = writer.pages[i]["/Contents"].get_object()
+        cs.set_data(b"q\n" + cs.get_data() + b"\nQ\n" + b"".join(extra))   # the page's own state closed first
     writer.add_metadata({f"/{k}": v for k, v in meta.items()})
     with open(path, "wb") as fh:
         writer.write(fh)
