@@ -182,10 +182,11 @@ def _fe_points(model, st_all, fe_field, merged, states, settings, chk=None) -> _
         else:
             pts.append(a + b)
     P = np.stack(pts, 1)
-    curves = [None] * len(chk.idx)
-    for curve, mask in chk.curves.values():
-        for i in np.nonzero(mask)[0]:
-            curves[i] = curve
+    which = np.full(len(chk.idx), -1)
+    own = [curve for curve, _ in chk.curves.values()]
+    for j, (_, mask) in enumerate(chk.curves.values()):
+        which[mask] = j
+    curves = [own[j] if j >= 0 else None for j in which]
     per = 2 if settings.rotating else 1
     owner = [i // per for i in range(per * len(merged))]
     return _Locations(P, owner, curves, chk.labels, [tuple(v) for v in chk.X])
@@ -195,9 +196,8 @@ def _damage(loc: _Locations, merged, settings, material, rule) -> tuple[np.ndarr
     """Damage per block at every location, and a function giving the cycles at one location."""
     P, n_loc, n_pts = loc.P, loc.P.shape[0], loc.P.shape[1]
     Sut, Sy, crit = material.Sut, material.Sy, settings.criterion
-    groups: dict = {}
-    for curve in {id(c): c for c in loc.curves}.values():
-        groups[id(curve)] = (curve, np.array([id(c) == id(curve) for c in loc.curves]))
+    ids = np.array([id(c) for c in loc.curves])
+    groups = {i: (c, ids == i) for i, c in {id(c): c for c in loc.curves}.items()}
 
     def dmg(sa, sm, count, rows):
         srev = np.asarray(equivalent_reversed(sa, sm, Sut, Sy, crit), float)

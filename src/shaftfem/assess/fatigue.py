@@ -369,6 +369,14 @@ def major_angle(b: np.ndarray, c: np.ndarray) -> np.ndarray:
     return 0.5 * np.arctan2(2 * (b * c).sum(-1), (b * b).sum(-1) - (c * c).sum(-1))
 
 
+def sections_at(shaft, x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(od, id) (m) of the segment at each x (m), the right one at a step (Shaft.segment_at's
+    rule, vectorised: a loop over 93k surface nodes took 0.3 s)."""
+    segs = shaft.segments
+    k = np.clip(np.searchsorted([sg.x1 for sg in segs], x, side="right"), 0, len(segs) - 1)
+    return np.array([sg.od for sg in segs])[k], np.array([sg.id for sg in segs])[k]
+
+
 def _ellipse_semi_major(b: np.ndarray, c: np.ndarray) -> np.ndarray:
     """Largest semi-axis of the ellipse b·cosθ + c·sinθ (rows of (n, 6))."""
     bb, cc, bc = (b * b).sum(-1), (c * c).sum(-1), (b * c).sum(-1)
@@ -391,28 +399,37 @@ def _ellipse_point(a, b, c, t):
 
 def _polish_chord(a1, b1, c1, a2, b2, c2, t1, t2, dmax, iters=8):
     """Newton ascent of |P1(t1) - P2(t2)|² over the two angles, one step at most dmax,
-    a step kept only if it lengthens the chord. Rows are nodes."""
+    a step kept only if it lengthens the chord. Rows are nodes. A row whose step is refused
+    would be offered the same step again: it leaves the iteration (the same answer, bit for
+    bit; most rows converge in three or four steps)."""
     p, q = _ellipse_point(a1, b1, c1, t1), _ellipse_point(a2, b2, c2, t2)
     f = ((p - q) ** 2).sum(-1)
+    t1, t2 = np.array(t1, dtype=float), np.array(t2, dtype=float)
+    live = np.arange(len(f))
     for _ in range(iters):
-        d1 = -b1 * np.sin(t1)[:, None] + c1 * np.cos(t1)[:, None]
-        d2 = -b2 * np.sin(t2)[:, None] + c2 * np.cos(t2)[:, None]
-        D = p - q
+        if not live.size:
+            break
+        A1, B1, C1, A2, B2, C2 = (v[live] for v in (a1, b1, c1, a2, b2, c2))
+        u1, u2, P, Q = t1[live], t2[live], p[live], q[live]
+        d1 = -B1 * np.sin(u1)[:, None] + C1 * np.cos(u1)[:, None]
+        d2 = -B2 * np.sin(u2)[:, None] + C2 * np.cos(u2)[:, None]
+        D = P - Q
         g1, g2 = 2 * (D * d1).sum(-1), -2 * (D * d2).sum(-1)
-        h11 = 2 * ((d1 * d1).sum(-1) - (D * (p - a1)).sum(-1))
-        h22 = 2 * ((d2 * d2).sum(-1) + (D * (q - a2)).sum(-1))
+        h11 = 2 * ((d1 * d1).sum(-1) - (D * (P - A1)).sum(-1))
+        h22 = 2 * ((d2 * d2).sum(-1) + (D * (Q - A2)).sum(-1))
         h12 = -2 * (d1 * d2).sum(-1)
         det = h11 * h22 - h12**2
         ok = (h11 < 0) & (det > 0)            # negative definite: a maximum nearby
         safe = np.where(ok, det, 1.0)
         s1 = np.clip(np.where(ok, -(h22 * g1 - h12 * g2) / safe, 0.0), -dmax, dmax)
         s2 = np.clip(np.where(ok, -(-h12 * g1 + h11 * g2) / safe, 0.0), -dmax, dmax)
-        p_n, q_n = _ellipse_point(a1, b1, c1, t1 + s1), _ellipse_point(a2, b2, c2, t2 + s2)
+        p_n, q_n = _ellipse_point(A1, B1, C1, u1 + s1), _ellipse_point(A2, B2, C2, u2 + s2)
         f_n = ((p_n - q_n) ** 2).sum(-1)
-        acc = f_n > f
-        t1, t2 = np.where(acc, t1 + s1, t1), np.where(acc, t2 + s2, t2)
-        p, q = np.where(acc[:, None], p_n, p), np.where(acc[:, None], q_n, q)
-        f = np.where(acc, f_n, f)
+        acc = f_n > f[live]
+        rows = live[acc]
+        t1[rows], t2[rows] = u1[acc] + s1[acc], u2[acc] + s2[acc]
+        p[rows], q[rows], f[rows] = p_n[acc], q_n[acc], f_n[acc]
+        live = rows
     return p, q, f
 
 
@@ -554,7 +571,7 @@ class FESurfaceCheck:
         self.notched = notched = (zone_of >= 0) & (st.notch != "full")
         self.gradient = _GradientSupport(fld, idx, notched, self.model.material, st.rotating) \
             if st.notch == "gradient" and notched.any() else None
-        od = np.array([shaft.segment_at(float(v)).od for v in X[:, 0]])
+        od = sections_at(shaft, X[:, 0])[0]
         self.Sf = np.empty(idx.size)
         self.curves = {}          # (od, surface kind) -> (S-N curve, node mask)
         for d in np.unique(od):
@@ -570,10 +587,10 @@ class FESurfaceCheck:
         support applied: the history at shaft angle θ is a + cos θ·b + sin θ·c (c = 0 non-rotating).
         ``cname`` names the state in the statics (the Neuber nominal)."""
         fld, st, idx = self.field, self.st, self.idx
-        uT = von_mises_coordinates(fld.stress(case, parts=("T",))[idx])
-        uX = von_mises_coordinates(fld.stress(case, parts=("Fx",))[idx])
-        uB = von_mises_coordinates(fld.stress(case, 0.0, parts=("Fy", "Fz"))[idx])
-        uC = (von_mises_coordinates(fld.stress(case, np.pi / 2, parts=("Fy", "Fz"))[idx]) if st.rotating
+        uT = von_mises_coordinates(fld.stress(case, parts=("T",), nodes=idx))
+        uX = von_mises_coordinates(fld.stress(case, parts=("Fx",), nodes=idx))
+        uB = von_mises_coordinates(fld.stress(case, 0.0, parts=("Fy", "Fz"), nodes=idx))
+        uC = (von_mises_coordinates(fld.stress(case, np.pi / 2, parts=("Fy", "Fz"), nodes=idx)) if st.rotating
               else np.zeros_like(uB))
         if self.gradient is not None:
             eT, eX, eB = self.gradient.scales(case, uT, uX, uB, uC)
@@ -677,8 +694,7 @@ class FESurfaceCheck:
             zone_of[near & own] = zi
             if z.surfaces:
                 where[near & own] = "keyseat"
-        seg_id = np.array([self.model.shaft.segment_at(float(v)).id for v in x])
-        seg_od = np.array([self.model.shaft.segment_at(float(v)).od for v in x])
+        seg_od, seg_id = sections_at(self.model.shaft, x)
         where[(seg_id > 0) & (r < (seg_od + seg_id) / 4) & (where != "keyseat")] = "bore"
         return zone_of, list(labels), where
 
@@ -741,7 +757,7 @@ class _GradientSupport:
                        for p, _ in self.PARTS}
 
     def _d(self, case, parts, rotate=0.0):
-        return von_mises_coordinates(self.ng.of(case, rotate, parts)[self.rows])
+        return von_mises_coordinates(self.ng.of(case, rotate, parts, rows=self.rows))
 
     def scales(self, case, uT, uX, uB, uC):
         m = self.mask

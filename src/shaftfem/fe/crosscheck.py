@@ -281,15 +281,15 @@ def peterson_factors(field: FEField, shaft: Shaft, cs, case, ks: Keyseat, idx: n
     left, right = cs.at(X[:, 0], -1), cs.at(X[:, 0], +1)
     M = np.maximum(left.M, right.M)
     T = np.maximum(np.abs(left.T), np.abs(right.T))
-    S0 = field.stress(case, 0.0, parts=("Fy", "Fz"))[idx]
-    S90 = field.stress(case, np.pi / 2, parts=("Fy", "Fz"))[idx]
+    S0 = field.stress(case, 0.0, parts=("Fy", "Fz"), nodes=idx)
+    S90 = field.stress(case, np.pi / 2, parts=("Fy", "Fz"), nodes=idx)
     kt = None
     if M.max() > 0:
         j, s1 = _max_principal_over_orientations(S0, S90)
         kt = s1 / (cb * M[j]) if M[j] > 0 else None
     kts = None
     if T.max() > 0:
-        s1 = principal(field.stress(case, parts=("T",))[idx])[:, 0]
+        s1 = principal(field.stress(case, parts=("T",), nodes=idx))[:, 0]
         j = int(np.argmax(s1))
         kts = float(s1[j] / (ct * T[j])) if T[j] > 0 else None
     return kt, kts

@@ -51,20 +51,24 @@ def principal(s: np.ndarray) -> np.ndarray:
     return np.linalg.eigvalsh(t)[..., ::-1]
 
 
-def _unit(store: dict, name: str, comp: str, value: float):
-    """value × the unit field of (name, comp); a negative torque of a keyed hub takes its own
-    field (name, "T-"), the unit torque of −1 N·m through the other flank (fe.flank)."""
+def _unit(store: dict, name: str, comp: str, value: float, rows=None):
+    """value × the unit field of (name, comp) (its ``rows`` only, if given); a negative torque of a
+    keyed hub takes its own field (name, "T-"), the unit torque of −1 N·m through the other flank
+    (fe.flank)."""
     if comp == "T" and value < 0 and (name, "T-") in store:
-        return -value * store[(name, "T-")]
-    return value * store[(name, comp)]
+        value, comp = -value, "T-"
+    u = store[(name, comp)]
+    return value * (u if rows is None else u[rows])
 
 
-def combine(store: dict, case: Case, rotate: float = 0.0, parts: tuple[str, ...] = COMPONENTS) -> np.ndarray:
+def combine(store: dict, case: Case, rotate: float = 0.0, parts: tuple[str, ...] = COMPONENTS,
+            rows=None) -> np.ndarray:
     """Σ value·unit field over the case's loads (``store``: (load name, component) -> array).
 
     ``rotate`` (rad) turns every transverse force about +x by that angle, which is
     the load as seen from a shaft that has turned by −rotate. ``parts`` selects which
-    components enter (e.g. only "T" for the torque part).
+    components enter (e.g. only "T" for the torque part). ``rows``: only these rows (node
+    indices), the same numbers as the whole field's rows, at their cost only.
     """
     c, s = np.cos(rotate), np.sin(rotate)
     out = None
@@ -74,11 +78,11 @@ def combine(store: dict, case: Case, rotate: float = 0.0, parts: tuple[str, ...]
         for comp in parts:
             if v[comp] == 0.0:
                 continue
-            term = _unit(store, load.name, comp, v[comp])
+            term = _unit(store, load.name, comp, v[comp], rows)
             out = term if out is None else out + term
     if out is None:
-        shape = next(iter(store.values())).shape
-        out = np.zeros(shape)
+        first = next(iter(store.values()))
+        out = np.zeros(first.shape if rows is None else first[rows].shape)
     return out
 
 
@@ -106,9 +110,10 @@ class FEField:
     cells: np.ndarray | None = None
     regions: dict = field(default_factory=dict)
 
-    def stress(self, case: Case, rotate: float = 0.0, parts: tuple[str, ...] = COMPONENTS) -> np.ndarray:
-        """(n, 6) nodal stress of a case, Pa."""
-        return combine(self.unit_stress, case, rotate, parts)
+    def stress(self, case: Case, rotate: float = 0.0, parts: tuple[str, ...] = COMPONENTS,
+               nodes=None) -> np.ndarray:
+        """(n, 6) nodal stress of a case, Pa (at ``nodes`` only, if given: (len(nodes), 6))."""
+        return combine(self.unit_stress, case, rotate, parts, rows=nodes)
 
     def displacement(self, case: Case, rotate: float = 0.0) -> np.ndarray:
         """(n, 3) nodal displacement of a case, m."""

@@ -17,7 +17,6 @@ import numpy as np
 import scipy.sparse as sp
 
 from shaftfem.fe.field import COMPONENTS, FEField, combine
-from shaftfem.fe.threads import run_all
 from shaftfem.model import Case
 
 # reference outward normals of the faces opposite vertex 0..3 of the unit tetrahedron
@@ -39,9 +38,10 @@ class NormalGradient:
     normal: np.ndarray
     unit: dict
 
-    def of(self, case: Case, rotate: float = 0.0, parts: tuple[str, ...] = COMPONENTS) -> np.ndarray:
-        """(n, 6) inward-normal derivative of a case's stress, Pa/m."""
-        return combine(self.unit, case, rotate, parts)
+    def of(self, case: Case, rotate: float = 0.0, parts: tuple[str, ...] = COMPONENTS, rows=None) -> np.ndarray:
+        """(n, 6) inward-normal derivative of a case's stress, Pa/m (at ``rows`` of :attr:`nodes` only,
+        if given)."""
+        return combine(self.unit, case, rotate, parts, rows=rows)
 
 
 def _reference_gradients() -> np.ndarray:
@@ -69,7 +69,7 @@ def _patch(cells: np.ndarray, targets: np.ndarray):
     return patch[ci], k, boundary[ci]
 
 
-def normal_gradient(field: FEField, nodes, chunk: int = 20000) -> NormalGradient:
+def normal_gradient(field: FEField, nodes) -> NormalGradient:
     """Inward-normal derivatives of every unit stress field at the surface ``nodes``.
 
     Parameters
@@ -78,8 +78,6 @@ def normal_gradient(field: FEField, nodes, chunk: int = 20000) -> NormalGradient
         The FE stage's fields (needs ``cells``).
     nodes : array of int
         Surface node indices.
-    chunk : int
-        (element, node) pairs per vectorised block (memory).
 
     Returns
     -------
@@ -107,7 +105,7 @@ def normal_gradient(field: FEField, nodes, chunk: int = 20000) -> NormalGradient
     dNk = dN[:, :, k].transpose(2, 0, 1)                              # (p, a, j)
     Jinv = np.linalg.inv(np.matmul(X[cells[cell]].transpose(0, 2, 1), dNk))   # J_ij = ∂x_i/∂ξ_j
     on = (bnd & _ON_FACE[:, k].T).astype(float)                       # boundary faces through the node
-    n = np.einsum("pf,fj,pji->pi", on, _REF_NORMAL, Jinv)             # Σ J^-T n_ref
+    n = np.einsum("pj,pji->pi", on @ _REF_NORMAL, Jinv)               # Σ J^-T n_ref
     n /= np.maximum(np.linalg.norm(n, axis=1, keepdims=True), 1e-300)
     nsum = avg @ n
     norm = np.linalg.norm(nsum, axis=1)
@@ -117,16 +115,10 @@ def normal_gradient(field: FEField, nodes, chunk: int = 20000) -> NormalGradient
     normal = nsum / norm[:, None]
     # derivative of each shape function along the node's inward normal, then of every field
     dn = -np.matmul(dNk, np.matmul(Jinv, normal[row][:, :, None]))[:, :, 0]
-    keys = list(field.unit_stress)
-    F = np.concatenate([field.unit_stress[key] for key in keys], axis=1)   # (N, 6·nkeys)
-    d = np.empty((row.size, F.shape[1]))
-
-    def block(s0):
-        sl = slice(s0, s0 + chunk)
-        d[sl] = np.matmul(dn[sl][:, None, :], F[cells[cell[sl]]])[:, 0]
-
-    # blocks fill disjoint rows and numpy releases the GIL in the gather and product: every core
-    run_all(block, range(0, row.size, chunk))
-    d = avg @ d
-    unit = {key: d[:, 6 * j:6 * j + 6] for j, key in enumerate(keys)}
+    # one sparse operator (node, field node): the pairs' normal derivatives, averaged per node;
+    # each unit field is then one sparse product (no gathered (pair, 10, fields) block)
+    D = sp.csr_matrix((dn.ravel(), (np.repeat(np.arange(row.size), 10), cells[cell].ravel())),
+                      shape=(row.size, X.shape[0]))
+    avgD = (avg @ D).tocsr()
+    unit = {key: avgD @ u for key, u in field.unit_stress.items()}
     return NormalGradient(nodes=nodes, normal=normal, unit=unit)
