@@ -39,7 +39,8 @@ def main(argv=None) -> int:
     args = ap.parse_args(argv)
     model = load_model(args.loadcase)
     t0 = time.perf_counter()
-    system = fe.build_system(model, M.Preset(rung=args.rung, budget=1e12, keyseat=1.0, plain=args.plain))
+    system = fe.build_system(model, M.Preset(rung=args.rung, budget=1e12, keyseat=1.0, plain=args.plain),
+                             analyse=False)   # each solver below starts from the assembled matrix
     print(f"{model.name}: rung {args.rung}, {len(system.fm.tets)} P2 tets, {system.fm.ndofs} DOFs, "
           f"built in {time.perf_counter() - t0:.1f} s {system.timings}, peak {peak_gb():.2f} GB", flush=True)
     out = {}

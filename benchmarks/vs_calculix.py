@@ -149,7 +149,9 @@ def main(argv=None) -> int:
     nodes = system.fm.nodes
     pins = linsolve.default_pins(nodes)
     t0 = time.perf_counter()
-    sol = fe.solve_constrained(system.Ku, g[:, None], None, nodes, pins=pins)
+    # the analysis build_system started on the stiffness's pattern (as `check` uses it)
+    analysis, system.analysis = system.analysis, None
+    sol = fe.solve_constrained(system.Ku, g[:, None], None, nodes, pins=pins, analysis=analysis)
     t["shaftfem_factor"] = sol.info["timings"]["factor"]
     t["shaftfem_solve_1rhs"] = sol.info["timings"]["solve"]
     t0 = time.perf_counter()

@@ -247,3 +247,30 @@ def test_pins_are_applied_in_place_and_restored():
     want[pins, pins] = K[pins, pins]
     assert np.array_equal(got, want)
     assert np.array_equal(Ku.data, before)
+
+
+@pytest.mark.skipif(not pardiso_available(), reason="MKL PARDISO not available on this machine")
+def test_an_analysis_started_on_the_pattern_solves_as_a_fresh_one(monkeypatch):
+    """build_system starts PARDISO's ordering and symbolic analysis on the stiffness's block pattern
+    (``on_pattern``) before the values are computed; factoring after it gives the displacements of a
+    fresh PARDISO run to 1e-12 of max|u| (the same pattern, so the same ordering: only the threads'
+    order of additions differs). Where the analysis predicts too much memory the solve goes to
+    AMG-CG (tolerance as in the AMG test), and an analysis of other arrays is not used."""
+    import shaftfem.fe.linsolve as L
+
+    fm, _, _, F = _box_system(seed=7, nrhs=2)
+    started = []
+    Ku = stiffness(fm, E, NU, on_pattern=lambda *b: started.append(L.start_analysis(*b)))
+    assert len(started) == 1 and started[0].matches(Ku)
+    a = solve_constrained(Ku, F, None, fm.nodes, analysis=started[0])
+    b = solve_constrained(Ku, F, None, fm.nodes)
+    assert "pardiso" in a.info["solver"] and a.info["analysis_s"] > 0
+    assert np.abs(a.U - b.U).max() <= 1e-12 * np.abs(b.U).max()
+    monkeypatch.setattr(L, "PARDISO_MEMORY_SHARE", 1e-12)
+    started.clear()
+    Ku = stiffness(fm, E, NU, on_pattern=lambda *b: started.append(L.start_analysis(*b)))
+    c = solve_constrained(Ku, F, None, fm.nodes, analysis=started[0])
+    assert "pyamg" in c.info["solver"]
+    assert np.abs(c.U - b.U).max() <= 1e-5 * np.abs(b.U).max()
+    other = stiffness(fm, E, NU)
+    assert not started[0].matches(other)

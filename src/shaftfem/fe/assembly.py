@@ -157,7 +157,8 @@ def lame(E: float, nu: float) -> tuple[float, float]:
 INTORDER = 2
 
 
-def stiffness(fm: FEMesh, E: float, nu: float, chunk: int = 500, intorder: int = INTORDER) -> sp.bsr_matrix:
+def stiffness(fm: FEMesh, E: float, nu: float, chunk: int = 500, intorder: int = INTORDER,
+              on_pattern=None) -> sp.bsr_matrix:
     """The P2 elasticity stiffness (N/m) as its upper block triangle: 3x3 node blocks (DOF =
     3·node + component) K_pq for p <= q, diagonal blocks full; what PARDISO is given
     (:func:`full_from_upper` makes the whole matrix).
@@ -169,6 +170,10 @@ def stiffness(fm: FEMesh, E: float, nu: float, chunk: int = 500, intorder: int =
     K_pq[a,b] = λ·A[(p,a),(q,b)] + μ·A[(p,b),(q,a)] + μ·δ_ab·Σ_c A[(p,c),(q,c)].
     Blocks (55 per element) are summed by one sort of their node-pair keys and a
     bincount per component: 9x fewer keys than DOF-level COO, whose conversion dominated.
+
+    ``on_pattern(data, indptr, indices)``, if given, is called with the block arrays as soon as
+    the pattern is known and before ``data`` (nb, 3, 3) is filled in place: a solver's symbolic
+    analysis can run meanwhile (:class:`linsolve.Analysis`).
     """
     lam, mu = lame(E, nu)
     dofs = fm.tets.T  # (10, nel)
@@ -185,6 +190,17 @@ def stiffness(fm: FEMesh, E: float, nu: float, chunk: int = 500, intorder: int =
     same = np.tile((a_ == b_).astype(float), len(P_))
     Xq, Wq = quadrature(intorder)
     dNq = reference_gradients(Xq)
+    # the pattern first: node-pair keys (element-major), one sort finds each block's place
+    keys = sdofs[P_].T.ravel().astype(np.int64) * N + sdofs[Q_].T.ravel()
+    uniq, where = np.unique(keys, return_inverse=True)
+    keys = None
+    I, J = uniq // N, uniq % N
+    indptr = np.concatenate([[0], np.cumsum(np.bincount(I, minlength=N))]).astype(np.int32)
+    indices = J.astype(np.int32)
+    data9 = np.empty((len(uniq), 9))
+    data = data9.reshape(-1, 3, 3)                 # a view: filled below, in place
+    if on_pattern is not None:
+        on_pattern(data, indptr, indices)
     vals = np.empty((nel, len(P_) * 9))
 
     def run(s0):
@@ -202,22 +218,18 @@ def stiffness(fm: FEMesh, E: float, nu: float, chunk: int = 500, intorder: int =
 
     # chunks write disjoint rows, and numpy's batched matmul releases the GIL: every core
     run_all(run, range(0, nel, chunk))
-    # node-pair blocks: one sort of the pair keys finds each block's place, then every
-    # block component is a bincount (3x faster than a COO→CSR per component)
-    keys = sdofs[P_].T.ravel().astype(np.int64) * N + sdofs[Q_].T.ravel()  # element-major
-    uniq, where = np.unique(keys, return_inverse=True)
+    # every block component is a bincount over the keys' places (3x faster than a COO→CSR each)
     vals = vals.reshape(-1, 9)
-    data = np.empty((len(uniq), 9))
     for k in range(9):
-        data[:, k] = np.bincount(where, vals[:, k], minlength=len(uniq))
-    vals = where = None   # freed before the blocks are laid out
-    I, J = uniq // N, uniq % N
-    indptr = np.concatenate([[0], np.cumsum(np.bincount(I, minlength=N))]).astype(np.int32)
-    data = data.reshape(-1, 3, 3)
+        data9[:, k] = np.bincount(where, vals[:, k], minlength=len(uniq))
+    vals = where = None
     diag = np.nonzero(I == J)[0]
     D = data[diag]   # exactly symmetric: the upper triangle mirrored (its round-off is not)
     data[diag] = np.triu(D) + np.transpose(np.triu(D, 1), (0, 2, 1))
-    return sp.bsr_matrix((data, J.astype(np.int32), indptr), shape=(3 * N, 3 * N))
+    K = sp.bsr_matrix((data, indices, indptr), shape=(3 * N, 3 * N))
+    if not all(np.shares_memory(a, b) for a, b in ((K.data, data), (K.indices, indices), (K.indptr, indptr))):
+        raise RuntimeError("scipy copied the stiffness blocks: an analysis of them would be stale")
+    return K
 
 
 def full_from_upper(Ku: sp.bsr_matrix) -> sp.csr_matrix:

@@ -3,6 +3,7 @@ with the support constraints eliminated through the rigid-body modes."""
 from __future__ import annotations
 
 import functools
+import threading
 import time
 from contextlib import contextmanager
 from dataclasses import dataclass, field
@@ -76,7 +77,7 @@ class _Pardiso:
               -4: "zero pivot", -7: "diagonal matrix is singular", -8: "32-bit integer overflow",
               -9: "not enough memory for out-of-core", -11: "read/write problem with the OOC data file"}
 
-    def __init__(self, blocks: tuple, memory_limit: float | None = None):
+    def __init__(self, blocks: tuple, memory_limit: float | None = None, factor: bool = True):
         import ctypes
 
         self._c = ctypes
@@ -94,13 +95,22 @@ class _Pardiso:
         for k, v in self.IPARM.items():
             self.iparm[k - 1] = v
         self.perm = np.zeros(len(self.indptr) - 1, dtype=np.int32)
-        self._call(11, np.zeros(1), np.zeros(1), 1)   # ordering and symbolic analysis
+        t0 = time.perf_counter()
+        # ordering and symbolic analysis: the pattern only (SPD, no scaling or matching: the
+        # values are not read, so they may still be being computed)
+        self._call(11, np.zeros(1), np.zeros(1), 1)
+        self.analysis_s = time.perf_counter() - t0
         if memory_limit is not None and self.memory_bytes > memory_limit:
             need = self.memory_bytes
             self.free()
             raise PardisoTooLarge(f"PARDISO's factor needs {need / 1e9:.1f} GB, "
                                   f"{memory_limit / 1e9:.1f} GB available")
-        self._call(22, np.zeros(1), np.zeros(1), 1)   # numerical factorisation
+        if factor:
+            self.factor()
+
+    def factor(self) -> None:
+        """Numerical factorisation of the blocks' current values."""
+        self._call(22, np.zeros(1), np.zeros(1), 1)
 
     @property
     def memory_bytes(self) -> int:
@@ -130,6 +140,47 @@ class _Pardiso:
 
     def free(self):
         self._call(-1, np.zeros(1), np.zeros(1), 1)
+
+
+class Analysis:
+    """PARDISO's ordering and symbolic analysis of a block pattern, in a thread: started by
+    :func:`assembly.stiffness`'s ``on_pattern`` while the values are still being computed
+    (MKL releases the GIL), used by :func:`solve_constrained`. ``solver``: the analysed
+    :class:`_Pardiso` (not yet factored), or the error it raised (PardisoTooLarge: AMG then)."""
+
+    def __init__(self, data, indptr, indices, memory_limit: float | None = None):
+        self.blocks = (data, indptr, indices)
+        self._out = None
+        self._thread = threading.Thread(target=self._run, args=(memory_limit,), name="pardiso-analysis",
+                                        daemon=True)
+        self._thread.start()
+
+    def _run(self, memory_limit) -> None:
+        try:
+            self._out = _Pardiso(self.blocks, memory_limit, factor=False)
+        except BaseException as e:  # noqa: BLE001 - re-raised by result(), in the caller's thread
+            self._out = e
+
+    def result(self) -> "_Pardiso":
+        """The analysed solver (waits for the analysis); raises what the analysis raised."""
+        self._thread.join()
+        if isinstance(self._out, BaseException):
+            raise self._out
+        return self._out
+
+    def matches(self, Ku: sp.bsr_matrix) -> bool:
+        """Whether ``Ku``'s arrays are the ones analysed."""
+        return all(np.shares_memory(a, b) for a, b in zip(self.blocks, (Ku.data, Ku.indptr, Ku.indices)))
+
+
+def start_analysis(data, indptr, indices) -> Analysis | None:
+    """:class:`Analysis` of a block pattern when PARDISO loads (``on_pattern`` of the stiffness), with
+    the memory limit of solver "auto"; None without MKL."""
+    if not pardiso_available():
+        return None
+    import psutil
+
+    return Analysis(data, indptr, indices, PARDISO_MEMORY_SHARE * psutil.virtual_memory().available)
 
 
 def blocks_of(Ku: sp.bsr_matrix) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -239,7 +290,8 @@ class Solution:
 
 
 def solve_constrained(Ku: sp.bsr_matrix, F: np.ndarray, C: np.ndarray | None, nodes: np.ndarray,
-                      solver: str = "auto", pins: np.ndarray | None = None) -> Solution:
+                      solver: str = "auto", pins: np.ndarray | None = None,
+                      analysis: Analysis | None = None) -> Solution:
     """Solve K u = f + Cᵀρ, C u = 0 for every column of F.
 
     K, given as its upper block triangle (:func:`assembly.stiffness`; the pins are applied in
@@ -249,7 +301,8 @@ def solve_constrained(Ku: sp.bsr_matrix, F: np.ndarray, C: np.ndarray | None, no
     self-equilibrated and the rigid-body part of u is removed. ``pins``: the six DOFs
     held while factoring (default 3-2-1 at far-apart nodes); the answer does not depend
     on them, which is what makes the supports free of rigid-body modes and of over-
-    constraint.
+    constraint. ``analysis``: PARDISO's analysis of ``Ku``'s pattern, started while it was
+    assembled (:func:`start_analysis`); used by solver "auto".
     """
     n = Ku.shape[0]
     F = F.reshape(n, -1)
@@ -259,8 +312,11 @@ def solve_constrained(Ku: sp.bsr_matrix, F: np.ndarray, C: np.ndarray | None, no
     Rp = R[pins]
     if np.linalg.cond(Rp) > 1e8:
         raise RuntimeError("pin selection does not remove the rigid-body modes")
+    if analysis is not None and (solver != "auto" or not analysis.matches(Ku)):
+        _discard(analysis)
+        analysis = None
     with pinned(Ku, pins) as Kp:   # restored after the solves (PARDISO may refine against it)
-        S = _factor(Kp, R, solver)
+        S = _factor(Kp, R, solver, analysis)
         t_factor = time.perf_counter() - t0
         t0 = time.perf_counter()
         try:
@@ -273,8 +329,22 @@ def solve_constrained(Ku: sp.bsr_matrix, F: np.ndarray, C: np.ndarray | None, no
     return Solution(U=U, rho=rho, info=info)
 
 
-def _factor(Kp: sp.bsr_matrix, R: np.ndarray, solver: str):
+def _discard(analysis: Analysis) -> None:
+    try:
+        analysis.result().free()
+    except PardisoTooLarge:
+        pass
+
+
+def _factor(Kp: sp.bsr_matrix, R: np.ndarray, solver: str, analysis: Analysis | None = None):
     """PARDISO on the (pinned) blocks if it loads and its factor fits ("auto"), else AMG-CG."""
+    if analysis is not None:
+        try:
+            S = analysis.result()
+        except PardisoTooLarge:
+            return _AMG(full_from_upper(Kp), R)
+        S.factor()
+        return S
     if solver == "auto" and pardiso_available():
         import psutil
 
@@ -293,6 +363,7 @@ def _solver_info(S) -> dict:
         info["cg_iterations"] = S.iterations
     else:
         info["factor_memory_GB"] = round(S.memory_bytes / 1e9, 3)
+        info["analysis_s"] = round(S.analysis_s, 3)
     return info
 
 

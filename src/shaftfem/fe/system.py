@@ -47,7 +47,10 @@ side is first equilibrated by its statically admissible reactions, so the pins c
 nothing, and the rigid-body motion and redundant reactions come from a small dense
 system. PARDISO (SPD, upper triangle of 3x3 node blocks) when MKL loads and its analysis
 predicts a factor that fits in the free memory, else pyamg smoothed aggregation with the
-rigid-body modes as near-nullspace inside CG.
+rigid-body modes as near-nullspace inside CG. PARDISO's ordering and symbolic analysis need
+the pattern only: they run in a thread from the moment the stiffness's pattern is known,
+beside the element kernel and the load patterns (CVT axle, A/B on a busy machine: 1-2.7 s
+less for the check).
 """
 from __future__ import annotations
 
@@ -69,7 +72,7 @@ from shaftfem.fe.assembly import (
 )
 from shaftfem.fe.field import COMPONENTS, FEField
 from shaftfem.fe.flank import describe, flank_loads, flank_torque_vector
-from shaftfem.fe.linsolve import solve_constrained
+from shaftfem.fe.linsolve import Analysis, solve_constrained, start_analysis
 from shaftfem.fe.recovery import nodal_stress
 from shaftfem.model import Model
 
@@ -114,10 +117,13 @@ class FESystem:
     patterns: dict
     timings: dict = field(default_factory=dict)
     torque_input: dict = field(default_factory=dict)  # load name -> where its torque enters (text)
+    analysis: Analysis | None = None  # PARDISO's analysis of Ku, run while the rest was assembled
 
 
-def build_system(model: Model, mesh: str | M.Preset = "default", progress=None) -> FESystem:
-    """Mesh the model and assemble stiffness, unit loads and support functionals."""
+def build_system(model: Model, mesh: str | M.Preset = "default", progress=None, analyse: bool = True) -> FESystem:
+    """Mesh the model and assemble stiffness, unit loads and support functionals. With ``analyse``
+    PARDISO orders and analyses the stiffness's pattern in a thread while its values, the load
+    patterns and the loads are computed (used by the first :func:`solve_system`)."""
     say = progress or (lambda msg: None)
     sm = M.generate(model, mesh, progress=say)
     timings = {"geometry": sm.info["timings"]["geometry"],
@@ -126,7 +132,8 @@ def build_system(model: Model, mesh: str | M.Preset = "default", progress=None) 
     t0 = time.perf_counter()
     fm = from_shaft_mesh(sm)
     say(f"assembling {fm.ndofs} DOFs")
-    Ku = stiffness(fm, mat.E, mat.nu)
+    started = []
+    Ku = stiffness(fm, mat.E, mat.nu, on_pattern=(lambda *b: started.append(start_analysis(*b))) if analyse else None)
     seat_by = {s.group: s for s in G.seats(model)}
     quads = {g: facet_quad(fm, fm.groups[g]) for g in seat_by}
     pats = {g: seat_patterns(quads[g], seat_by[g].x) for g in seat_by}
@@ -156,7 +163,8 @@ def build_system(model: Model, mesh: str | M.Preset = "default", progress=None) 
             rows.append(load_vector(fm, quads[g], pats[g][c]))
             row_names.append((s.name, c))
     timings["assembly"] = time.perf_counter() - t0
-    return FESystem(model, sm, fm, Ku, F, keys, np.vstack(rows), row_names, quads, pats, timings, torque_input)
+    return FESystem(model, sm, fm, Ku, F, keys, np.vstack(rows), row_names, quads, pats, timings, torque_input,
+                    started[0] if started else None)
 
 
 def solve_system(system: FESystem, solver: str = "auto", progress=None) -> FEField:
@@ -166,7 +174,8 @@ def solve_system(system: FESystem, solver: str = "auto", progress=None) -> FEFie
     mat = model.material
     timings = dict(system.timings)
     say(f"solving {len(keys)} unit loads")
-    sol = solve_constrained(system.Ku, system.F, system.C, fm.nodes, solver=solver)
+    analysis, system.analysis = system.analysis, None      # one factorisation per analysis
+    sol = solve_constrained(system.Ku, system.F, system.C, fm.nodes, solver=solver, analysis=analysis)
     timings["factor"] = sol.info["timings"]["factor"]
     timings["solve"] = sol.info["timings"]["solve"]
     t0 = time.perf_counter()
