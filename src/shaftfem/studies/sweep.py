@@ -29,7 +29,7 @@ from shaftfem.io.results import Result, significant, write
 from shaftfem.io.sweepdoc import design_hash, designs, read_cached, write_cached
 from shaftfem.model import InputError
 
-FE_WORKER_GB = 4.0     # peak memory of one FE check at the default mesh (CVT axle: 3.8 GB, benchmarks/README.md)
+FE_WORKER_GB = 4.0     # one FE check at the default mesh, with margin (CVT axle: 2.45 GB peak, benchmarks/README.md)
 CF_WORKER_GB = 0.5     # a closed-form check
 
 
