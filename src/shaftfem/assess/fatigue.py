@@ -538,6 +538,7 @@ class FEFatigue:
 class FESurfaceCheck:
     def __init__(self, model, statics, settings, strength: SectionStrength, fe_field):
         self.model, self.statics, self.st, self.strength, self.field = model, statics, settings, strength, fe_field
+        self._parts = {}    # state name -> (case, statics, its parts): the duty stage asks again
 
     def zones(self) -> list[_Zone]:
         shaft, Sut = self.model.shaft, self.model.material.Sut
@@ -585,7 +586,16 @@ class FESurfaceCheck:
     def state_parts(self, cname: str, case) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """(steady a, bending at 0° b, at 90° c) per surface node in von Mises coordinates, notch
         support applied: the history at shaft angle θ is a + cos θ·b + sin θ·c (c = 0 non-rotating).
-        ``cname`` names the state in the statics (the Neuber nominal)."""
+        ``cname`` names the state in the statics (the Neuber nominal). Kept per state: asked again
+        for the same case and statics (the duty block's events), the same arrays are returned."""
+        hit = self._parts.get(cname)
+        if hit is not None and hit[0] is case and hit[1] is self.statics:
+            return hit[2]
+        out = self._state_parts(cname, case)
+        self._parts[cname] = (case, self.statics, out)
+        return out
+
+    def _state_parts(self, cname: str, case) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         fld, st, idx = self.field, self.st, self.idx
         uT = von_mises_coordinates(fld.stress(case, parts=("T",), nodes=idx))
         uX = von_mises_coordinates(fld.stress(case, parts=("Fx",), nodes=idx))
