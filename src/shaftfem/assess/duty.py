@@ -194,7 +194,7 @@ def _fe_points(model, st_all, fe_field, merged, states, settings, chk=None) -> _
 
 def _damage(loc: _Locations, merged, settings, material, rule) -> tuple[np.ndarray, list]:
     """Damage per block at every location, and a function giving the cycles at one location."""
-    P, n_loc, n_pts = loc.P, loc.P.shape[0], loc.P.shape[1]
+    P, n_loc = loc.P, loc.P.shape[0]
     Sut, Sy, crit = material.Sut, material.Sy, settings.criterion
     ids = np.array([id(c) for c in loc.curves])
     groups = {i: (c, ids == i) for i, c in {id(c): c for c in loc.curves}.items()}
