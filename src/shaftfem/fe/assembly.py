@@ -71,7 +71,7 @@ class FEMesh:
         return np.unique(self.face_nodes(faces))
 
 
-def _face_keys(tri: np.ndarray, n: int) -> np.ndarray:
+def face_keys(tri: np.ndarray, n: int) -> np.ndarray:
     """One int64 key per vertex triple (rows of ``tri``), whatever the vertices' order."""
     f = np.sort(tri, axis=1).astype(np.int64)
     return (f[:, 0] * n + f[:, 1]) * n + f[:, 2]
@@ -85,7 +85,7 @@ def fe_mesh(nodes: np.ndarray, tets: np.ndarray, groups: dict | None = None, sou
     boundary. Raises RuntimeError for a group triangle that is no boundary face.
     """
     n = len(nodes)
-    keys = _face_keys(tets[:, TET_FACES].reshape(-1, 3), n)     # tet-major: 4·e + k
+    keys = face_keys(tets[:, TET_FACES].reshape(-1, 3), n)     # tet-major: 4·e + k
     order = np.argsort(keys, kind="stable")
     sk = keys[order]
     once = np.ones(len(sk), dtype=bool)
@@ -97,11 +97,10 @@ def fe_mesh(nodes: np.ndarray, tets: np.ndarray, groups: dict | None = None, sou
     bkeys = sk[once]
     out = {}
     for name, tri in (groups or {}).items():
-        tri = np.asarray(tri, dtype=np.int64).reshape(-1, np.shape(tri)[-1] if len(tri) else 3)
         if not len(tri):
             out[name] = Faces(np.zeros(0, dtype=np.int64), np.zeros(0, dtype=np.int64))
             continue
-        key = _face_keys(tri[:, :3], n)
+        key = face_keys(np.asarray(tri)[:, :3], n)
         pos = np.clip(np.searchsorted(bkeys, key), 0, len(bkeys) - 1)
         if not np.all(bkeys[pos] == key):
             raise RuntimeError(f"group {name!r}: triangles that are not boundary faces of the mesh")
@@ -125,6 +124,14 @@ def reference_gradients(points: np.ndarray) -> np.ndarray:
 
     el = ElementTetP2()
     return np.stack([el.lbasis(points, a)[1] for a in range(10)]).transpose(2, 0, 1)
+
+
+def node_reference_gradients() -> np.ndarray:
+    """dN[q, a, j] of :func:`reference_gradients` at the ten node points q (scikit-fem's
+    ElementTetP2, its node order = VTK tetra10's)."""
+    from skfem import ElementTetP2
+
+    return reference_gradients(ElementTetP2().doflocs.T)
 
 
 def quadrature(intorder: int = 2) -> tuple[np.ndarray, np.ndarray]:

@@ -16,6 +16,7 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.sparse as sp
 
+from shaftfem.fe.assembly import face_keys, node_reference_gradients
 from shaftfem.fe.field import COMPONENTS, FEField, combine
 from shaftfem.model import Case
 
@@ -44,15 +45,6 @@ class NormalGradient:
         return combine(self.unit, case, rotate, parts, rows=rows)
 
 
-def _reference_gradients() -> np.ndarray:
-    """dN[a, j, k]: derivative of P2 shape function a along reference axis j at node point k."""
-    from skfem import ElementTetP2
-
-    el = ElementTetP2()
-    X = el.doflocs.T
-    return np.stack([el.lbasis(X, a)[1] for a in range(10)])
-
-
 def _patch(cells: np.ndarray, targets: np.ndarray):
     """(cell, local node) pairs whose node is a target, and each target's faces on the boundary."""
     is_t = np.zeros(cells.max() + 1, bool)
@@ -62,8 +54,7 @@ def _patch(cells: np.ndarray, targets: np.ndarray):
     # a face holding a target node has both its cells in the patch: counting there is exact
     faces = np.sort(np.stack([np.delete(pc[:, :4], f, axis=1) for f in range(4)], 1), axis=2)
     f3 = faces.reshape(-1, 3).astype(np.int64)
-    nn = np.int64(cells.max() + 1)                             # one integer per vertex triple
-    _, inv, cnt = np.unique((f3[:, 0] * nn + f3[:, 1]) * nn + f3[:, 2], return_inverse=True, return_counts=True)
+    _, inv, cnt = np.unique(face_keys(f3, cells.max() + 1), return_inverse=True, return_counts=True)
     boundary = (cnt[inv] == 1).reshape(-1, 4)                 # [cell in patch, face]
     ci, k = np.nonzero(is_t[pc])
     return patch[ci], k, boundary[ci]
@@ -97,12 +88,11 @@ def normal_gradient(field: FEField, nodes) -> NormalGradient:
     X = np.asarray(field.nodes, float)
     cells = np.asarray(field.cells)
     cell, k, bnd = _patch(cells, nodes)
-    dN = _reference_gradients()
     row = np.searchsorted(nodes, cells[cell, k])
     # averaging over the (element, node) pairs of each node: a sparse sum
     avg = sp.csr_matrix((np.ones(row.size), (row, np.arange(row.size))), shape=(nodes.size, row.size))
     avg = sp.diags(1.0 / np.asarray(avg.sum(1)).ravel()) @ avg
-    dNk = dN[:, :, k].transpose(2, 0, 1)                              # (p, a, j)
+    dNk = node_reference_gradients()[k]                               # (p, a, j)
     Jinv = np.linalg.inv(np.matmul(X[cells[cell]].transpose(0, 2, 1), dNk))   # J_ij = ∂x_i/∂ξ_j
     on = (bnd & _ON_FACE[:, k].T).astype(float)                       # boundary faces through the node
     n = np.einsum("pj,pji->pi", on @ _REF_NORMAL, Jinv)               # Σ J^-T n_ref

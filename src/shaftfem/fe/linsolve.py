@@ -176,11 +176,14 @@ class Analysis:
 def start_analysis(data, indptr, indices) -> Analysis | None:
     """:class:`Analysis` of a block pattern when PARDISO loads (``on_pattern`` of the stiffness), with
     the memory limit of solver "auto"; None without MKL."""
-    if not pardiso_available():
-        return None
+    return Analysis(data, indptr, indices, _memory_limit()) if pardiso_available() else None
+
+
+def _memory_limit() -> float:
+    """Bytes PARDISO's factor may take: PARDISO_MEMORY_SHARE of the memory free now."""
     import psutil
 
-    return Analysis(data, indptr, indices, PARDISO_MEMORY_SHARE * psutil.virtual_memory().available)
+    return PARDISO_MEMORY_SHARE * psutil.virtual_memory().available
 
 
 def blocks_of(Ku: sp.bsr_matrix) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -346,10 +349,8 @@ def _factor(Kp: sp.bsr_matrix, R: np.ndarray, solver: str, analysis: Analysis | 
         S.factor()
         return S
     if solver == "auto" and pardiso_available():
-        import psutil
-
         try:
-            return _Pardiso(blocks_of(Kp), memory_limit=PARDISO_MEMORY_SHARE * psutil.virtual_memory().available)
+            return _Pardiso(blocks_of(Kp), memory_limit=_memory_limit())
         except PardisoTooLarge:
             pass          # the factor would not fit: AMG-CG instead
     elif solver == "pardiso":

@@ -4,18 +4,10 @@ from __future__ import annotations
 import numpy as np
 import scipy.sparse as sp
 
-from shaftfem.fe.assembly import FEMesh, lame, reference_gradients, shape_gradients
+from shaftfem.fe.assembly import FEMesh, lame, node_reference_gradients, shape_gradients
 from shaftfem.fe.threads import in_order
 
 # --------------------------------------------------------------------------- stress recovery
-
-
-def node_reference_gradients() -> np.ndarray:
-    """dN[q, a, j]: derivative of P2 shape function a along reference axis j at node point q
-    (scikit-fem's ElementTetP2, its node order = VTK tetra10's)."""
-    from skfem import ElementTetP2
-
-    return reference_gradients(ElementTetP2().doflocs.T)
 
 
 def nodal_stress(fm: FEMesh, U: np.ndarray, E: float, nu: float, chunk: int = 4000) -> np.ndarray:
