@@ -145,8 +145,8 @@ class _Pardiso:
 class Analysis:
     """PARDISO's ordering and symbolic analysis of a block pattern, in a thread: started by
     :func:`assembly.stiffness`'s ``on_pattern`` while the values are still being computed
-    (MKL releases the GIL), used by :func:`solve_constrained`. ``solver``: the analysed
-    :class:`_Pardiso` (not yet factored), or the error it raised (PardisoTooLarge: AMG then)."""
+    (MKL releases the GIL), used by :func:`solve_constrained`. :meth:`result` gives the analysed
+    :class:`_Pardiso` (not yet factored) or raises the analysis's error (PardisoTooLarge: AMG then)."""
 
     def __init__(self, data, indptr, indices, memory_limit: float | None = None):
         self.blocks = (data, indptr, indices)
@@ -299,8 +299,8 @@ def solve_constrained(Ku: sp.bsr_matrix, F: np.ndarray, C: np.ndarray | None, no
 
     K, given as its upper block triangle (:func:`assembly.stiffness`; the pins are applied in
     place while it is factored and restored after), is singular with the rigid-body modes R of
-    the nodes (N, 3) as its null space; the rows of C (m, n) are the supports' work-conjugate functionals (m >= 6, C R
-    of rank 6), ρ the support forces. With C None (m = 0) every f must be
+    the nodes (N, 3) as its null space; the rows of C (m, n) are the supports' work-conjugate
+    functionals (m >= 6, C R of rank 6), ρ the support forces. With C None (m = 0) every f must be
     self-equilibrated and the rigid-body part of u is removed. ``pins``: the six DOFs
     held while factoring (default 3-2-1 at far-apart nodes); the answer does not depend
     on them, which is what makes the supports free of rigid-body modes and of over-
