@@ -63,3 +63,31 @@ def test_public_names():
     assert set(shaftfem.__all__) >= {"load", "check", "report", "InputError", "Result", "Model", "__version__"}
     with pytest.raises(ValueError, match="mesh"):
         shaftfem.check(LOADCASES / "jackshaft.yaml", fe=False, mesh="medium")
+
+
+def test_on_stage_fe_comes_after_the_fe_stage_and_before_fatigue(monkeypatch):
+    """check(on_stage=...): called once, with "fe", when the FE field and its case results are
+    final and the fatigue stage has not run (the FE stage stubbed: the order is what is tested);
+    not called without the FE stage."""
+    import types
+
+    import shaftfem.assess.pipeline as pipeline
+
+    seen, order = [], []
+    field_ = types.SimpleNamespace(info={})
+    monkeypatch.setattr(pipeline, "_run_fe", lambda model, mesh, say, tm: order.append("fe") or field_)
+    monkeypatch.setattr(pipeline, "fe_case_results", lambda model, st, f: order.append("post") or None)
+    real = pipeline.fatigue_stage.evaluate
+    monkeypatch.setattr(pipeline.fatigue_stage, "evaluate",
+                        lambda model, st, f: order.append("fatigue") or real(model, st, None))
+
+    def hook(name, result):
+        order.append(name)
+        seen.append((name, isinstance(result, Result), result.fe_field is field_, result.fatigue))
+
+    shaftfem.check(LOADCASES / "jackshaft.yaml", on_stage=hook)
+    assert order == ["fe", "post", "fe", "fatigue"]
+    assert seen == [("fe", True, True, None)]
+    seen.clear()
+    shaftfem.check(LOADCASES / "jackshaft.yaml", fe=False, on_stage=hook)
+    assert seen == []

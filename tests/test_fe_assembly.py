@@ -274,3 +274,48 @@ def test_an_analysis_started_on_the_pattern_solves_as_a_fresh_one(monkeypatch):
     assert np.abs(c.U - b.U).max() <= 1e-5 * np.abs(b.U).max()
     other = stiffness(fm, E, NU)
     assert not started[0].matches(other)
+
+
+def _stress_states(rng, n=20000):
+    """Random Voigt tensors (Pa) and the states where the largest principal stress is repeated
+    or the tensor degenerate: uniaxial compression (σ1 = σ2 = 0), equibiaxial tension, pure
+    shear, hydrostatic, zero, rotated copies of them."""
+    s = rng.normal(size=(n, 6)) * 100e6
+    special = np.array([[-100e6, 0, 0, 0, 0, 0], [0, 100e6, 100e6, 0, 0, 0], [0, 0, 0, 50e6, 0, 0],
+                        [80e6, 80e6, 80e6, 0, 0, 0], [0, 0, 0, 0, 0, 0], [100e6, 100e6, -50e6, 0, 0, 0]])
+    rot = []
+    for t in special:
+        A = np.array([[t[0], t[3], t[5]], [t[3], t[1], t[4]], [t[5], t[4], t[2]]])
+        Q, _ = np.linalg.qr(rng.normal(size=(3, 3)))
+        B = Q @ A @ Q.T
+        rot.append([B[0, 0], B[1, 1], B[2, 2], B[0, 1], B[1, 2], B[0, 2]])
+    return s, np.vstack([special, rot])
+
+
+def test_max_principal_is_the_largest_eigenvalue():
+    """field.max_principal (closed form) against numpy's eigvalsh: to round-off (1e-13 of the
+    tensor's size) where σ1 is a single root; within 1e-8 where it is a double root (the
+    trigonometric solution's acos near ±1 turns round-off ε into √ε), which is what
+    largest_principal's 1e-6 window allows for."""
+    from shaftfem.fe.field import max_principal, principal
+
+    s, special = _stress_states(np.random.default_rng(7))
+    size = np.abs(s).max(1)
+    assert np.all(np.abs(max_principal(s) - principal(s)[:, 0]) <= 1e-13 * size)
+    err = np.abs(max_principal(special) - principal(special)[:, 0])
+    assert np.all(err <= 1e-8 * np.maximum(np.abs(special).max(1), 1.0))
+
+
+def test_largest_principal_is_argmax_of_eigvalsh():
+    """field.largest_principal gives exactly (index, value) of np.argmax over eigvalsh's σ1 (the
+    first index on ties), on random tensors, on repeated-root states, and on arrays whose
+    maximum is shared by several tensors (twin keyseats) or sits at a repeated root."""
+    from shaftfem.fe.field import largest_principal, principal
+
+    rng = np.random.default_rng(11)
+    s, special = _stress_states(rng, 5000)
+    for arr in (s, special, np.vstack([s[:100], s[:100]]), np.vstack([special, -np.abs(s[:50])]),
+                s[:300].reshape(10, 30, 6)):
+        ref = principal(arr)[..., 0].ravel()
+        k = int(np.argmax(ref))
+        assert largest_principal(arr) == (k, float(ref[k]))

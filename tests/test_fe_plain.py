@@ -187,3 +187,31 @@ def test_lame_thick_cylinder_hoop_stress():
     lo, hi = np.percentile(hoop / exact, [5, 95])
     assert 0.97 < lo and hi < 1.03
     assert abs(sxx.mean()) < 0.01 * p  # open ends: no axial stress
+
+
+@pytest.mark.parametrize("name", ["cvt_rear_axle", "cvt_rear_axle_vehicle", "jackshaft", "manual_rear_axle"])
+def test_cross_check_sections_are_the_largest_closed_form_sections(name):
+    """The cross-check's stations (a search over hundreds of sections at once) are, bit for bit,
+    the sections a one-by-one search with strength.section.section_stresses finds: in each plain
+    stretch the grid point of the largest von Mises of the two sides (first of equals)."""
+    from shaftfem import api
+    from shaftfem.strength.section import section_stresses
+
+    r = api.check(Path(__file__).parents[1] / "loadcases" / f"{name}.yaml", fe=False)
+    sh = r.model.shaft
+
+    def vm(cs, x):
+        seg = sh.segment_at(x)
+        return max(section_stresses(seg.od, seg.id, s.M, s.T, getattr(s, "Fx", 0.0)).sigma_vm
+                   for s in (cs.at(x, -1), cs.at(x, +1)))
+
+    for cs in r.statics.cases.values():
+        peak = max(vm(cs, float(x)) for x in np.unique(cs.x))
+        want = []
+        for a, b in crosscheck.plain_intervals(r.model, crosscheck.STATION_MARGIN_D):
+            grid = np.linspace(a, b, 21)
+            v = [vm(cs, float(x)) for x in grid]
+            if max(v) > crosscheck.MIN_SECTION_FRACTION * peak:
+                want.append(float(grid[int(np.argmax(v))]))
+        if want:
+            assert crosscheck.cross_check_sections(r.model, cs) == want

@@ -190,7 +190,8 @@ def test_subfigure_drawing(paper_results):
 @pytest.mark.slow
 def test_surface_of_the_result_is_the_stress_vtu_surface(tmp_path):
     """The surface built from the Result's FE field (no file) is the one stress.vtu gives: same
-    faces, points in mm, and the file's point data under the file's names."""
+    faces, points in mm, and the file's von Mises and fatigue fields under the file's names at
+    the surface's nodes (the von Mises only there: NaN at the nodes inside)."""
     from shaftfem.io.vtu import write_vtu
 
     result = shaftfem.check(LOADCASES / "jackshaft.yaml", mesh="coarse")
@@ -200,10 +201,13 @@ def test_surface_of_the_result_is_the_stress_vtu_surface(tmp_path):
     np.testing.assert_array_equal(s.fine, f.fine)
     np.testing.assert_allclose(s.points, result.fe_field.nodes * 1e3)
     np.testing.assert_allclose(s.points, f.points)
-    names = {f"{c}/{q}" for c in result.model.cases for q in ("von_mises_MPa", "stress_MPa", "principal_MPa")}
+    names = {f"{c}/von_mises_MPa" for c in result.model.cases}
     assert names | set(result.fatigue.node_fields) == set(s.data)
+    on = np.unique(s.fine)
     for k, v in s.data.items():                 # the file holds float32
-        np.testing.assert_allclose(v, f.data[k], rtol=1e-6, atol=1e-5 * np.nanmax(np.abs(v)))
+        np.testing.assert_allclose(v[on], f.data[k][on], rtol=1e-6, atol=1e-5 * np.nanmax(np.abs(v)))
+    for k in names:
+        assert np.isnan(np.delete(s.data[k], on)).all() and np.isfinite(s.data[k][on]).all()
     fe = result.fe_cases
     case = max(fe, key=lambda c: fe[c].max_von_mises)
     assert np.nanmax(s.data[f"{case}/von_mises_MPa"][np.unique(s.fine)]) == pytest.approx(

@@ -20,6 +20,7 @@ from shaftfem.fe.crosscheck import CrossCheck, FECase, KeyseatPeak
 from shaftfem.fe.field import COMPONENTS, FEField
 from shaftfem.reporting import figures as plots
 from shaftfem.reporting import pdf as report
+from shaftfem.reporting.early import EarlyFigures, early_figure
 
 from conftest import LOADCASES
 from pdftools import pdf_text
@@ -64,10 +65,10 @@ class SyntheticField(FEField):
 
     sigma_xx: np.ndarray | None = None
 
-    def stress(self, case, rotate: float = 0.0, parts: tuple[str, ...] = COMPONENTS) -> np.ndarray:
+    def stress(self, case, rotate: float = 0.0, parts: tuple[str, ...] = COMPONENTS, nodes=None) -> np.ndarray:
         s = np.zeros((len(self.nodes), 6))
         s[:, 0] = self.sigma_xx
-        return s
+        return s if nodes is None else s[nodes]
 
 
 def fos_txt(v) -> str:
@@ -250,3 +251,57 @@ def test_report_of_a_field_without_cells_still_builds_and_says_so(fe_made, tmp_p
     assert "the FE field carries no mesh cells: FE contours left out" in text
     assert "FE von Mises contour: the FE field has no surface to draw." in text
     assert f"{result.fe_cases['braking'].max_von_mises / 1e6:.2f}" in text     # the FE tables stay
+
+
+def _figure_streams(pdf_path):
+    """A figure PDF's drawing: its page's content stream and every XObject's data (the
+    rasterised contours), without the file's metadata (creation date)."""
+    from pypdf import PdfReader
+
+    page = PdfReader(pdf_path).pages[0]
+    xo = page["/Resources"].get("/XObject", {})
+    return page.get_contents().get_data(), {k: xo[k].get_object().get_data() for k in xo}
+
+
+def _at_fe_stage(result):
+    """The Result as ``check``'s ``on_stage("fe")`` hands it over: FE field and FE case results
+    final, fatigue, duty, static checks and the verdict's checks not yet computed."""
+    return dataclasses.replace(result, fatigue=None, duty=None, static=(), checks=(), warnings=[],
+                               racing_life=None, files={})
+
+
+@pytest.mark.parametrize("fork", [True, False], ids=["forked", "no-fork"])
+def test_early_figures_are_the_figures_the_report_draws(fe_made, tmp_path, monkeypatch, fork):
+    """The figures EarlyFigures draws from the result at the FE stage (the shaft, the stress plots,
+    the FE von Mises contours) are, drawing for drawing, the ones the report draws from the final
+    result; the report takes them and draws the rest (the diagrams mark the fatigue section, the
+    FOS map and the Haigh and S-N plots show fatigue). Without fork the job draws them here."""
+    if not fork:
+        monkeypatch.setenv("SHAFTFEM_REPORT_PARALLEL", "0")
+    result = dataclasses.replace(fe_made[0], files={})
+    job = EarlyFigures(_at_fe_stage(result))
+    assert job.job.started is fork
+    tmp = job.folder
+    report.write_report(result, tmp_path / "early", early=job)
+    report.write_report(dataclasses.replace(result, files={}), tmp_path / "plain")
+    assert not tmp.exists()                                   # the job's folder is cleaned up
+    stems = sorted(p.stem for p in (tmp_path / "plain" / "plots").glob("*.pdf"))
+    assert stems == sorted(p.stem for p in (tmp_path / "early" / "plots").glob("*.pdf"))
+    early = [s for s in stems if early_figure(s)]
+    peak = max(result.fe_cases, key=lambda c: result.fe_cases[c].max_von_mises)
+    assert set(early) == {"shaft", f"fe_surface_{peak}", f"fe_keyseats_{peak}"} | \
+        {f"stress_{c}" for c in result.model.cases}
+    assert "fe_fatigue_keyseats" in stems and not early_figure("fe_fatigue_keyseats")
+    for s in stems:
+        assert _figure_streams(tmp_path / "early" / "plots" / f"{s}.pdf") == \
+            _figure_streams(tmp_path / "plain" / "plots" / f"{s}.pdf"), s
+
+
+def test_early_figures_of_other_png_setting_are_not_used(fe_made, tmp_path):
+    """A job started with PNGs given to a report without them (or the reverse) is waited for and
+    dropped: the report draws its figures itself, as asked."""
+    result = dataclasses.replace(fe_made[0], files={})
+    job = EarlyFigures(_at_fe_stage(result), png=True)
+    report.write_report(result, tmp_path, early=job)
+    assert not job.folder.exists()
+    assert (tmp_path / "plots" / "shaft.pdf").is_file() and not list((tmp_path / "plots").glob("*.png"))

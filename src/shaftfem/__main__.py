@@ -1,6 +1,6 @@
 """`python -m shaftfem ...` = the `shaftfem` command."""
 import sys
 
-from shaftfem.cli.commands import main
+from shaftfem.cli import run
 
-sys.exit(main())
+sys.exit(run())

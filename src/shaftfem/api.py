@@ -43,7 +43,7 @@ def load(path) -> Model:
     return load_model(path)
 
 
-def check(model, fe: bool = True, mesh: str = "default", progress=None) -> Result:
+def check(model, fe: bool = True, mesh: str = "default", progress=None, on_stage=None) -> Result:
     """Run every check of a model: statics, closed form, keys, (3D FE), fatigue, verdict.
 
     Parameters
@@ -59,6 +59,10 @@ def check(model, fe: bool = True, mesh: str = "default", progress=None) -> Resul
         the check's.
     progress : callable, optional
         Called with one-line progress messages.
+    on_stage : callable, optional
+        ``on_stage(name, result)``, called with the Result so far when a stage is done:
+        "fe" once the FE field and its cross-check are final (before fatigue); e.g. to start
+        :func:`start_figures`. It must not modify the result.
 
     Returns
     -------
@@ -75,11 +79,45 @@ def check(model, fe: bool = True, mesh: str = "default", progress=None) -> Resul
         model = load(model)
     if mesh not in ("coarse", "default", "fine", "converged"):
         raise ValueError(f"mesh: {mesh!r} is not one of coarse, default, fine, converged")
-    return Result.of(pipeline.run(model, fe=fe, mesh=mesh, progress=progress))
+    hook = None if on_stage is None else (lambda name, a: on_stage(name, Result.of(a)))
+    return Result.of(pipeline.run(model, fe=fe, mesh=mesh, progress=progress, on_stage=hook))
+
+
+def start_figures(result: Result, *, png: bool = False):
+    """Start drawing, beside this process, the report figures that ``result`` already fixes:
+    the shaft, the closed-form stress plots and, with FE, the FE contours (not the ones that
+    show fatigue or duty results). Give the returned job to :func:`report` (``early=``); it is
+    meant for ``check``'s ``on_stage`` "fe", so that the figures are drawn while the fatigue
+    stage runs (as ``shaftfem check`` does).
+
+    Parameters
+    ----------
+    result : Result
+        A Result at the "fe" stage of :func:`check` or later.
+    png : bool
+        Also the 300 dpi PNGs (must match :func:`report`'s ``png`` for the job to be used).
+
+    Returns
+    -------
+    reporting.early.EarlyFigures
+        The job; :func:`report` waits for it and moves its figures into ``plots/``.
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> r = check("loadcases/jackshaft.yaml", fe=False)
+    >>> job = start_figures(r)
+    >>> files = report(r, tempfile.mkdtemp(), early=job)
+    >>> (files["report"].parent / "plots" / "shaft.pdf").is_file()
+    True
+    """
+    from shaftfem.reporting.early import EarlyFigures   # not matplotlib: the job imports it
+
+    return EarlyFigures(result, png=png)
 
 
 def report(result: Result, out_dir, *, pdf: bool = True, plots: bool = True, fields: bool = True,
-           png: bool = False, stl: bool = True) -> dict:
+           png: bool = False, stl: bool = True, early=None) -> dict:
     """Write a result's files into ``out_dir``.
 
     Parameters
@@ -98,6 +136,9 @@ def report(result: Result, out_dir, *, pdf: bool = True, plots: bool = True, fie
     stl : bool
         With ``fields``: also ``shaft.stl`` (False: the caller writes it, as ``shaftfem check``
         does while the FE runs).
+    early : reporting.early.EarlyFigures, optional
+        From :func:`start_figures` on this result: its figures are taken instead of drawn again
+        (waited for; without ``pdf`` it is waited for and its figures dropped).
 
     Returns
     -------
@@ -112,7 +153,6 @@ def report(result: Result, out_dir, *, pdf: bool = True, plots: bool = True, fie
     ['results']
     """
     # the writers (matplotlib, meshio, trimesh: 0.8 s of imports) only when files are written
-    from shaftfem.io.stl import write_stl
     from shaftfem.io.vtu import write_vtu
     from shaftfem.reporting.pdf import write_report
 
@@ -124,7 +164,7 @@ def report(result: Result, out_dir, *, pdf: bool = True, plots: bool = True, fie
         side.append(lambda: write_vtu(out / "stress.vtu", result.model, result.fe_field, extra_point_data=extra))
         result.files["vtu"] = out / "stress.vtu"
         if stl:
-            local.append(lambda: write_stl(result.model, out / "shaft.stl"))   # gmsh: not in a forked child
+            local.append(lambda: _write_stl(result.model, out / "shaft.stl"))   # gmsh: not in a forked child
             result.files["stl"] = out / "shaft.stl"
     result.files["results"] = out / "results.json"
     if pdf:
@@ -132,8 +172,16 @@ def report(result: Result, out_dir, *, pdf: bool = True, plots: bool = True, fie
     results.write(result.to_dict(), out / "results.json")
     if pdf:
         # the VTU in the report's worker process, the STL here, both beside the report's figures
-        write_report(result, out, plot_files=plots, png=png, side_jobs=side, local_jobs=local)
+        write_report(result, out, plot_files=plots, png=png, side_jobs=side, local_jobs=local, early=early)
     else:
         for job in side + local:
             job()
+        if early is not None:
+            early.collect(out / "plots", [])
     return dict(result.files)
+
+
+def _write_stl(model, path) -> None:
+    from shaftfem.io.stl import write_stl   # trimesh (0.3 s to import): only when an STL is written
+
+    write_stl(model, path)

@@ -70,12 +70,20 @@ def _timed(timings: dict, name: str, fn, *args, **kw):
     return out
 
 
-def run(model: Model, fe: bool = True, mesh: str = "default", progress=None) -> Assessment:
+STAGES = ("fe",)   # the stages ``on_stage`` of :func:`run` is called after
+
+
+def run(model: Model, fe: bool = True, mesh: str = "default", progress=None, on_stage=None) -> Assessment:
     """Statics -> closed form -> keys -> dynamics -> (FE) -> fatigue -> verdict.
 
-    ``progress`` takes a one-line message. A stage that fails raises; nothing is skipped silently.
+    ``progress`` takes a one-line message. ``on_stage(name, assessment)`` is called with the
+    assessment so far once a stage of :data:`STAGES` is done: "fe" when the FE has run (statics,
+    closed form, keys, dynamics, ``fe_field`` and ``fe_cases`` are final; fatigue has not run),
+    so that work on them can start beside the rest (the CLI draws the FE figures there). A stage
+    that fails raises; nothing is skipped silently.
     """
     say = progress or (lambda msg: None)
+    hook = on_stage or (lambda name, a: None)
     tm: dict = {}
     st = _timed(tm, "statics", solve_statics, model)
     cf = _timed(tm, "closed_form", closed_form, model, st)
@@ -89,6 +97,7 @@ def run(model: Model, fe: bool = True, mesh: str = "default", progress=None) -> 
         a.fe_field = _run_fe(model, mesh, say, tm)
         a.fe_cases = _timed(tm, "fe_postprocess", fe_case_results, model, st, a.fe_field)
     if a.fe_field is not None:
+        hook("fe", a)
         say("fatigue: evaluating every surface node")
     a.fatigue = fat or _timed(tm, "fatigue", fatigue_stage.evaluate, model, st, a.fe_field)
     if model.duty is not None:

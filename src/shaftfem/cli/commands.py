@@ -71,13 +71,19 @@ def cmd_check(args) -> int:
     out = args.out or Path("reports") / args.file.stem
     # the STL needs only the model: written beside the FE stage's single-threaded parts
     stl = Background(_write_stl, model, out / "shaft.stl") if not args.no_fe else None
-    result = api.check(model, fe=not args.no_fe, mesh=args.mesh, progress=say)
+    early = []   # the figures the FE stage fixes, drawn beside the fatigue stage
+
+    def on_stage(name, partial):
+        if name == "fe" and not args.no_report:
+            early.append(api.start_figures(partial, png=args.png))
+
+    result = api.check(model, fe=not args.no_fe, mesh=args.mesh, progress=say, on_stage=on_stage)
     result.source = args.file
     if say and not args.no_report:
         say("report: plots and report.pdf")
     if stl is not None:
         result.files["stl"] = out / "shaft.stl"
-    api.report(result, out, pdf=not args.no_report, png=args.png, stl=stl is None)
+    api.report(result, out, pdf=not args.no_report, png=args.png, stl=stl is None, early=next(iter(early), None))
     if stl is not None:
         stl.finish()
     res = result.to_dict()

@@ -175,8 +175,9 @@ def stiffness(fm: FEMesh, E: float, nu: float, chunk: int = 500, intorder: int =
     A[(p,a),(q,b)] = Σ_w ∂_a φ_p ∂_b φ_q |J| w at scikit-fem's quadrature of ``intorder``,
     and isotropic elasticity is the 3x3 block
     K_pq[a,b] = λ·A[(p,a),(q,b)] + μ·A[(p,b),(q,a)] + μ·δ_ab·Σ_c A[(p,c),(q,c)].
-    Blocks (55 per element) are summed by one sort of their node-pair keys and a
-    bincount per component: 9x fewer keys than DOF-level COO, whose conversion dominated.
+    Blocks (55 per element) are summed by one stable sort of their node-pair keys and one
+    sparse 0/1 product over all nine components (each block's terms in element order): 9x
+    fewer keys than DOF-level COO, whose conversion dominated.
 
     ``on_pattern(data, indptr, indices)``, if given, is called with the block arrays as soon as
     the pattern is known and before ``data`` (nb, 3, 3) is filled in place: a solver's symbolic
@@ -197,10 +198,17 @@ def stiffness(fm: FEMesh, E: float, nu: float, chunk: int = 500, intorder: int =
     same = np.tile((a_ == b_).astype(float), len(P_))
     Xq, Wq = quadrature(intorder)
     dNq = reference_gradients(Xq)
-    # the pattern first: node-pair keys (element-major), one sort finds each block's place
+    # the pattern first: node-pair keys (element-major); one stable sort finds each block's
+    # terms, in element order, so each block sums them in that order (as a bincount would)
     keys = sdofs[P_].T.ravel().astype(np.int64) * N + sdofs[Q_].T.ravel()
-    uniq, where = np.unique(keys, return_inverse=True)
-    keys = None
+    perm = np.argsort(keys, kind="stable")
+    keys = keys[perm]
+    starts = np.flatnonzero(np.concatenate([[True], keys[1:] != keys[:-1]]))
+    uniq, keys = keys[starts], None
+    # block sums = a 0/1 matrix (block x term) times the terms: one pass over all nine components
+    gather = sp.csr_matrix((np.ones(len(perm)), perm.astype(np.int32), np.append(starts, len(perm)).astype(np.int32)),
+                           shape=(len(uniq), len(perm)))
+    perm = starts = None
     I, J = uniq // N, uniq % N
     indptr = np.concatenate([[0], np.cumsum(np.bincount(I, minlength=N))]).astype(np.int32)
     indices = J.astype(np.int32)
@@ -225,11 +233,8 @@ def stiffness(fm: FEMesh, E: float, nu: float, chunk: int = 500, intorder: int =
 
     # chunks write disjoint rows, and numpy's batched matmul releases the GIL: every core
     run_all(run, range(0, nel, chunk))
-    # every block component is a bincount over the keys' places (3x faster than a COO→CSR each)
-    vals = vals.reshape(-1, 9)
-    for k in range(9):
-        data9[:, k] = np.bincount(where, vals[:, k], minlength=len(uniq))
-    vals = where = None
+    data9[:] = gather @ vals.reshape(-1, 9)
+    vals = gather = None
     diag = np.nonzero(I == J)[0]
     D = data[diag]   # exactly symmetric: the upper triangle mirrored (its round-off is not)
     data[diag] = np.triu(D) + np.transpose(np.triu(D, 1), (0, 2, 1))

@@ -30,7 +30,7 @@ from dataclasses import dataclass
 import numpy as np
 
 import shaftfem.fe.geometry as G
-from shaftfem.fe.field import FEField, principal, von_mises
+from shaftfem.fe.field import FEField, largest_principal, von_mises
 from shaftfem.fe.flank import flank_loads
 from shaftfem.model import Keyseat, Model, Shaft
 from shaftfem.strength.notch import keyseat_factors
@@ -54,6 +54,24 @@ def _closed(shaft: Shaft, cs, x: float):
         if best is None or s.sigma_vm > best.sigma_vm:
             best = s
     return best
+
+
+def _closed_vm(shaft: Shaft, cs, xs) -> np.ndarray:
+    """``_closed(shaft, cs, x).sigma_vm`` at every x of ``xs``, the section loads of all of them
+    at once (the cross-check's section search asks it of hundreds of sections)."""
+    xs = np.asarray(xs, float)
+    segs = [shaft.segment_at(float(x)) for x in xs]
+    cb, ct, A = np.array([section_moduli(g.od, g.id) for g in segs]).T   # scalar, as section_stresses has them
+    vm = np.full(len(xs), -np.inf)
+    for side in (-1, +1):
+        sec = cs.at(xs, side)
+        # math.hypot, as SectionLoads.M and section_stresses have it for one section (numpy's
+        # hypot differs from it in the last bit)
+        M = np.array([math.hypot(a, b) for a, b in zip(sec.My.tolist(), sec.Mz.tolist())])
+        sx = cb * np.abs(M) + np.abs(getattr(sec, "Fx", 0.0) / A)
+        sq = math.sqrt(3) * (ct * np.abs(sec.T))
+        vm = np.maximum(vm, [math.hypot(a, b) for a, b in zip(sx, sq)])
+    return vm
 
 
 # --------------------------------------------------------------------------- ring fit
@@ -164,16 +182,16 @@ def cross_check_sections(model: Model, cs, n: int = 21) -> list[float]:
     the largest closed-form von Mises stress (stretches whose stress stays below
     MIN_SECTION_FRACTION of the case's maximum are left out); where no stretch is that clear, the
     least disturbed section (its distance is reported with the station)."""
-    peak = max(_closed(model.shaft, cs, float(x)).sigma_vm for x in np.unique(cs.x))
+    peak = float(_closed_vm(model.shaft, cs, np.unique(cs.x)).max())
     xs = []
     for a, b in plain_intervals(model, STATION_MARGIN_D):
         grid = np.linspace(a, b, n)
-        vm = [_closed(model.shaft, cs, float(x)).sigma_vm for x in grid]
-        if max(vm) > MIN_SECTION_FRACTION * peak:
+        vm = _closed_vm(model.shaft, cs, grid)
+        if vm.max() > MIN_SECTION_FRACTION * peak:
             xs.append(float(grid[int(np.argmax(vm))]))
     if not xs:   # no stretch that clear (a short shaft): the least disturbed stressed section
         grid = np.linspace(0.0, model.shaft.length, 401)
-        stressed = [float(x) for x in grid if _closed(model.shaft, cs, float(x)).sigma_vm > MIN_SECTION_FRACTION * peak]
+        stressed = [float(x) for x in grid[_closed_vm(model.shaft, cs, grid) > MIN_SECTION_FRACTION * peak]]
         if stressed:
             xs.append(max(stressed, key=lambda v: disturbance_distance(model, v)))
     return xs
@@ -259,10 +277,9 @@ def _max_principal_over_orientations(S0: np.ndarray, S90: np.ndarray) -> tuple[i
     phi = 2 * np.pi * np.arange(N_ORIENT) / N_ORIENT
 
     def peak(nodes):
-        S = np.cos(phi)[:, None, None] * S0[nodes] + np.sin(phi)[:, None, None] * S90[nodes]
-        s1 = principal(S)[..., 0].max(0)
-        k = int(np.argmax(s1))
-        return int(nodes[k]), float(s1[k])
+        S = np.cos(phi)[None, :, None] * S0[nodes, None] + np.sin(phi)[None, :, None] * S90[nodes, None]
+        k, s1 = largest_principal(S)            # S (node, angle, 6): the first node of the maximum
+        return int(nodes[k // N_ORIENT]), s1
 
     j, best = peak(order[:64])
     rest = order[64:][bound[order[64:]] > best]
@@ -289,9 +306,8 @@ def peterson_factors(field: FEField, shaft: Shaft, cs, case, ks: Keyseat, idx: n
         kt = s1 / (cb * M[j]) if M[j] > 0 else None
     kts = None
     if T.max() > 0:
-        s1 = principal(field.stress(case, parts=("T",), nodes=idx))[:, 0]
-        j = int(np.argmax(s1))
-        kts = float(s1[j] / (ct * T[j])) if T[j] > 0 else None
+        j, s1 = largest_principal(field.stress(case, parts=("T",), nodes=idx))
+        kts = float(s1 / (ct * T[j])) if T[j] > 0 else None
     return kt, kts
 
 
@@ -317,7 +333,7 @@ def passing_kts(model: Model, field: FEField, ks: Keyseat, idx: np.ndarray) -> f
     if best is None:
         return None
     _, ct, _ = section_moduli(model.shaft.segment_at(ks.x).od, model.shaft.segment_at(ks.x).id)
-    return float(principal(field.unit_stress[(best[1], "T")][idx])[:, 0].max() / ct)
+    return largest_principal(field.unit_stress[(best[1], "T")][idx])[1] / ct
 
 
 @dataclass(frozen=True)
@@ -380,7 +396,7 @@ def fe_case_results(model: Model, statics, field: FEField) -> dict:
                                      float(cfv), float(fe_ring / cfv - 1) if cfv > 0 else None,
                                      disturbance_distance(model, x)))
         out[name] = FECase(float(vm[i]), tuple(float(v) for v in field.nodes[i]),
-                           float(principal(S[field.surface])[:, 0].max()),
+                           largest_principal(S[field.surface])[1],
                            {k: (float(r[1]), float(r[2])) for k, r in field.reactions(case).items()},
                            features, tuple(checks))
     return out

@@ -42,6 +42,46 @@ def von_mises_coordinates(s: np.ndarray) -> np.ndarray:
     return out
 
 
+def max_principal(s: np.ndarray) -> np.ndarray:
+    """The largest principal stress (...,) of (..., 6) Voigt tensors, in closed form: with the
+    mean q = tr σ / 3 and p = |dev σ| / √6, σ1 = q + 2p·cos(acos(det((σ - qI)/p)/2)/3) (the
+    trigonometric solution of the characteristic cubic, Smith 1961, Commun. ACM 4(4) 168). The
+    same as ``principal(s)[..., 0]`` to round-off where σ1 is a single root, and within 1e-8 of
+    |σ| where it is repeated (the cubic's double root: tests/test_fe_assembly.py), at a fifth of
+    its time; :func:`largest_principal` gives the exact maximum from it.
+
+    >>> round(float(max_principal(np.array([0.0, 0, 0, 50.0, 0, 0]))), 9)   # pure shear
+    50.0
+    """
+    xx, yy, zz, xy, yz, xz = np.moveaxis(np.asarray(s, float), -1, 0)
+    q = (xx + yy + zz) / 3.0
+    a, b, c = xx - q, yy - q, zz - q
+    p = np.sqrt((a * a + b * b + c * c + 2.0 * (xy * xy + yz * yz + xz * xz)) / 6.0)
+    det = a * (b * c - yz * yz) - xy * (xy * c - yz * xz) + xz * (xy * yz - b * xz)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        r = np.clip(0.5 * det / p**3, -1.0, 1.0)
+    return np.where(p > 0, q + 2.0 * p * np.cos(np.arccos(np.nan_to_num(r)) / 3.0), q)
+
+
+def largest_principal(s: np.ndarray) -> tuple[int, float]:
+    """(index, σ1) of the largest principal stress among the Voigt tensors ``s`` (..., 6),
+    flattened: the first index of the maximum and its value, exactly as
+    ``np.argmax(principal(s)[..., 0])`` gives them. The closed form (:func:`max_principal`,
+    within 1e-8 of |σ| where the largest principal stress is repeated) picks the tensors within
+    1e-6 of the maximum, and eigvalsh decides among them.
+
+    >>> largest_principal(np.array([[10.0, 0, 0, 0, 0, 0], [0, 0, 0, 0, 0, 30.0]]))
+    (1, 30.0)
+    """
+    s = np.asarray(s, float).reshape(-1, 6)
+    est = max_principal(s)
+    top = float(est.max())
+    near = np.flatnonzero(est >= top - 1e-6 * max(abs(top), float(np.abs(s).max())))
+    exact = principal(s[near])[:, 0]
+    k = int(np.argmax(exact))
+    return int(near[k]), float(exact[k])
+
+
 def principal(s: np.ndarray) -> np.ndarray:
     """Principal stresses (..., 3), descending, of (..., 6) Voigt tensors."""
     xx, yy, zz, xy, yz, xz = np.moveaxis(s, -1, 0)

@@ -2,6 +2,7 @@
 with the support constraints eliminated through the rigid-body modes."""
 from __future__ import annotations
 
+import ctypes
 import functools
 import threading
 import time
@@ -318,6 +319,7 @@ def solve_constrained(Ku: sp.bsr_matrix, F: np.ndarray, C: np.ndarray | None, no
     if analysis is not None and (solver != "auto" or not analysis.matches(Ku)):
         _discard(analysis)
         analysis = None
+    release_freed_heap()   # the factor is the peak of memory: the assembly's freed temporaries out first
     with pinned(Ku, pins) as Kp:   # restored after the solves (PARDISO may refine against it)
         S = _factor(Kp, R, solver, analysis)
         t_factor = time.perf_counter() - t0
@@ -330,6 +332,26 @@ def solve_constrained(Ku: sp.bsr_matrix, F: np.ndarray, C: np.ndarray | None, no
     info.update({"pins": pins.tolist(), "constraints": m,
                  "timings": {"factor": t_factor, "solve": time.perf_counter() - t0}})
     return Solution(U=U, rho=rho, info=info)
+
+
+def release_freed_heap() -> bool:
+    """Give the C heap's free pages back to the operating system (glibc's ``malloc_trim``);
+    whether it could. glibc keeps freed blocks below its mmap threshold (which rises to 32 MB
+    as large arrays are freed) in the heap: on the CVT axle the assembly's temporaries kept
+    about 150 MB resident through PARDISO's factorisation, the peak of memory (2.56 -> 2.41 GB,
+    benchmarks/README.md). False (nothing done) off glibc.
+
+    >>> import platform
+    >>> release_freed_heap() == (platform.libc_ver()[0] == "glibc")
+    True
+    """
+    try:
+        trim = ctypes.CDLL(None).malloc_trim
+    except (OSError, AttributeError, TypeError):
+        return False
+    trim.argtypes = [ctypes.c_size_t]
+    trim(0)
+    return True
 
 
 def _discard(analysis: Analysis) -> None:

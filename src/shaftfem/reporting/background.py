@@ -24,11 +24,11 @@ class Background:
     child failed or stalled (or no fork: :func:`forking`), runs ``fn`` here, so its errors surface.
     ``started``: whether a child runs it."""
 
-    def __init__(self, fn, *args):
+    def __init__(self, fn, *args, nice: int = 0):
         self.fn, self.args, self.proc = fn, args, None
         if forking():
             try:
-                self.proc = multiprocessing.get_context("fork").Process(target=_quietly, args=(fn, args),
+                self.proc = multiprocessing.get_context("fork").Process(target=_quietly, args=(fn, args, nice),
                                                                         daemon=True)
                 self.proc.start()
             except (OSError, ValueError):
@@ -49,9 +49,11 @@ class Background:
         self.fn(*self.args)
 
 
-def _quietly(fn, args) -> None:
+def _quietly(fn, args, nice: int = 0) -> None:
     """The child's run: a failure only sets the exit code; the parent redoes the work and reports."""
     try:
+        if nice:
+            os.nice(nice)
         fn(*args)
     except BaseException:  # noqa: BLE001 - the parent reruns fn, where the error is raised and shown
         os._exit(1)

@@ -29,7 +29,7 @@ from matplotlib import rc_context
 from matplotlib.figure import Figure
 from matplotlib.patches import FancyArrowPatch, Polygon, Rectangle
 
-from shaftfem.fe.field import principal, von_mises
+from shaftfem.fe.field import von_mises
 from shaftfem.io.fmt import fixed as fmt
 from shaftfem.io.fmt import shown
 from shaftfem.io.vtu import read_vtu
@@ -450,7 +450,7 @@ class Surface:
     points: np.ndarray      # (n, 3) mm
     tris: np.ndarray        # (m, 3)
     fine: np.ndarray        # (4m, 3) or (m, 3)
-    data: dict              # point arrays (all nodes)
+    data: dict              # point arrays (all nodes; NaN off the surface where built from a Result)
     radius: np.ndarray      # (n,) mm
     theta: np.ndarray       # (n,) rad, atan2(z, y): angle about x from +y
 
@@ -507,23 +507,24 @@ def _surface(pts: np.ndarray, cells: list, data: dict, shaft) -> Surface | None:
 
 def surface_of(result: Result) -> Surface | None:
     """The outer surface of the Result's FE mesh (boundary faces of its tetrahedra, less the bore
-    and the end faces), points in mm, with the point data stress.vtu carries:
-    "<case>/von_mises_MPa", "<case>/stress_MPa", "<case>/principal_MPa" of every case and the
-    fatigue stage's node fields. None when the 3D stage did not run."""
+    and the end faces), points in mm, with the point data the figures draw, named as in
+    stress.vtu: "<case>/von_mises_MPa" of every case, evaluated at the surface's nodes only (NaN
+    elsewhere), and the fatigue stage's node fields. None when the 3D stage did not run."""
     fld = result.fe_field
     if fld is None or fld.cells is None:
         return None
     cells = np.asarray(fld.cells)
-    data = {}
+    surf = _surface(np.asarray(fld.nodes, float) * 1e3, [("tetra10" if cells.shape[1] == 10 else "tetra", cells)],
+                    {}, result.model.shaft)
+    on = np.unique(surf.fine)
+    n = len(surf.points)
     for name, case in result.model.cases.items():
-        s = fld.stress(case)
-        data[f"{name}/stress_MPa"] = s / 1e6
-        data[f"{name}/von_mises_MPa"] = von_mises(s) / 1e6
-        data[f"{name}/principal_MPa"] = principal(s) / 1e6
+        vm = np.full(n, np.nan)
+        vm[on] = von_mises(fld.stress(case, nodes=on)) / 1e6
+        surf.data[f"{name}/von_mises_MPa"] = vm
     node_fields = getattr(result.fatigue, "node_fields", None) or {}
-    data.update(node_fields)
-    return _surface(np.asarray(fld.nodes, float) * 1e3, [("tetra10" if cells.shape[1] == 10 else "tetra", cells)],
-                    data, result.model.shaft)
+    surf.data.update({k: np.asarray(v, float) for k, v in node_fields.items()})
+    return surf
 
 
 def read_surface(vtu_path: Path, result: Result) -> Surface | None:

@@ -768,6 +768,15 @@ def _draw_figures(folder: Path, items: list[FigItem], png: bool = False) -> list
     return paths
 
 
+def draw_figures(result: Result, folder: Path, png: bool = False, select=None) -> list[Path]:
+    """Draw into ``folder`` the report figures of ``result`` (those whose stem ``select(stem)``
+    accepts, all by default) as :func:`write_report` draws them; their paths. What
+    :class:`~shaftfem.reporting.early.EarlyFigures` runs in its child."""
+    with plots.style():
+        surf = plots.surface_of(result) if plots.fe_ran(result) else None
+        return _draw_figures(folder, [it for it in _figures(result, surf) if select is None or select(it.stem)], png)
+
+
 def _run_jobs(jobs) -> None:
     for job in jobs:
         job()
@@ -825,7 +834,7 @@ def _merge_figures(text_pdf: Path, placements, folder: Path, path: Path, meta: d
 
 
 def write_report(result: Result, out_dir, *, plot_files: bool = True, png: bool = False,
-                 date: str | None = None, side_jobs=(), local_jobs=()) -> Path:
+                 date: str | None = None, side_jobs=(), local_jobs=(), early=None) -> Path:
     """Write ``out_dir``/report.pdf of ``result`` and, with ``plot_files``, every figure to
     ``out_dir``/plots/ as .pdf (and .png at 300 dpi with ``png``). The FE contours are drawn
     from the result's FE field (no file is read). Returns the report's path (also kept in
@@ -836,7 +845,9 @@ def write_report(result: Result, out_dir, *, plot_files: bool = True, png: bool 
     ``side_jobs`` (callables writing other files) in a forked worker, the rest here beside the
     text pages and ``local_jobs`` (callables that must run in this process), shared by their
     drawing time (see :func:`_share`). If the worker fails or stalls (reporting.background) its
-    share runs here, so its errors surface."""
+    share runs here, so its errors surface. ``early``: the figures already drawn (or being
+    drawn) from this result by :class:`~shaftfem.reporting.early.EarlyFigures`, taken instead
+    of drawn again."""
     import tempfile
 
     out = Path(out_dir)
@@ -851,7 +862,10 @@ def write_report(result: Result, out_dir, *, plot_files: bool = True, png: bool 
     folder = out / "plots" if plot_files else Path(tmp.name) / "plots"
     with tmp, plots.style():
         items = _figures(result, surf)
-        theirs, ours = _share(items, len(side_jobs), len(local_jobs)) if forking() else ([], items)
+        taken = [it.stem for it in items if early is not None and early.png == (png and plot_files)
+                 and early.covers(it.stem)]
+        mine = [it for it in items if it.stem not in taken]
+        theirs, ours = _share(mine, len(side_jobs), len(local_jobs)) if forking() else ([], mine)
         # without a child (a failed fork) finish() draws its share here too
         worker = Background(_run_jobs, [*side_jobs, partial(_draw_figures, folder, theirs, png and plot_files)])
         _run_jobs(local_jobs)
@@ -862,6 +876,8 @@ def write_report(result: Result, out_dir, *, plot_files: bool = True, png: bool 
             for p in pages:
                 pdf.savefig(p, dpi=plots.RASTER_DPI)
         worker.finish()
+        if early is not None:
+            early.collect(folder, taken)
         path = out / "report.pdf"
         meta = {"Title": f"Shaft report: {hd.title}", "Author": "shaftfem", "Subject": f"input {hd.input_file}",
                 "Creator": f"shaftfem {hd.version}"}
