@@ -4,9 +4,9 @@
 >>> shaftfem.check("loadcases/jackshaft.yaml", fe=False).verdict
 'pass'
 """
-from shaftfem.api import check, load, report
+from shaftfem.api import check, load, report, start_figures
 from shaftfem.io.results import Result
 from shaftfem.io.version import __version__
 from shaftfem.model import InputError, Model
 
-__all__ = ["InputError", "Model", "Result", "__version__", "check", "load", "report"]
+__all__ = ["InputError", "Model", "Result", "__version__", "check", "load", "report", "start_figures"]

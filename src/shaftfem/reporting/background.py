@@ -22,7 +22,8 @@ def forking() -> bool:
 class Background:
     """``fn(*args)`` in a forked child, started now; :meth:`finish` waits for it and, if the
     child failed or stalled (or no fork: :func:`forking`), runs ``fn`` here, so its errors surface.
-    ``started``: whether a child runs it."""
+    ``started``: whether a child runs it; ``nice``: added to the child's niceness (``os.nice``),
+    so that it yields the cores to this process."""
 
     def __init__(self, fn, *args, nice: int = 0):
         self.fn, self.args, self.proc = fn, args, None
