@@ -18,7 +18,7 @@ so that σx(y, z) = −Mz·y/I + My·z/I + N/A.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, fields
 
 import numpy as np
 
@@ -39,6 +39,14 @@ class SectionLoads:
     My: float
     T: float
     Fx: float
+
+    def row(self, i: int) -> "SectionLoads":
+        """The loads of section ``i`` of an array result, as floats (as ``at`` gives one section).
+
+        >>> SectionLoads(np.array([0.1, 0.2]), *np.ones((6, 2))).row(1).x
+        0.2
+        """
+        return SectionLoads(*(float(np.asarray(getattr(self, f.name))[i]) for f in fields(self)))
 
     @property
     def M(self) -> float:

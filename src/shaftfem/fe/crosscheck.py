@@ -46,32 +46,25 @@ def keyseat_reference(ks: Keyseat, shaft: Shaft) -> tuple[float, float, str]:
 
 def _closed(shaft: Shaft, cs, x: float):
     """Closed-form SectionStress at x, the larger von Mises of the two sides."""
-    seg = shaft.segment_at(x)
+    return _worse_side(shaft.segment_at(x), cs.at(x, -1), cs.at(x, +1))
+
+
+def _worse_side(seg, *sides):
     best = None
-    for side in (-1, +1):
-        sec = cs.at(x, side)
-        s = section_stresses(seg.od, seg.id, sec.M, sec.T, getattr(sec, "Fx", 0.0))
+    for sec in sides:
+        s = section_stresses(seg.od, seg.id, sec.M, sec.T, sec.Fx)
         if best is None or s.sigma_vm > best.sigma_vm:
             best = s
     return best
 
 
 def _closed_vm(shaft: Shaft, cs, xs) -> np.ndarray:
-    """``_closed(shaft, cs, x).sigma_vm`` at every x of ``xs``, the section loads of all of them
+    """``_closed(shaft, cs, x).sigma_vm`` at every x of ``xs``: the section loads of all of them
     at once (the cross-check's section search asks it of hundreds of sections)."""
     xs = np.asarray(xs, float)
-    segs = [shaft.segment_at(float(x)) for x in xs]
-    cb, ct, A = np.array([section_moduli(g.od, g.id) for g in segs]).T   # scalar, as section_stresses has them
-    vm = np.full(len(xs), -np.inf)
-    for side in (-1, +1):
-        sec = cs.at(xs, side)
-        # math.hypot, as SectionLoads.M and section_stresses have it for one section (numpy's
-        # hypot differs from it in the last bit)
-        M = np.array([math.hypot(a, b) for a, b in zip(sec.My.tolist(), sec.Mz.tolist())])
-        sx = cb * np.abs(M) + np.abs(getattr(sec, "Fx", 0.0) / A)
-        sq = math.sqrt(3) * (ct * np.abs(sec.T))
-        vm = np.maximum(vm, [math.hypot(a, b) for a, b in zip(sx, sq)])
-    return vm
+    left, right = cs.at(xs, -1), cs.at(xs, +1)
+    return np.array([_worse_side(shaft.segment_at(x), left.row(i), right.row(i)).sigma_vm
+                     for i, x in enumerate(xs.tolist())])
 
 
 # --------------------------------------------------------------------------- ring fit
