@@ -92,6 +92,8 @@ from shaftfem.strength.sn import (
 FIELD_FOS_CAP = 100.0      # node field: safety factors above this are written as this
 LIFE_LOG10_INFINITE = 20.0  # node field: log10(life) written for "infinite" life
 N_THETA = 36               # shaft angles sampled per state before the Newton polish
+GRID_CHUNK = 48            # nodes per grid product: their (48, 36, 36) squared chords stay in the
+#                            core's cache (0.5 MB); 2300 nodes per einsum took 3-4x longer (benchmarks/README.md)
 PRUNE_PAIRS = True         # skip a pair of states at nodes it provably cannot govern (exact; tests compare)
 
 
@@ -433,7 +435,7 @@ def _polish_chord(a1, b1, c1, a2, b2, c2, t1, t2, dmax, iters=8):
     return p, q, f
 
 
-def _chord_rotating(a, b, c, n_theta=N_THETA, chunk_elems=3e6):
+def _chord_rotating(a, b, c, n_theta=N_THETA, chunk=GRID_CHUNK):
     """Longest chord of the union over states of the ellipses a + b·cosθ + c·sinθ.
 
     a, b, c: (n, k, 6). Within one state the longest chord is the major axis (closed form);
@@ -457,8 +459,6 @@ def _chord_rotating(a, b, c, n_theta=N_THETA, chunk_elems=3e6):
     alpha = np.stack([aa + 0.5 * (bb + cc), 2 * ab, 2 * ac, 0.5 * (bb - cc), bc], -1)   # (n, k, 5)
     U = np.column_stack([np.ones(n_theta), ct, st, np.cos(2 * th), np.sin(2 * th)])     # (N, 5)
     vmax = np.sqrt(np.maximum((alpha @ U.T).max(axis=(1, 2)), 0.0))                   # grid |P| max
-    step = max(16, int(chunk_elems // n_theta**2))
-    path = np.einsum_path("ip,mpq,jq->mij", U, np.zeros((min(n, step), 5, 5)), U, optimize="optimal")[0]
     for c1 in range(k):
         B1 = np.stack([a[:, c1], b[:, c1], c[:, c1]], 1)                    # (n, 3, 6)
         for c2 in range(c1 + 1, k):
@@ -471,16 +471,16 @@ def _chord_rotating(a, b, c, n_theta=N_THETA, chunk_elems=3e6):
             Q[:, 0, :] += alpha[:, c2]
             i = np.empty(n, int)
             j = np.empty(n, int)
-
-            def grid(s0, Q=Q, i=i, j=j):
-                sl = slice(s0, min(n, s0 + step))
-                d2 = np.einsum("ip,mpq,jq->mij", U, Q[sl], U, optimize=path)
-                flat = d2.reshape(d2.shape[0], -1).argmax(1)
-                i[sl], j[sl] = flat // n_theta, flat % n_theta
-
-            # chunks fill disjoint rows; numpy releases the GIL in the products: every core
-            run_all(grid, range(0, n, step))
             parts = np.array_split(np.arange(n), workers())
+
+            def grid(r, Q=Q, i=i, j=j):
+                for s0 in range(r[0], r[-1] + 1, chunk) if r.size else ():
+                    sl = slice(s0, min(r[-1] + 1, s0 + chunk))
+                    flat = ((U @ Q[sl]) @ U.T).reshape(sl.stop - sl.start, -1).argmax(1)
+                    i[sl], j[sl] = flat // n_theta, flat % n_theta
+
+            # parts fill disjoint rows; numpy releases the GIL in the products: every core
+            run_all(grid, parts)
 
             def polish(r, c1=c1, c2=c2, i=i, j=j):
                 return _polish_chord(a[r, c1], b[r, c1], c[r, c1], a[r, c2], b[r, c2], c[r, c2],

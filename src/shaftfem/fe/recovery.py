@@ -10,7 +10,7 @@ from shaftfem.fe.threads import in_order
 # --------------------------------------------------------------------------- stress recovery
 
 
-def nodal_stress(fm: FEMesh, U: np.ndarray, E: float, nu: float, chunk: int = 4000) -> np.ndarray:
+def nodal_stress(fm: FEMesh, U: np.ndarray, E: float, nu: float, chunk: int = 4000, block: int = 250) -> np.ndarray:
     """(N, 6, nrhs) nodal stress (Pa, Voigt xx yy zz xy yz xz) at every P2 node.
 
     The strain is evaluated at each element's ten nodes (a 'quadrature' whose points are
@@ -32,18 +32,27 @@ def nodal_stress(fm: FEMesh, U: np.ndarray, E: float, nu: float, chunk: int = 40
     dNq = node_reference_gradients()                               # (q, a, j)
     acc = np.zeros((N, 6 * nrhs))
 
-    def run(s0):
-        e = np.arange(s0, min(s0 + chunk, nel))
+    def stresses(e, out):
+        """Hooke's law at the ten nodes of the elements e into out (ne, 10, 6, nrhs)."""
         ne = len(e)
         g = shape_gradients(X[dofs[:, e]].transpose(1, 0, 2), dNq)  # (ne, point, d, i)
         ue = Un[dofs[:, e]].transpose(1, 0, 2)                      # (ne, i, (c, r))
         H = np.matmul(g.reshape(ne, 30, 10), ue).reshape(ne, 10, 3, 3, nrhs)  # [e, q, d, c, r] = ∂u_c/∂x_d
-        tr = H[:, :, 0, 0] + H[:, :, 1, 1] + H[:, :, 2, 2]
-        sig = np.empty((ne, 10, 6, nrhs))
-        for k in range(3):
-            sig[:, :, k] = 2 * mu * H[:, :, k, k] + lam * tr
-        for k, (a, b) in enumerate(((0, 1), (1, 2), (0, 2))):
-            sig[:, :, 3 + k] = mu * (H[:, :, a, b] + H[:, :, b, a])
+        ltr = lam * (H[:, :, 0, 0] + H[:, :, 1, 1] + H[:, :, 2, 2])
+        for k in range(3):      # 2μ ε_kk + λ tr ε, written in place (the same operations, no temporaries)
+            np.multiply(H[:, :, k, k], 2 * mu, out=out[:, :, k])
+            out[:, :, k] += ltr
+        for k, (a, b) in enumerate(((0, 1), (1, 2), (0, 2))):   # μ (∂_a u_b + ∂_b u_a)
+            np.add(H[:, :, a, b], H[:, :, b, a], out=out[:, :, 3 + k])
+            out[:, :, 3 + k] *= mu
+
+    def run(s0):
+        e = np.arange(s0, min(s0 + chunk, nel))
+        sig = np.empty((len(e), 10, 6, nrhs))
+        # the arithmetic in blocks whose temporaries stay in the core's cache; the sum below over
+        # the whole chunk (its order, hence every bit, does not depend on the blocks)
+        for b0 in range(0, len(e), block):
+            stresses(e[b0:b0 + block], sig[b0:b0 + block])
         node = dofs[:, e].T.ravel()  # point q of element e is its node q
         un, inv = np.unique(node, return_inverse=True)
         P = sp.csr_matrix((np.ones(node.size), (inv.ravel(), np.arange(node.size))), shape=(un.size, node.size))
