@@ -319,3 +319,29 @@ def test_largest_principal_is_argmax_of_eigvalsh():
         ref = principal(arr)[..., 0].ravel()
         k = int(np.argmax(ref))
         assert largest_principal(arr) == (k, float(ref[k]))
+
+
+def test_inverse_3x3_is_lapacks_inverse_and_determinant():
+    """assembly.inverse_3x3 (cofactors) against numpy's LAPACK inv and det on the Jacobians of
+    curved, jittered P2 tets at their ten nodes and on random matrices of condition up to 1e4:
+    within 1e-15 x condition x 20 of the largest entry (both are backward stable; the factor 20
+    covers the cofactors' few operations, measured 2.5e-15 on the tets). A singular matrix
+    raises LinAlgError, as numpy's does."""
+    from shaftfem.fe.assembly import inverse_3x3, node_reference_gradients
+
+    m2 = _p2_mesh(MeshTet().refined(1), seed=5, jitter=0.15, curve=0.03)
+    fm = _shaftfem_mesh(m2)
+    Xe = fm.nodes[fm.tets]                                                  # (nel, 10, 3)
+    J_tets = np.matmul(Xe.transpose(0, 2, 1)[:, None], node_reference_gradients()[None])
+    rng = np.random.default_rng(3)
+    Q1, _ = np.linalg.qr(rng.standard_normal((2000, 3, 3)))
+    Q2, _ = np.linalg.qr(rng.standard_normal((2000, 3, 3)))
+    sv = 10.0 ** rng.uniform(-2, 2, (2000, 3))
+    J_rand = (Q1 * sv[:, None, :]) @ Q2                                     # condition <= 1e4
+    for J in (J_tets, J_rand):
+        inv, det = inverse_3x3(J)
+        cond = np.linalg.cond(J).max()
+        assert np.abs(inv - np.linalg.inv(J)).max() <= 20e-15 * cond * np.abs(np.linalg.inv(J)).max()
+        assert np.abs(det - np.linalg.det(J)).max() <= 20e-15 * cond * np.abs(np.linalg.det(J)).max()
+    with pytest.raises(np.linalg.LinAlgError):
+        inverse_3x3(np.array([[[1.0, 2, 3], [2, 4, 6], [0, 0, 1]]]))

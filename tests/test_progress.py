@@ -54,3 +54,63 @@ def test_background_work_is_done_or_redone_here(tmp_path, monkeypatch):
     job = Background(_fail, tmp_path / "c.txt")
     with pytest.raises(RuntimeError, match="cannot write c.txt"):
         job.finish()
+
+
+def _write_late(path, text, delay):
+    import time
+
+    time.sleep(delay)
+    path.write_text(text)
+
+
+def test_background_wait_leaves_the_child_to_finish(tmp_path):
+    """Background.wait() returns once the child has exited (its file is there), from another
+    thread than the one that finishes it, and leaves the exit status to finish(): the child's
+    success is still seen (finish does not redo the work, which would write "here")."""
+    import threading
+
+    from shaftfem.reporting.background import Background, forking
+
+    if not forking():
+        pytest.skip("no fork on this platform")
+    job = Background(_write_late, tmp_path / "a.txt", "child", 0.3)
+    waiter = threading.Thread(target=job.wait)
+    waiter.start()
+    waiter.join(10)
+    assert not waiter.is_alive() and (tmp_path / "a.txt").read_text() == "child"
+    job.args = (tmp_path / "a.txt", "here", 0.0)   # what a rerun here would write
+    job.finish()
+    assert (tmp_path / "a.txt").read_text() == "child" and job.proc.exitcode == 0
+
+
+def test_warmup_waits_for_the_child_it_follows(tmp_path, monkeypatch):
+    """reporting.early.Warmup(after=job) starts matplotlib's first drawing only once the job's
+    child has exited (the STL's, in ``shaftfem check``), writes no file, and its join() leaves
+    the report's modules imported."""
+    import contextlib
+    import os
+    import sys
+
+    import shaftfem.reporting.figures as plots
+    from shaftfem.reporting.background import Background, forking
+    from shaftfem.reporting.early import Warmup
+
+    if not forking():
+        pytest.skip("no fork on this platform")
+    monkeypatch.chdir(tmp_path)
+    seen = []
+    style = plots.style
+
+    @contextlib.contextmanager
+    def spy():   # the drawing starts here: is the child's file there yet?
+        seen.append((tmp_path / "stl.txt").exists())
+        with style():
+            yield
+
+    monkeypatch.setattr(plots, "style", spy)
+    job = Background(_write_late, tmp_path / "stl.txt", "done", 0.5)
+    Warmup(after=job).join()
+    job.finish()
+    assert seen == [True]
+    assert os.listdir(tmp_path) == ["stl.txt"]
+    assert "shaftfem.reporting.pdf" in sys.modules and "shaftfem.io.vtu" in sys.modules

@@ -15,6 +15,7 @@ from shaftfem.io.materials import from_library, library_names
 from shaftfem.io.results import write
 from shaftfem.io.version import __version__
 from shaftfem.reporting.background import Background
+from shaftfem.reporting.early import Warmup
 from shaftfem.reporting.summary import summary_text
 
 
@@ -71,10 +72,14 @@ def cmd_check(args) -> int:
     out = args.out or Path("reports") / args.file.stem
     # the STL needs only the model: written beside the FE stage's single-threaded parts
     stl = Background(_write_stl, model, out / "shaft.stl") if not args.no_fe else None
+    # after the fork above: the report's imports and matplotlib's first use beside the meshing,
+    # once the STL is written
+    warm = Warmup(after=stl) if not args.no_report else None
     early = []   # the figures the FE stage fixes, drawn beside the fatigue stage
 
     def on_stage(name, partial):
         if name == "fe" and not args.no_report:
+            warm.join()
             early.append(api.start_figures(partial, png=args.png))
 
     result = api.check(model, fe=not args.no_fe, mesh=args.mesh, progress=say, on_stage=on_stage)
@@ -83,6 +88,8 @@ def cmd_check(args) -> int:
         say("report: plots and report.pdf")
     if stl is not None:
         result.files["stl"] = out / "shaft.stl"
+    if warm is not None:
+        warm.join()
     api.report(result, out, pdf=not args.no_report, png=args.png, stl=stl is None, early=next(iter(early), None))
     if stl is not None:
         stl.finish()

@@ -142,6 +142,39 @@ def quadrature(intorder: int = 2) -> tuple[np.ndarray, np.ndarray]:
     return get_quadrature(RefTet, intorder)
 
 
+def inverse_3x3(J: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(J⁻¹, det J) of a stack of 3x3 matrices J (..., 3, 3), by cofactors: J⁻¹ = adj(J)/det J,
+    det J expanded along the first row.
+
+    numpy's ``linalg.inv`` and ``det`` call LAPACK once per matrix, whose setup dominates at 3x3:
+    4-11x slower on the stacks of element Jacobians here (benchmarks/README.md). Agrees with them
+    to a few ulps times the condition number (tests/test_fe_assembly.py); raises LinAlgError, as
+    they do, if a matrix is singular.
+
+    >>> Ji, d = inverse_3x3(np.array([[2.0, 0, 0], [0, 4, 0], [1, 0, 1]]))
+    >>> Ji.tolist(), float(d)
+    ([[0.5, 0.0, 0.0], [0.0, 0.25, 0.0], [-0.5, 0.0, 1.0]], 8.0)
+    """
+    a, b, c = J[..., 0, 0], J[..., 0, 1], J[..., 0, 2]
+    d, e, f = J[..., 1, 0], J[..., 1, 1], J[..., 1, 2]
+    g, h, i = J[..., 2, 0], J[..., 2, 1], J[..., 2, 2]
+    inv = np.empty(J.shape)
+    inv[..., 0, 0] = e * i - f * h
+    inv[..., 1, 0] = f * g - d * i
+    inv[..., 2, 0] = d * h - e * g
+    det = a * inv[..., 0, 0] + b * inv[..., 1, 0] + c * inv[..., 2, 0]
+    inv[..., 0, 1] = c * h - b * i
+    inv[..., 1, 1] = a * i - c * g
+    inv[..., 2, 1] = b * g - a * h
+    inv[..., 0, 2] = b * f - c * e
+    inv[..., 1, 2] = c * d - a * f
+    inv[..., 2, 2] = a * e - b * d
+    if not np.all(det):
+        raise np.linalg.LinAlgError("singular 3x3 matrix (a degenerate element?)")
+    inv /= det[..., None, None]
+    return inv, det
+
+
 def shape_gradients(Xe: np.ndarray, dNq: np.ndarray, det: bool = False):
     """(ne, q, d, a): ∂N_a/∂x_d at the reference points q of isoparametric P2 tets with nodes Xe
     (ne, 10, 3), dNq = :func:`reference_gradients` (q, a, j): J = Σ_a x_a ⊗ ∇_ξ N_a at each
@@ -149,8 +182,9 @@ def shape_gradients(Xe: np.ndarray, dNq: np.ndarray, det: bool = False):
     compares them), without its Newton inversion and bookkeeping. With ``det`` also (ne, q)
     det J."""
     J = np.matmul(Xe.transpose(0, 2, 1)[:, None], dNq[None])       # (ne, q, i, j) = ∂x_i/∂ξ_j
-    G = np.matmul(dNq[None], np.linalg.inv(J)).transpose(0, 1, 3, 2)
-    return (G, np.linalg.det(J)) if det else G
+    Jinv, detJ = inverse_3x3(J)
+    G = np.matmul(dNq[None], Jinv).transpose(0, 1, 3, 2)
+    return (G, detJ) if det else G
 
 
 # --------------------------------------------------------------------------- stiffness

@@ -16,7 +16,7 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.sparse as sp
 
-from shaftfem.fe.assembly import face_keys, node_reference_gradients
+from shaftfem.fe.assembly import face_keys, inverse_3x3, node_reference_gradients
 from shaftfem.fe.field import COMPONENTS, FEField, combine
 from shaftfem.model import Case
 
@@ -93,7 +93,7 @@ def normal_gradient(field: FEField, nodes) -> NormalGradient:
     avg = sp.csr_matrix((np.ones(row.size), (row, np.arange(row.size))), shape=(nodes.size, row.size))
     avg = sp.diags(1.0 / np.asarray(avg.sum(1)).ravel()) @ avg
     dNk = node_reference_gradients()[k]                               # (p, a, j)
-    Jinv = np.linalg.inv(np.matmul(X[cells[cell]].transpose(0, 2, 1), dNk))   # J_ij = ∂x_i/∂ξ_j
+    Jinv = inverse_3x3(np.matmul(X[cells[cell]].transpose(0, 2, 1), dNk))[0]   # J_ij = ∂x_i/∂ξ_j
     on = (bnd & _ON_FACE[:, k].T).astype(float)                       # boundary faces through the node
     n = np.einsum("pj,pji->pi", on @ _REF_NORMAL, Jinv)               # Σ J^-T n_ref
     n /= np.maximum(np.linalg.norm(n, axis=1, keepdims=True), 1e-300)

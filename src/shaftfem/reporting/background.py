@@ -7,6 +7,7 @@ __main__; macOS forbids fork under some GUI frameworks); off with SHAFTFEM_REPOR
 from __future__ import annotations
 
 import multiprocessing
+import multiprocessing.connection
 import os
 import sys
 
@@ -38,6 +39,13 @@ class Background:
     @property
     def started(self) -> bool:
         return self.proc is not None
+
+    def wait(self, timeout: float | None = TIMEOUT_S) -> None:
+        """Block until the child has exited (at most ``timeout`` s; at once without a child),
+        leaving it to :meth:`finish` to collect: safe in another thread than the one that
+        finishes it."""
+        if self.proc is not None:
+            multiprocessing.connection.wait([self.proc.sentinel], timeout)
 
     def finish(self) -> None:
         if self.proc is not None:

@@ -84,3 +84,48 @@ def _warm() -> None:
         importlib.import_module("shaftfem.reporting.pdf")
     except Exception:  # noqa: BLE001 - the report's own import reports the error
         pass
+
+
+class Warmup:
+    """The report's modules imported and matplotlib's first-use work done (fonts loaded, the
+    mathtext parser built, the PDF backend set up) in a thread, so that neither the fatigue
+    stage nor the figure children (forked later: they inherit all of it) pay for it. A check
+    starts it beside its meshing, which keeps one core busy once the STL's child (``after``, a
+    :class:`~shaftfem.reporting.background.Background`) is done: the thread waits for that
+    child first (benchmarks/README.md). Nothing is written; a failure is left to the report,
+    which raises it.
+
+    :meth:`join` before any fork (a child must not inherit an import in progress) and before
+    the process draws itself.
+    """
+
+    def __init__(self, after=None):
+        self._thread = threading.Thread(target=_warm_up, args=(after,), name="shaftfem-report-warmup",
+                                        daemon=True)
+        self._thread.start()
+
+    def join(self) -> None:
+        self._thread.join()
+
+
+def _warm_up(after=None) -> None:
+    if after is not None:
+        after.wait()
+    try:
+        import io
+
+        from matplotlib.figure import Figure
+
+        import shaftfem.io.vtu  # noqa: F401 - meshio, for the report's VTU
+        import shaftfem.reporting.figures as plots
+        import shaftfem.reporting.pdf  # noqa: F401
+
+        with plots.style():  # the report's fonts: regular, bold, mathtext
+            fig = Figure(figsize=(2.0, 1.5), layout="constrained")
+            ax = fig.add_subplot()
+            ax.plot([0.0, 1.0], [0.0, 1.0])
+            ax.set_title("warm-up")
+            ax.set_xlabel(r"$\sigma_a$ (MPa)")
+            fig.savefig(io.BytesIO(), format="pdf")
+    except Exception:  # noqa: BLE001 - the report's own drawing reports the error
+        pass
