@@ -238,3 +238,17 @@ def test_fe_history_reproduces_the_closed_form_on_a_plain_shaft():
             assert D_cf[near].max() > 0 and fe_max == pytest.approx(D_cf[near].max(), rel=0.01), x
             compared += 1
     assert compared >= 1                        # the hub's section (x = 0.2) is a closed-form location
+
+
+def test_unique_rows_is_numpys_row_unique():
+    """duty.unique_rows (rows of ranks read as base-m numbers) gives exactly what
+    np.unique(axis=0, return_inverse=True) gives: the patterns in the same (lexicographic)
+    order and the same inverse, on rank rows with many repeated patterns, on a single row and
+    column, and past the 63-bit limit (m = 17, numpy's own path)."""
+    rng = np.random.default_rng(4)
+    for n, m in ((20000, 12), (1, 5), (300, 1), (500, 17), (4000, 3)):
+        v = np.round(rng.standard_normal((n, m)) * 2) + np.arange(m)   # few distinct orders
+        ranks = np.argsort(np.argsort(v, axis=1, kind="stable"), axis=1)
+        p_ref, inv_ref = np.unique(ranks, axis=0, return_inverse=True)
+        p, inv = D.unique_rows(ranks)
+        assert np.array_equal(p, p_ref) and np.array_equal(inv, inv_ref.ravel())
