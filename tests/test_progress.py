@@ -74,10 +74,11 @@ def test_background_wait_leaves_the_child_to_finish(tmp_path):
     if not forking():
         pytest.skip("no fork on this platform")
     job = Background(_write_late, tmp_path / "a.txt", "child", 0.3)
-    waiter = threading.Thread(target=job.wait)
+    got = []
+    waiter = threading.Thread(target=lambda: got.append(job.wait()))
     waiter.start()
     waiter.join(10)
-    assert not waiter.is_alive() and (tmp_path / "a.txt").read_text() == "child"
+    assert got == [True] and (tmp_path / "a.txt").read_text() == "child"
     job.args = (tmp_path / "a.txt", "here", 0.0)   # what a rerun here would write
     job.finish()
     assert (tmp_path / "a.txt").read_text() == "child" and job.proc.exitcode == 0
@@ -85,11 +86,12 @@ def test_background_wait_leaves_the_child_to_finish(tmp_path):
 
 def test_warmup_waits_for_the_child_it_follows(tmp_path, monkeypatch):
     """reporting.early.Warmup(after=job) starts matplotlib's first drawing only once the job's
-    child has exited (the STL's, in ``shaftfem check``), writes no file, and its join() leaves
-    the report's modules imported."""
+    child has exited (the STL's, in ``shaftfem check``), on its own (no join needed), writes no
+    file, and its join() leaves the report's modules imported."""
     import contextlib
     import os
     import sys
+    import time
 
     import shaftfem.reporting.figures as plots
     from shaftfem.reporting.background import Background, forking
@@ -109,8 +111,41 @@ def test_warmup_waits_for_the_child_it_follows(tmp_path, monkeypatch):
 
     monkeypatch.setattr(plots, "style", spy)
     job = Background(_write_late, tmp_path / "stl.txt", "done", 0.5)
-    Warmup(after=job).join()
+    w = Warmup(after=job)
+    assert job.wait()
+    for _ in range(200):     # the thread sees the child's end within its 50 ms poll
+        if seen:
+            break
+        time.sleep(0.05)
+    w.join()
     job.finish()
     assert seen == [True]
     assert os.listdir(tmp_path) == ["stl.txt"]
     assert "shaftfem.reporting.pdf" in sys.modules and "shaftfem.io.vtu" in sys.modules
+
+
+def test_warmup_joined_before_its_child_ends_is_skipped(tmp_path, monkeypatch):
+    """A Warmup whose child (the STL's) is still running when the check needs the warm-up
+    (join() at the FE stage of a quick FE) does not start its drawing: join() returns with
+    the child still running instead of waiting for it."""
+    import contextlib
+
+    import shaftfem.reporting.figures as plots
+    from shaftfem.reporting.background import Background, forking
+    from shaftfem.reporting.early import Warmup
+
+    if not forking():
+        pytest.skip("no fork on this platform")
+    seen = []
+
+    @contextlib.contextmanager
+    def spy():
+        seen.append(True)
+        yield
+
+    monkeypatch.setattr(plots, "style", spy)
+    job = Background(_write_late, tmp_path / "stl.txt", "done", 3.0)
+    Warmup(after=job).join()
+    assert seen == [] and job.proc.is_alive()
+    job.finish()
+    assert (tmp_path / "stl.txt").read_text() == "done"

@@ -40,12 +40,13 @@ class Background:
     def started(self) -> bool:
         return self.proc is not None
 
-    def wait(self, timeout: float | None = TIMEOUT_S) -> None:
-        """Block until the child has exited (at most ``timeout`` s; at once without a child),
-        leaving it to :meth:`finish` to collect: safe in another thread than the one that
-        finishes it."""
-        if self.proc is not None:
-            multiprocessing.connection.wait([self.proc.sentinel], timeout)
+    def wait(self, timeout: float | None = TIMEOUT_S) -> bool:
+        """Whether the child has exited, waiting for it at most ``timeout`` s (True at once
+        without a child); :meth:`finish` still collects it: safe in another thread than the
+        one that finishes it."""
+        if self.proc is None:
+            return True
+        return bool(multiprocessing.connection.wait([self.proc.sentinel], timeout))
 
     def finish(self) -> None:
         if self.proc is not None:

@@ -96,21 +96,27 @@ class Warmup:
     which raises it.
 
     :meth:`join` before any fork (a child must not inherit an import in progress) and before
-    the process draws itself.
+    the process draws itself: it waits for work under way, and cancels work not yet started
+    (the check got there before the STL was done: the report imports what it needs itself).
     """
 
     def __init__(self, after=None):
-        self._thread = threading.Thread(target=_warm_up, args=(after,), name="shaftfem-report-warmup",
+        self._stop = threading.Event()
+        self._thread = threading.Thread(target=_warm_up, args=(after, self._stop), name="shaftfem-report-warmup",
                                         daemon=True)
         self._thread.start()
 
     def join(self) -> None:
+        self._stop.set()
         self._thread.join()
 
 
-def _warm_up(after=None) -> None:
-    if after is not None:
-        after.wait()
+def _warm_up(after=None, stop=None) -> None:
+    stop = stop or threading.Event()
+    while after is not None and not stop.is_set() and not after.wait(0.05):
+        pass
+    if stop.is_set():
+        return
     try:
         import io
 
