@@ -153,6 +153,7 @@ def report(result: Result, out_dir, *, pdf: bool = True, plots: bool = True, fie
     ['results']
     """
     # the writers (matplotlib, meshio, trimesh: 0.8 s of imports) only when files are written
+    from shaftfem.io.stl import write_stl
     from shaftfem.io.vtu import write_vtu
     from shaftfem.reporting.pdf import write_report
 
@@ -164,7 +165,7 @@ def report(result: Result, out_dir, *, pdf: bool = True, plots: bool = True, fie
         side.append(lambda: write_vtu(out / "stress.vtu", result.model, result.fe_field, extra_point_data=extra))
         result.files["vtu"] = out / "stress.vtu"
         if stl:
-            local.append(lambda: _write_stl(result.model, out / "shaft.stl"))   # gmsh: not in a forked child
+            local.append(lambda: write_stl(result.model, out / "shaft.stl"))   # gmsh: not in a forked child
             result.files["stl"] = out / "shaft.stl"
     result.files["results"] = out / "results.json"
     if pdf:
@@ -179,9 +180,3 @@ def report(result: Result, out_dir, *, pdf: bool = True, plots: bool = True, fie
         if early is not None:
             early.collect(out / "plots", [])
     return dict(result.files)
-
-
-def _write_stl(model, path) -> None:
-    from shaftfem.io.stl import write_stl   # trimesh (0.3 s to import): only when an STL is written
-
-    write_stl(model, path)

@@ -13,6 +13,7 @@ import shaftfem.cli.sweep as cli_sweep
 from shaftfem.cli.common import EXIT_FAIL, EXIT_INPUT, EXIT_OK, Progress, load_or_report
 from shaftfem.io.materials import from_library, library_names
 from shaftfem.io.results import write
+from shaftfem.io.stl import write_stl
 from shaftfem.io.version import __version__
 from shaftfem.reporting.background import Background
 from shaftfem.reporting.early import Warmup
@@ -71,7 +72,7 @@ def cmd_check(args) -> int:
     say = Progress(args.quiet)
     out = args.out or Path("reports") / args.file.stem
     # the STL needs only the model: written beside the FE stage's single-threaded parts
-    stl = Background(_write_stl, model, out / "shaft.stl") if not args.no_fe else None
+    stl = Background(write_stl, model, out / "shaft.stl") if not args.no_fe else None
     # after the fork above: the report's imports and matplotlib's first use beside the meshing,
     # once the STL is written
     warm = Warmup(after=stl) if not args.no_report else None
@@ -104,12 +105,6 @@ def cmd_check(args) -> int:
     if args.open:
         _open_hint(out / ("results.json" if args.no_report else "report.pdf"), args.format == "json")
     return EXIT_OK if result.verdict == "pass" else EXIT_FAIL
-
-
-def _write_stl(model, path) -> None:
-    from shaftfem.io.stl import write_stl   # trimesh: imported in the child that writes it
-
-    write_stl(model, path)
 
 
 def _open_hint(path: Path, to_stderr: bool) -> None:
