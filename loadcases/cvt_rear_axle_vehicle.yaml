@@ -78,7 +78,9 @@ drivetrain:
   chain: {pitch: 0.25 in, driver_teeth: 15, driven_teeth: 47}
   sprocket: {x: 200, width: 50, mass: 4, chain_angle: 0}
   disc: {x: 680, width: 50, mass: 3, caliper_radius: 80, caliper_angle: 270}
-  bearings: {type: self-aligning-ball}
+  bearings: {type: self-aligning ball}
+# Keys: each pair shares its hub's torque as DIN 6892 counts two keys (2 × 0.75, the default);
+# the paper's twin file writes `sharing: 1`, its hand calculation's one key carrying it all.
 keys:
   - {name: sprocket keys, keyseats: [sprocket-a, sprocket-b], standard: DIN 6885 A, width: 4, height: 4, t1: 2.5, material: SS 304}
   - {name: disc keys,     keyseats: [disc-a, disc-b], standard: DIN 6885 A, width: 4, height: 4, t1: 2.5, material: SS 304}

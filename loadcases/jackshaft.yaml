@@ -29,9 +29,12 @@ cases:
     loads:
       - {name: cvt,      x: 20,  width: 40, torque: 10.013}
       - {name: sprocket, x: 100, width: 30, force: [-19.6, 0], torque: -10.013}
+# Keys: the paper's hand calculation (key shear 2T/(d·b·L), crushing 4T/(d·h·L)) lets ONE key of each
+# pair carry the hub's whole torque, so `sharing: 1` here; without it the two keys would share the
+# torque as DIN 6892 counts them (2 × 0.75), the default.
 keys:
-  - {name: cvt keys,      keyseats: [cvt-a, cvt-b],           height: "3/32 in", material: SS 304}
-  - {name: sprocket keys, keyseats: [sprocket-a, sprocket-b], height: "3/32 in", material: SS 304}
+  - {name: cvt keys,      keyseats: [cvt-a, cvt-b],           height: "3/32 in", material: SS 304, sharing: 1}
+  - {name: sprocket keys, keyseats: [sprocket-a, sprocket-b], height: "3/32 in", material: SS 304, sharing: 1}
 fatigue:
   cycle: all                     # the worst cycle over every case and every pair of cases
                                   # (the paper's runs cycled [acceleration, top-speed] only)

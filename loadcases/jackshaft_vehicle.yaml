@@ -53,7 +53,9 @@ drivetrain:
   chain: {pitch: 0.25 in, driver_teeth: 15, driven_teeth: 47}
   cvt: {x: 20, width: 40, mass: 6.35, carried: false}
   sprocket: {x: 100, width: 30, mass: 2, chain_angle: 180}
-  bearings: {type: deep-groove-ball}
+  bearings: {type: deep-groove ball}
+# Keys: each pair shares its hub's torque as DIN 6892 counts two keys (2 × 0.75, the default);
+# the paper's twin file writes `sharing: 1`, its hand calculation's one key carrying it all.
 keys:
   - {name: cvt keys,      keyseats: [cvt-a, cvt-b],           height: "3/32 in", material: SS 304}
   - {name: sprocket keys, keyseats: [sprocket-a, sprocket-b], height: "3/32 in", material: SS 304}

@@ -52,9 +52,12 @@ cases:
       - {name: wheel-right, x: 880, width: 40, force: [-536.25, 0]}
       - {name: disc,        x: 200, width: 50, force: [-29.4, 0]}
       - {name: sprocket,    x: 645, width: 50, force: [-39.2, 0], torque: 51.64}
+# Keys: the paper's hand calculation (key shear 2T/(d·b·L), crushing 4T/(d·h·L)) lets ONE key of each
+# pair carry the hub's whole torque, so `sharing: 1` here; without it the two keys would share the
+# torque as DIN 6892 counts them (2 × 0.75), the default.
 keys:
-  - {name: sprocket keys, keyseats: [sprocket-a, sprocket-b], standard: DIN 6885 A, width: 4, height: 4, t1: 2.5, material: SS 304}
-  - {name: disc keys,     keyseats: [disc-a, disc-b], standard: DIN 6885 A, width: 4, height: 4, t1: 2.5, material: SS 304}
+  - {name: sprocket keys, keyseats: [sprocket-a, sprocket-b], standard: DIN 6885 A, width: 4, height: 4, t1: 2.5, material: SS 304, sharing: 1}
+  - {name: disc keys,     keyseats: [disc-a, disc-b], standard: DIN 6885 A, width: 4, height: 4, t1: 2.5, material: SS 304, sharing: 1}
 fatigue:
   # The paper cycled the torque 153 -> 51.64 N·m (1st -> 5th gear) with bending held (rotating: false).
   # A rotating axle sees its bending fully reversed every revolution: rotating: true is the physical case.

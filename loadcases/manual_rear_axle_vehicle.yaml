@@ -69,7 +69,9 @@ drivetrain:
     sprocket_ratio: 3.071      # Srb
     wheel_radius: 309.4        # mm: rw = Srb·A_i/α_i from Table 3 (5.88 m/s² -> 58.34 rad/s²)
   shift_time: 1.0              # s per gear change (paper)
-  bearings: {type: self-aligning-ball}   # plummer blocks with self-aligning inserts (assumed)
+  bearings: {type: self-aligning ball}   # plummer blocks with self-aligning inserts (assumed)
+# Keys: each pair shares its hub's torque as DIN 6892 counts two keys (2 × 0.75, the default);
+# the paper's twin file writes `sharing: 1`, its hand calculation's one key carrying it all.
 keys:
   - {name: sprocket keys, keyseats: [sprocket-a, sprocket-b], standard: DIN 6885 A, width: 4, height: 4, t1: 2.5, material: SS 304}
   - {name: disc keys,     keyseats: [disc-a, disc-b], standard: DIN 6885 A, width: 4, height: 4, t1: 2.5, material: SS 304}

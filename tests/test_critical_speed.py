@@ -106,8 +106,9 @@ def test_dynamics_check_of_the_cvt_axle():
     bare = D.critical_speeds(m.shaft, m.material, [s.x for s in m.supports]).first
     assert res.first_critical < bare
     assert res.critical_ok and res.margin == pytest.approx(res.first_critical / res.max_operating)
-    # the self-aligning bearings' limit (Shigley Table 7-2 lower end) and the statics' slopes
-    assert res.slope_limit == 0.026
+    # the self-aligning bearings' limit (Shigley 9th ed. Table 7-2, 0.026-0.052 rad: the upper end) and
+    # the statics' slopes
+    assert res.slope_limit == 0.052
     st = solve_statics(m)
     assert res.slopes["braking"]["bearing-right"] == pytest.approx(
         st.cases["braking"].bearing_slopes(m.supports)["bearing-right"], rel=1e-12)
@@ -116,6 +117,10 @@ def test_dynamics_check_of_the_cvt_axle():
 
 
 def test_slope_limit_sources():
-    assert D.slope_limit(None, None) == (0.001, "Shigley 9th ed. Table 7-2, deep-groove-ball 0.001-0.003 rad (lower end)")
-    assert D.slope_limit("tapered-roller", None)[0] == 0.0005
-    assert D.slope_limit("tapered-roller", 0.002) == (0.002, "given")
+    # Shigley 9th ed. Table 7-2: the upper end of each type's range
+    assert D.slope_limit(None, None) == (0.003, "Shigley 9th ed. Table 7-2, deep-groove ball 0.001-0.003 rad (the upper end)")
+    assert D.slope_limit("tapered roller", None)[0] == 0.0012
+    assert D.slope_limit("Tapered-Roller", None)[0] == 0.0012       # the user's spelling
+    assert D.slope_limit("cylindrical roller", None)[0] == 0.0012
+    assert D.slope_limit("spherical ball", None)[0] == 0.052
+    assert D.slope_limit("tapered roller", 0.002) == (0.002, "given")

@@ -103,7 +103,8 @@ def test_fe_local_is_bounded_by_the_limit_load():
 
 def test_bearing_slope_is_a_check_with_the_bearing_type(tmp_path):
     """Central load P on a 400 mm span: θ = P·L²/(16·E·I); the check is limit/θ, the limit the
-    bearing type's (Shigley 9th ed. Table 7-2, lower end), deep-groove ball when not given."""
+    bearing type's (Shigley 9th ed. Table 7-2, the upper end of its range), deep-groove ball
+    (0.001-0.003 rad) when not given."""
     d = base_case()
     d["cases"] = {"drive": {"loads": [{"name": "hub", "x": 300, "width": 40, "force": [-1000, 0]}]}}
     d["keys"] = []
@@ -112,19 +113,21 @@ def test_bearing_slope_is_a_check_with_the_bearing_type(tmp_path):
     I = math.pi / 64 * (0.030**4 - 0.024**4)
     _, res = check_json(write_case(tmp_path, d), tmp_path / "a")
     theta = 1000 * 0.4**2 / (16 * res["model"]["material"]["E_MPa"] * 1e6 * I)
-    assert res["checks"]["bearing slope"]["fos"] == pytest.approx(0.001 / theta, rel=1e-5)
-    d["supports"][0]["type"] = "self-aligning-ball"
+    assert res["checks"]["bearing slope"]["fos"] == pytest.approx(0.003 / theta, rel=1e-5)
+    assert "deep-groove ball bearing assumed" in res["dynamics"]["bearing_slope_limits_rad"]["A"]["source"]
+    d["supports"][0]["type"] = "self-aligning ball"
     d["supports"][1]["slope_limit"] = "0.1 deg"
     _, res2 = check_json(write_case(tmp_path, d, "b.yaml"), tmp_path / "b")
     lims = res2["dynamics"]["bearing_slope_limits_rad"]
-    assert lims["A"]["limit"] == 0.026 and lims["B"]["limit"] == pytest.approx(math.radians(0.1))
+    assert lims["A"]["limit"] == 0.052 and lims["B"]["limit"] == pytest.approx(math.radians(0.1))
     assert res2["checks"]["bearing slope"]["fos"] == pytest.approx(math.radians(0.1) / theta, rel=1e-5)
 
 
 def test_bad_bearing_type_is_an_input_error(tmp_path):
     d = base_case()
     d["supports"][0]["type"] = "roller-skate"
-    with pytest.raises(shaftfem.InputError, match=r"supports\[0\]\.type: 'roller-skate' is not one of"):
+    with pytest.raises(shaftfem.InputError, match=r"supports\[0\]\.type: unknown bearing type 'roller-skate': "
+                                                  r"one of tapered roller, .*deep-groove ball"):
         shaftfem.load(write_case(tmp_path, d))
 
 

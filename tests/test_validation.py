@@ -126,6 +126,11 @@ CASES = {
                          "is not one of shigley, din743"),
     "din743 without DIN data": (lambda d: (d.update(material="SS 304"), d["fatigue"].update(standards=["din743"])),
                                 "material", "has no DIN 743-3 data"),
+    "unknown bearing type": (_set(["supports", 1, "type"], "needle roller"), "supports[1].type",
+                             "unknown bearing type 'needle roller'"),
+    "sharing larger than the group's keys": (_set(["keys", 0, "sharing"], 2), "keys[0].sharing",
+                                             "2 keys cannot share the torque of a group of 1"),
+    "sharing not a whole number": (_set(["keys", 0, "sharing"], 1.5), "keys[0].sharing", "a whole number from 1 to 1"),
 }
 
 

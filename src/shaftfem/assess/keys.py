@@ -2,7 +2,9 @@
 
 Torque a key group carries in a case: the sum of the applied torques of the loads whose hub
 seat overlaps the group's keyseats (the torque that must cross those keys into the hub).
-Per key (``sharing`` keys carry it together; 1 = one key takes it all, the paper's assumption):
+Per key (``sharing`` keys carry it together, as DIN 6892 counts them: n keys carry n·φ times one
+key's torque, φ = 0.75 for two; the default is every key of the group; ``sharing: 1`` = one key
+takes it all, the paper's assumption):
 
   shear     τ  = 2T / (d·b·L·n)          against Ssy = 0.577·Sy_key (distortion energy)
   crushing  σc = 4T / (d·h·L·n)          (force T/(d/2) on half the key height)
@@ -23,7 +25,7 @@ from dataclasses import dataclass, field
 
 from shaftfem.assess.fatigue import candidate_cycles, cycle_states, key_fatigue
 from shaftfem.model import FatigueSettings, Key, Model
-from shaftfem.strength.keys import DIN_TWO_KEYS_SHARE, bearing_length
+from shaftfem.strength.keys import bearing_length, keys_carrying
 
 SSY_FACTOR = 0.577  # Ssy/Sy, distortion energy
 PAPER_CRUSH_FACTOR = 1.5  # the paper's crushing allowable 1.5·Sy (DIGEST, shaft 1 keys)
@@ -157,7 +159,8 @@ def check_key(model: Model, key: Key) -> KeyResult:
     """Shear, crushing on each side and the DIN 6892 pressure of a key group, every case.
 
     The force on a loaded key is F = 2T/(d·n), n the keys that carry it: 1 (``sharing: 1``, one
-    key carries all, the paper's assumption) or, for two, DIN 6892's 2·0.75. Shear F/(b·L) on the
+    key carries all, the paper's assumption) or, for two (the default for a group of two), DIN
+    6892's 2·0.75 (strength.keys.keys_carrying). Shear F/(b·L) on the
     key; crushing F/(t1·l_b) on the shaft side and F/((h − t1)·l_b) on the hub side (t1 the key's
     depth in the shaft, l_b the bearing length of its form), each against the weaker of the key's
     and that part's Sy (Shigley 9th ed. §7-7); the textbook 4T/(d·h·L) beside them.
@@ -168,8 +171,8 @@ def check_key(model: Model, key: Key) -> KeyResult:
     t1 = key.t1 if key.t1 is not None else seat.depth
     form = key.form or ("A" if seat.profile == "end-milled" else "B")
     l_b = bearing_length(L, b, form)
-    n_eff = 1.0 if key.sharing == 1 else key.sharing * DIN_TWO_KEYS_SHARE
-    res = KeyResult(key.name, d, b, h, L, t1, len(key.keyseats), key.sharing)
+    n_eff = keys_carrying(key.n_sharing)
+    res = KeyResult(key.name, d, b, h, L, t1, len(key.keyseats), key.n_sharing)
     for cname, case in model.cases.items():
         T = key_torque(model, key, case)
         F = 2 * T / (d * n_eff)

@@ -9,8 +9,12 @@ Rayleigh's estimate from the static deflection shape under gravity, ω² = Σ F�
 upper bound), is reported beside it.
 
 Limits: Shigley's Mechanical Engineering Design (9th ed.) §7-6 — "designers seek first critical
-speeds at least twice the operating speed" (default margin 2) — and Table 7-2, typical maximum
-slopes at bearings (default limit: the lower end of the bearing type's range).
+speeds at least twice the operating speed" (default margin 2) — and Table 7-2, "typical maximum
+ranges for slopes" at bearings per bearing type. The limit is the UPPER end of the type's range:
+Table 7-2 lists the largest slopes a bearing of that type accepts, and the range spans the
+designs of that type (a deep-groove ball bearing takes 0.001 to 0.003 rad with its internal
+clearance); a bearing whose catalogue states less takes ``slope_limit``. A support without a
+type is taken as a deep-groove ball bearing, the type of a kart axle's pillow blocks.
 """
 from __future__ import annotations
 
@@ -23,15 +27,34 @@ import scipy.linalg as sla
 from shaftfem.model import Material, Shaft
 from shaftfem.model.vehicle import mounted_masses
 
-# Shigley 9th ed. Table 7-2, typical maximum ranges for slopes at bearings (rad)
+# Shigley 9th ed. Table 7-2, typical maximum ranges for slopes at bearings (rad), by the table's names
 BEARING_SLOPE_LIMITS = {
-    "tapered-roller": (0.0005, 0.0012),
-    "cylindrical-roller": (0.0008, 0.0012),
-    "deep-groove-ball": (0.001, 0.003),
-    "spherical-ball": (0.026, 0.052),
-    "self-aligning-ball": (0.026, 0.052),
+    "tapered roller": (0.0005, 0.0012),
+    "cylindrical roller": (0.0008, 0.0012),
+    "deep-groove ball": (0.001, 0.003),
+    "spherical ball": (0.026, 0.052),
+    "self-aligning ball": (0.026, 0.052),
 }
-DEFAULT_BEARING = "deep-groove-ball"
+DEFAULT_BEARING = "deep-groove ball"
+
+
+def _spelling(name: str) -> str:
+    return " ".join(str(name).lower().replace("-", " ").replace("_", " ").split())
+
+
+_BEARING_NAMES = {_spelling(k): k for k in BEARING_SLOPE_LIMITS} | {"self align ball": "self-aligning ball"}
+
+
+def bearing_type(name) -> str | None:
+    """The Table 7-2 name of a bearing type as a user may spell it (case, hyphens and underscores
+    free), or None for a type the table does not list.
+
+    >>> bearing_type("Deep-Groove-Ball"), bearing_type("self_aligning ball"), bearing_type("skate")
+    ('deep-groove ball', 'self-aligning ball', None)
+    """
+    return _BEARING_NAMES.get(_spelling(name)) if isinstance(name, str) else None
+
+
 TOL = 1e-9
 
 
@@ -136,24 +159,32 @@ def rayleigh_speed(shaft: Shaft, material: Material, support_x, masses=(), g: fl
     return float(math.sqrt(F[free] @ y[free] / (y @ M @ y)))
 
 
-def slope_limit(bearing_type: str | None, given: float | None) -> tuple[float, str]:
-    """(limit rad, where it comes from)."""
+def slope_limit(btype: str | None, given: float | None) -> tuple[float, str]:
+    """(limit rad, where it comes from): ``given``, else the upper end of the type's Table 7-2
+    range (deep-groove ball when no type is given).
+
+    >>> slope_limit(None, None)
+    (0.003, 'Shigley 9th ed. Table 7-2, deep-groove ball 0.001-0.003 rad (the upper end)')
+    """
     if given is not None:
         return given, "given"
-    t = bearing_type or DEFAULT_BEARING
+    t = bearing_type(btype or DEFAULT_BEARING)
     lo, hi = BEARING_SLOPE_LIMITS[t]
-    return lo, f"Shigley 9th ed. Table 7-2, {t} {lo:g}-{hi:g} rad (lower end)"
+    return hi, f"Shigley 9th ed. Table 7-2, {t} {lo:g}-{hi:g} rad (the upper end)"
 
 
 def support_limits(model) -> dict:
     """{support: (slope limit rad, its source)}: the support's own type or limit, else the
-    drivetrain's bearings, else a deep-groove ball bearing (Table 7-2, lower end of the range)."""
+    drivetrain's bearings, else a deep-groove ball bearing (Table 7-2, the upper end of the range)."""
     d = model.drivetrain
     out = {}
     for s in model.supports:
         given = s.slope_limit if s.slope_limit is not None else (d.bearing_slope_limit if d and s.type is None else None)
         btype = s.type or (d.bearing_type if d else None)
-        out[s.name] = slope_limit(btype, given)
+        lim, src = slope_limit(btype, given)
+        if s.type is None and (d is None or d.bearing_type is None) and given is None:
+            src += "; no type given: a deep-groove ball bearing assumed"
+        out[s.name] = (lim, src)
     return out
 
 

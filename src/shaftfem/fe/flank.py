@@ -14,8 +14,9 @@ A single key's flank force F = T/r also pushes the shaft sideways; the hub balan
 its seat: a radial (cosine) pressure on the seat with exactly the opposite force and moment, so
 every unit torque pattern has the resultant (0, 0, 0, ±1, 0, 0) of the beam statics. The hub's
 radial forces stay on the seat. With several keys under one hub the torque splits over the first
-``sharing`` keyseats of the key group by the key checks' rule (:func:`key_shares`): one key carries
-all with sharing 1 (the paper's assumption); of two, the first carries 2/3 (DIN 6892's 2 × 0.75). A key with
+``sharing`` keyseats of the key group (default: all of them) by the key checks' rule
+(:func:`key_shares`): one key carries all with sharing 1 (the paper's assumption); of two, the
+first carries 2/3 (DIN 6892's 2 × 0.75), the second the remaining 1/3. A key with
 ``fe_torque: seat`` leaves its hub's torque on the seat, as a hub without a key. A loaded hub without a declared key keeps the seat's
 tangential traction (fe.assembly.seat_patterns), and the FE info says so.
 
@@ -32,7 +33,7 @@ import numpy as np
 
 from shaftfem.fe.assembly import FacetQuad, load_vector, resultant, seat_basis, solve_pattern
 from shaftfem.model import Keyseat, Model
-from shaftfem.strength.keys import DIN_TWO_KEYS_SHARE
+from shaftfem.strength.keys import keys_carrying
 
 PLANAR = 0.999   # |n·e_w| of a quadrature point on a flank's plane
 
@@ -59,7 +60,7 @@ def key_shares(n: int) -> list[float]:
     """
     if n <= 1:
         return [1.0]
-    first = 1.0 / (n * DIN_TWO_KEYS_SHARE)
+    first = 1.0 / keys_carrying(n)
     return [first] + [(1.0 - first) / (n - 1)] * (n - 1)
 
 
@@ -85,7 +86,7 @@ def flank_loads(model: Model, hubs) -> dict[str, list[Flank]]:
             under = [ks for ks in seats if ks.x1 > hub.x0 and ks.x0 < hub.x1]
             if not under:
                 continue
-            carry = under[:key.sharing]
+            carry = under[:key.n_sharing]
             for ks, share in zip(carry, key_shares(len(carry))):
                 x0, x1 = _band(ks, form, hub.x0, hub.x1)
                 if x1 <= x0:

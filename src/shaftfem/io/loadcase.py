@@ -12,12 +12,11 @@ from pathlib import Path
 
 import shaftfem.io.materials as materials
 import shaftfem.loads.vehicle as vehicle_loads
-from shaftfem.beam.dynamics import BEARING_SLOPE_LIMITS
 from shaftfem.io.duty import read_duty
 from shaftfem.io.presets import preset, preset_names
 from shaftfem.io.reader import PLAUSIBLE, Reader, describe, fmt_mm, join
 from shaftfem.io.units import UnitProblem, to_si
-from shaftfem.io.vehicle import read_sections
+from shaftfem.io.vehicle import read_bearing_type, read_sections
 from shaftfem.io.yamlfile import read_yaml
 from shaftfem.model import (
     Case,
@@ -342,7 +341,7 @@ def read_supports(node, r: Reader, L: float | None) -> list[Support] | None:
         x = r.num(sm, "x", "length", p)
         w = r.num(sm, "width", "length", p, default=DEFAULT_SUPPORT_WIDTH, positive=True)
         axial = r.flag(sm, "axial", p, False)
-        btype = r.choice(sm, "type", p, tuple(BEARING_SLOPE_LIMITS), None)
+        btype = read_bearing_type(sm, p, r)
         slope = r.num(sm, "slope_limit", "angle", p, positive=True)
         if None in (name, x, w) or ("type" in sm and btype is None) or ("slope_limit" in sm and slope is None):
             ok = False
@@ -488,7 +487,7 @@ def read_keys(node, r: Reader, shaft: Shaft | None, shaft_material: Material | N
         t2 = r.num(km, "hub_depth", "length", p, positive=True)
         form = r.text(km, "form", p, choices=FORMS)
         fe_torque = r.text(km, "fe_torque", p, default="flank", choices=FE_TORQUE)
-        sharing = km.get("sharing", 1)
+        sharing = km.get("sharing")     # None: every key of the group, as DIN 6892 counts them
         mat = read_material(km["material"], r, join(p, "material")) if "material" in km else None
         hub = read_material(km["hub_material"], r, join(p, "hub_material")) if "hub_material" in km else None
         kss = r.seq(km.get("keyseats"), join(p, "keyseats"), 1) if "keyseats" in km else None
@@ -554,8 +553,12 @@ def read_keys(node, r: Reader, shaft: Shaft | None, shaft_material: Material | N
                 f"a {seat.width * 1e3:g} × {h * 1e3:g} key"
             notes.append(f"keys[{i}] ({name}): {what} in a {d * 1e3:g} mm shaft is not the DIN 6885-1 key for "
                          f"that diameter ({din.b * 1e3:g} × {din.h * 1e3:g}, t1 {din.t1 * 1e3:g} mm)")
-        if not isinstance(sharing, int) or isinstance(sharing, bool) or not 1 <= sharing <= len(kss):
-            r.bad(join(p, "sharing"), f"how many keys share the torque: a whole number from 1 to {len(kss)}")
+        if sharing is not None and (not isinstance(sharing, int) or isinstance(sharing, bool)
+                                    or not 1 <= sharing <= len(kss)):
+            what = (f"{sharing} keys cannot share the torque of a group of {len(kss)}" if isinstance(sharing, int)
+                    and not isinstance(sharing, bool) and sharing > len(kss) else f"got {describe(sharing)}")
+            r.bad(join(p, "sharing"), f"{what}: how many of the group's keys share the torque, a whole number "
+                                      f"from 1 to {len(kss)} (default all of them, as DIN 6892 counts them)")
             ok = False
             continue
         out.append(Key(name, tuple(kss), h, mat, sharing, t2, std, form, hub, t1, fe_torque))

@@ -8,8 +8,8 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from shaftfem.beam.dynamics import BEARING_SLOPE_LIMITS
-from shaftfem.io.reader import Reader, describe, fmt_mm
+from shaftfem.beam.dynamics import BEARING_SLOPE_LIMITS, bearing_type
+from shaftfem.io.reader import Reader, describe, fmt_mm, join
 from shaftfem.io.units import UnitProblem, to_si
 from shaftfem.io.yamlfile import read_yaml
 from shaftfem.model import InputError
@@ -54,6 +54,18 @@ BIKE_KEYS = {"gear_accelerations", "sprocket_ratio", "wheel_radius"}
 BEARING_KEYS = {"type", "slope_limit"}
 CVT_RATIO_KEYS = {"max", "min"}
 
+
+
+def read_bearing_type(m: dict, path: str, r) -> str | None:
+    """``type`` of a bearing as Shigley's Table 7-2 names it (beam.dynamics.bearing_type: case,
+    hyphens and underscores free), or None (absent, or a problem recorded at ``path.type``)."""
+    if "type" not in m:
+        return None
+    t = bearing_type(m["type"])
+    if t is None:
+        r.bad(join(path, "type"), f"unknown bearing type {m['type']!r}: one of "
+              f"{', '.join(BEARING_SLOPE_LIMITS)} (Shigley 9th ed. Table 7-2)")
+    return t
 
 def _include(node, base_dir, path: str, r: Reader):
     """A section given as a path (relative to the load-case file) is read from that YAML file."""
@@ -246,7 +258,7 @@ def read_drivetrain(node, r: Reader, path: str = "drivetrain") -> Drivetrain | N
     if "bearings" in m:
         bm = r.section(m["bearings"], f"{path}.bearings", BEARING_KEYS)
         if bm is not None:
-            kw["bearing_type"] = r.choice(bm, "type", f"{path}.bearings", tuple(BEARING_SLOPE_LIMITS), None)
+            kw["bearing_type"] = read_bearing_type(bm, f"{path}.bearings", r)
             kw["bearing_slope_limit"] = r.num(bm, "slope_limit", "angle", f"{path}.bearings", positive=True)
     kw["critical_speed_margin"] = r.num(m, "critical_speed_margin", "dimensionless", path, 2.0, lo=1.0, hi=10.0)
     kw = {k: v for k, v in kw.items() if v is not None}

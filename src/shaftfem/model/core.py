@@ -238,21 +238,27 @@ class Key:
 
     height (m) is the key height h; the key width b and length L come from its keyseats, t1 (the
     key's depth in the shaft) from the keyseat's depth unless given.
-    ``sharing``: how many of the keys are assumed to carry the hub torque together
-    (1 = one key carries it all, as the paper's hand calculation assumes).
+    ``sharing``: how many of the keys carry the hub torque together, as DIN 6892 counts them
+    (n keys carry n·φ times one key's torque, φ = 0.75 for more than one); None = every key of the
+    group (the default); 1 = one key carries it all, as the paper's hand calculation assumes.
     """
 
     name: str
     keyseats: tuple[str, ...]
     height: float
     material: Material
-    sharing: int = 1
+    sharing: int | None = None
     hub_depth: float | None = None  # t2, m (default h - shaft keyseat depth)
     standard: str | None = None     # "DIN 6885 A" | "DIN 6885 B" | "DIN 6885 C" (None: not declared)
     form: str | None = None         # A | B | C: the ends, which set the bearing length (None: from the keyseat)
     hub_material: Material | None = None  # None: the shaft's material
     t1: float | None = None         # m, the key's depth in the shaft (None: the keyseat's depth)
     fe_torque: str = "flank"        # 3D model: the hub torque through the key's flank, or "seat" traction
+
+    @property
+    def n_sharing(self) -> int:
+        """The keys that share the torque: ``sharing``, or every key of the group."""
+        return len(self.keyseats) if self.sharing is None else self.sharing
 
 
 @dataclass(frozen=True)

@@ -23,6 +23,17 @@ FORMS = ("A", "B", "C")
 DIN_TWO_KEYS_SHARE = 0.75  # DIN 6892: several keys carry as n x 0.75 (FATIGUE-NOTES, method C)
 
 
+def keys_carrying(n: int) -> float:
+    """How many keys' worth of torque n keys of one hub carry, as DIN 6892 counts them: 1 for one
+    key, n·φ with φ = 0.75 for more (the standard gives φ for two keys; shaftfem keeps it for
+    more, where the fit's scatter only grows). The most loaded key carries T / keys_carrying(n).
+
+    >>> keys_carrying(1), keys_carrying(2)
+    (1.0, 1.5)
+    """
+    return 1.0 if n <= 1 else n * DIN_TWO_KEYS_SHARE
+
+
 @dataclass(frozen=True)
 class KeySize:
     """A DIN 6885-1 key size, m."""
