@@ -3,10 +3,18 @@
 # Engineering Design, 9th ed., Table A-5 (carbon steel: E 207 GPa, nu 0.292, 76.5 kN/m^3 -> 7800 kg/m^3).
 # Strengths of carbon steels: Shigley 9th ed., Table A-20 (minimum ASTM values, HR = hot rolled, CD = cold drawn).
 
+# basis: what Sut and Sy are. "minimum": a specified minimum (ASTM); "typical": a handbook's or a
+# supplier's typical value, not guaranteed, with the specified minimum under `minimum:` where one is
+# known. A verdict that rests on a typical value says so and gives the safety factors on the minimum.
+
 _carbon_steel: &carbon_steel
   E: 207000
   nu: 0.292
   density: 7800
+
+_a20: &a20                      # Shigley 9th ed. Table A-20: "deterministic ASTM minimum tensile and yield strengths"
+  <<: *carbon_steel
+  basis: minimum
 
 # Cyclic (Ramberg-Osgood K', n') and strain-life (sigma_f', b, eps_f', c) constants: SAE J1099 (the data
 # behind Shigley 9th ed. Fig. 6-13 and Table A-23: "1020 HR plate", Sut 441 MPa, E 203 GPa), with K' 772 MPa
@@ -28,6 +36,8 @@ AISI 1020 as rolled:
   Sut: 394.72
   Sy: 294.74
   cyclic: *sae1020hr_cyclic
+  basis: typical                # the paper's source's values, above the ASTM minimum
+  minimum: {Sut: 380, Sy: 210, source: "Shigley 9th ed. Table A-20, 1020 HR: ASTM minimum strengths"}
   aliases: [AISI 1020, 1020 as rolled]
   # DIN 743: an unalloyed steel as rolled, not quenched and tempered: DIN 743-3's structural-steel
   # class (K1 by DIN 743-2 eqs. (10), (11)); the paper's strengths, at d_B 16 mm.
@@ -40,26 +50,26 @@ AISI 1020 as rolled:
     nu: Shigley 9th ed. Table A-5, carbon steel
     density: Shigley 9th ed. Table A-5, carbon steel
 
-AISI 1018 HR: {<<: *carbon_steel, Sut: 400, Sy: 220, sources: {strengths: Shigley 9th ed. Table A-20}}
-AISI 1018 CD: {<<: *carbon_steel, Sut: 440, Sy: 370, sources: {strengths: Shigley 9th ed. Table A-20}}
-AISI 1020 HR: {<<: *carbon_steel, Sut: 380, Sy: 210, cyclic: *sae1020hr_cyclic, sources: {strengths: Shigley 9th ed. Table A-20}}
-AISI 1020 CD: {<<: *carbon_steel, Sut: 470, Sy: 390, sources: {strengths: Shigley 9th ed. Table A-20}}
-AISI 1030 HR: {<<: *carbon_steel, Sut: 470, Sy: 260, sources: {strengths: Shigley 9th ed. Table A-20}}
-AISI 1030 CD: {<<: *carbon_steel, Sut: 520, Sy: 440, sources: {strengths: Shigley 9th ed. Table A-20}}
-AISI 1035 HR: {<<: *carbon_steel, Sut: 500, Sy: 270, sources: {strengths: Shigley 9th ed. Table A-20}}
-AISI 1035 CD: {<<: *carbon_steel, Sut: 550, Sy: 460, sources: {strengths: Shigley 9th ed. Table A-20}}
-AISI 1040 HR: {<<: *carbon_steel, Sut: 520, Sy: 290, sources: {strengths: Shigley 9th ed. Table A-20}}
-AISI 1040 CD: {<<: *carbon_steel, Sut: 590, Sy: 490, sources: {strengths: Shigley 9th ed. Table A-20}}
+AISI 1018 HR: {<<: *a20, Sut: 400, Sy: 220, sources: {strengths: Shigley 9th ed. Table A-20}}
+AISI 1018 CD: {<<: *a20, Sut: 440, Sy: 370, sources: {strengths: Shigley 9th ed. Table A-20}}
+AISI 1020 HR: {<<: *a20, Sut: 380, Sy: 210, cyclic: *sae1020hr_cyclic, sources: {strengths: Shigley 9th ed. Table A-20}}
+AISI 1020 CD: {<<: *a20, Sut: 470, Sy: 390, sources: {strengths: Shigley 9th ed. Table A-20}}
+AISI 1030 HR: {<<: *a20, Sut: 470, Sy: 260, sources: {strengths: Shigley 9th ed. Table A-20}}
+AISI 1030 CD: {<<: *a20, Sut: 520, Sy: 440, sources: {strengths: Shigley 9th ed. Table A-20}}
+AISI 1035 HR: {<<: *a20, Sut: 500, Sy: 270, sources: {strengths: Shigley 9th ed. Table A-20}}
+AISI 1035 CD: {<<: *a20, Sut: 550, Sy: 460, sources: {strengths: Shigley 9th ed. Table A-20}}
+AISI 1040 HR: {<<: *a20, Sut: 520, Sy: 290, sources: {strengths: Shigley 9th ed. Table A-20}}
+AISI 1040 CD: {<<: *a20, Sut: 590, Sy: 490, sources: {strengths: Shigley 9th ed. Table A-20}}
 AISI 1045 HR:
-  <<: *carbon_steel
+  <<: *a20
   Sut: 570
   Sy: 310
   cyclic: {K_prime: 1258, n_prime: 0.208, sigma_f: 948, b: -0.092, eps_f: 0.26, c: -0.445,
            source: "Dowling, Mechanical Behavior of Materials, 4th ed., Table 14.1: SAE 1045 hot rolled and normalized (its heat: Su 621, yield 382 MPa, E 202 GPa)"}
   sources: {strengths: Shigley 9th ed. Table A-20}
-AISI 1045 CD: {<<: *carbon_steel, Sut: 630, Sy: 530, sources: {strengths: Shigley 9th ed. Table A-20}}
-AISI 1050 HR: {<<: *carbon_steel, Sut: 620, Sy: 340, sources: {strengths: Shigley 9th ed. Table A-20}}
-AISI 1050 CD: {<<: *carbon_steel, Sut: 690, Sy: 580, sources: {strengths: Shigley 9th ed. Table A-20}}
+AISI 1045 CD: {<<: *a20, Sut: 630, Sy: 530, sources: {strengths: Shigley 9th ed. Table A-20}}
+AISI 1050 HR: {<<: *a20, Sut: 620, Sy: 340, sources: {strengths: Shigley 9th ed. Table A-20}}
+AISI 1050 CD: {<<: *a20, Sut: 690, Sy: 580, sources: {strengths: Shigley 9th ed. Table A-20}}
 
 AISI 4340 aircraft quality:
   E: 207000
@@ -83,6 +93,7 @@ SS 304:
   Sut: 515
   Sy: 205
   group: stainless steel          # FKM guideline material group (notch support a_G, b_G)
+  basis: minimum                  # ASTM A240 annealed minimum strengths
   aliases: [AISI 304, stainless 304]
   sources:
     Sy: "Kumar, Mathur, Natu 2020: key material, Sy 205 MPa (DIGEST, shaft 1 keys); = ASTM A240 annealed minimum"
@@ -98,6 +109,7 @@ Structural Steel (ANSYS):
   Sut: 460
   Sy: 250
   sn_preset: ansys-structural-steel
+  basis: typical                  # a program's default data, not a specified minimum; none is known here
   aliases: [ANSYS Structural Steel, Structural Steel]
   sources:
     all: "ANSYS Engineering Data default 'Structural Steel' as commonly quoted (E 200 GPa, nu 0.3, 7850 kg/m^3, Sut 460, Sy 250 MPa); the strengths are unverified against the product (FATIGUE-NOTES)"

@@ -67,11 +67,13 @@ FATIGUE_KEYS = {"cycle", "rotating", "criterion", "design_life", "sn", "notch", 
                 "temperature", "life", "damage_parameter", "notch_rule", "standards"}
 LIFE_METHODS = ("auto", "stress-life", "local-strain")
 FOS_KEYS = {"static", "fatigue", "key"}
-MATERIAL_KEYS = {"name", "E", "nu", "Sut", "Sy", "density", "sn_curve", "sources", "group", "cyclic", "din743"}
+MATERIAL_KEYS = {"name", "E", "nu", "Sut", "Sy", "density", "sn_curve", "sources", "group", "cyclic", "din743", "basis",
+                 "minimum"}
 DIN743_MATERIAL_KEYS = {"class", "sigma_B", "sigma_S", "d_B", "source"}
 DIN743_KEYS = {"case", "d_eff", "K_V", "hard_surface", "press_fits"}
 STANDARDS = ("shigley", "din743")
 FINISH_SPEC_KEYS = {"finish", "Rz"}
+BASES = ("minimum", "typical", "unstated")   # what a material's Sut and Sy are (model.Material.basis)
 
 DEFAULT_SUPPORT_WIDTH = 0.020  # m
 # Magnitudes (SI) beyond which a value is a typo, not a shaft: keeps overflow out of the solvers.
@@ -239,8 +241,36 @@ def read_material(node, r: Reader, path: str) -> Material | None:
     if group is None or ("din743" in m and din is None):
         return None
     srcs = m.get("sources") if isinstance(m.get("sources"), dict) else {"all": "given inline in the load-case file"}
+    basis = r.text(m, "basis", path, default="unstated", choices=BASES)
+    minimum, min_src = _read_minimum(m, r, path, Sut, Sy) if "minimum" in m else (None, "")
+    if basis is None or ("minimum" in m and minimum is None):
+        return None
+    if minimum is not None and basis == "minimum":
+        r.bad(join(path, "minimum"), "a material whose values are the specified minimum (basis: minimum) has no "
+                                     "other minimum: give basis: typical")
+        return None
     return Material(str(m.get("name", "inline material")), E, nu, Sut, Sy, rho, srcs, sn, group=group, cyclic=cyc,
-                    din743=din)
+                    din743=din, basis="typical" if minimum is not None and basis == "unstated" else basis,
+                    minimum=minimum, minimum_source=min_src)
+
+
+def _read_minimum(m: dict, r: Reader, path: str, Sut: float, Sy: float):
+    """``minimum: {Sut, Sy, source}`` of an inline material: (Sut, Sy) Pa and the source, or (None, "")."""
+    p = join(path, "minimum")
+    mn = r.mapping(m["minimum"], p, {"Sut", "Sy", "source"}, {"Sut", "Sy"})
+    if mn is None:
+        return None, ""
+    su, sy = r.num(mn, "Sut", "stress", p, positive=True), r.num(mn, "Sy", "stress", p, positive=True)
+    if su is None or sy is None:
+        return None, ""
+    for q, v, typ in (("Sut", su, Sut), ("Sy", sy, Sy)):
+        if v > typ + 1e-6:
+            r.bad(join(p, q), f"the minimum {v / 1e6:g} MPa lies above the material's own {typ / 1e6:g} MPa")
+            return None, ""
+    if sy > su:
+        r.bad(join(p, "Sy"), f"minimum yield {sy / 1e6:g} MPa exceeds the minimum ultimate {su / 1e6:g} MPa")
+        return None, ""
+    return (su, sy), str(mn.get("source", "given inline in the load-case file"))
 
 
 CYCLIC_KEYS = ("K_prime", "n_prime", "sigma_f", "b", "eps_f", "c")

@@ -56,6 +56,9 @@ def from_library(name: str) -> Material:
         sources=dict(raw.get("sources", {})),
         sn_preset=raw.get("sn_preset"),
         group=raw.get("group", "steel"),
+        basis=raw.get("basis", "unstated"),
+        minimum=minimum_of(raw),
+        minimum_source=str((raw.get("minimum") or {}).get("source", "")),
         cyclic=_cyclic(raw.get("cyclic")),
         din743=din743_data(raw.get("din743")),
     )
@@ -77,3 +80,11 @@ def din743_data(raw: dict | None) -> Din743Material | None:
     return Din743Material(cls=raw["class"], sigma_B=to_si(raw["sigma_B"], "stress"),
                           sigma_S=to_si(raw["sigma_S"], "stress"), d_B=to_si(raw.get("d_B", 16), "length"),
                           source=str(raw.get("source", "")))
+
+
+def minimum_of(raw: dict) -> tuple[float, float] | None:
+    """(Sut, Sy) in Pa of a library entry's ``minimum:`` block, or None."""
+    mn = raw.get("minimum")
+    if not mn:
+        return None
+    return to_si(mn["Sut"], "stress"), to_si(mn["Sy"], "stress")

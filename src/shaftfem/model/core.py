@@ -8,7 +8,7 @@ Axes (contract): x along the shaft from its left end, y vertical up, z = x × y.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 
@@ -172,7 +172,10 @@ class Material:
 
     ``sources`` maps a property name to where its value comes from. ``cyclic``: the stable
     cyclic curve and strain-life constants (None: estimated from Sut where the local strain
-    approach needs them).
+    approach needs them). ``basis``: what Sut and Sy are, "minimum" (a specified minimum: ASTM,
+    EN), "typical" (a handbook's or a supplier's typical value, not guaranteed) or "unstated" (an
+    inline material that does not say); ``minimum``: the specified minimum (Sut, Sy) of a material
+    whose values are typical, with ``minimum_source``.
     """
 
     name: str
@@ -187,6 +190,16 @@ class Material:
     group: str = "steel"          # FKM material group (strength.support.FKM_GROUPS): notch support
     cyclic: CyclicProperties | None = None
     din743: Din743Material | None = None  # DIN 743-3 class and strengths (None: not given)
+    basis: str = "unstated"       # minimum | typical | unstated: what Sut, Sy are
+    minimum: tuple[float, float] | None = None   # (Sut, Sy) specified minimum, Pa, where the values are typical
+    minimum_source: str = ""
+
+    def on_minimum(self) -> "Material":
+        """This material with its specified minimum Sut and Sy (itself when it has none)."""
+        if self.minimum is None:
+            return self
+        return replace(self, name=f"{self.name} (specified minimum)", Sut=self.minimum[0], Sy=self.minimum[1],
+                       basis="minimum", minimum=None)
 
     @property
     def G(self) -> float:
