@@ -203,10 +203,13 @@ def test_closed_form_keyseat_uses_kf_from_notch():
 
 def test_thin_ligament_takes_the_thin_wall_estimate_without_fe():
     """Issue 10: a 1 mm ligament under a 2.5 mm keyseat lies outside the solid-shaft charts. Without
-    FE the charts' Kf, Kfs multiply the net section's nominal stresses (weakest bending modulus,
-    Bredt's torsion of the ligament), derived here from assess.static.net_section; the charts on
-    the full section are kept beside it, and the method says the FE must confirm."""
+    FE the thin-wall estimate takes the charts' peak referred to the net section, never below the
+    net section's own stress (issue 28: Kf on the net section counted the cut twice): max(Kf·σ_full,
+    σ_net), max(Kfs·τ_full, τ_net) with the net section's weakest bending modulus and Bredt's
+    torsion of the ligament, derived here from assess.static.net_section; the charts on the full
+    section are kept beside it, and the method says the FE must confirm."""
     from shaftfem.assess.static import net_section
+    from shaftfem.strength.section import section_moduli
 
     model = make_model(fatigue_settings=FatigueSettings(cycle=("s1", "s2")), keyseats=(KEYSEAT,))
     res = fatigue.evaluate(model, FakeStatics(model))
@@ -216,7 +219,10 @@ def test_thin_ligament_takes_the_thin_wall_estimate_without_fe():
     ns = net_section(DO, DI, KEYSEAT.width, KEYSEAT.depth)
     centre = [s for s in res.sections if s.feature == "keyseat hub-a" and s.where == "centre"][0]
     assert "ligament" in centre.out_of_range and centre.nominal.startswith("net section")
-    net = hand_de_goodman(model, 0.2, +1, Kf, Kfs, moduli=(1 / ns.Z_min, ns.torsion_stress(1.0)))
+    cb, ct, _ = section_moduli(DO, DI)
+    moduli = (max(cb, 1 / (ns.Z_min * Kf)), max(ct, ns.torsion_stress(1.0) / Kfs))
+    assert moduli[1] == ns.torsion_stress(1.0) / Kfs       # the 1 mm ligament: Bredt's τ beats Kfs·τ_full
+    net = hand_de_goodman(model, 0.2, +1, Kf, Kfs, moduli=moduli)
     assert centre.fos == pytest.approx(net, rel=1e-9)
     assert centre.full_section[0] == pytest.approx(hand_de_goodman(model, 0.2, +1, Kf, Kfs), rel=1e-9)
     assert centre.fos < centre.full_section[0]               # the net section only raises the stress

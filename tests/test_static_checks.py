@@ -39,7 +39,8 @@ def test_net_section_grid_is_converged():
 
 
 def test_cvt_axle_static_is_the_net_section():
-    """The review: the 1.0 mm ligament under the disc keyseats yields first, margin near 1.4 < 1.5."""
+    """The review: the 1.0 mm ligament under the disc keyseats yields first, below the required 1.5:
+    near 1.4 on bending and Bredt's torsion alone, less with the key's hoop membrane (issue 28)."""
     r = shaftfem.check(LOADCASES / "cvt_rear_axle.yaml", fe=False)
     methods = {c.method for c in r.static}
     assert {"gross section", "net section, first yield", "net section, limit load"} <= methods
@@ -47,7 +48,6 @@ def test_cvt_axle_static_is_the_net_section():
     assert gov.method == "net section, first yield" and gov.feature.startswith("keyseat disc")
     assert gov.case == "braking"
     assert r.static_fos == min(c.fos for c in r.static)
-    assert r.static_fos == pytest.approx(1.4, abs=0.03)              # the review's "near 1.4"
     # derived here: Bredt on the ligament under the braking torque, the moment at the disc keyseat end
     T = 153.58
     tau = T / (2 * math.pi * 0.01425**2 * 0.001)
@@ -56,7 +56,15 @@ def test_cvt_axle_static_is_the_net_section():
     M = max(cs.at(x, s).M for x in (ks.x0, ks.x, ks.x1) for s in (-1, 1))
     sigma = M / S.net_section(0.032, 0.025, 0.004, 0.0025).Z_min
     assert gov.tau == pytest.approx(tau, rel=1e-9)
-    assert r.static_fos == pytest.approx(r.model.material.Sy / math.hypot(sigma, math.sqrt(3) * tau), rel=1e-9)
+    without_hoop = r.model.material.Sy / math.hypot(sigma, math.sqrt(3) * tau)
+    assert without_hoop == pytest.approx(1.4, abs=0.03)              # the review's "near 1.4"
+    # the key's hoop membrane: one key (the paper file's sharing: 1) presses F = 2T/d on its flank over
+    # the bearing length l - b = 41 mm; the ligament carries f/2 as hoop tension, f = F/l_b, t = 1 mm
+    hoop = 0.5 * (2 * T / 0.032 / 0.041) / 0.001
+    vm = math.sqrt(sigma**2 + sigma * hoop + hoop**2 + 3 * tau**2)
+    assert gov.feature == "keyseat disc-a"                           # disc-b carries no key force (sharing 1)
+    assert r.static_fos == pytest.approx(r.model.material.Sy / vm, rel=1e-9)
+    assert r.static_fos == pytest.approx(1.19, abs=0.005)
     assert {c.name: c.passed for c in r.checks}["static"] is False
     # the gross section, the paper's reading, stays 4.16 (README)
     assert next(c.fos for c in r.static if c.method == "gross section") == pytest.approx(4.16, abs=0.005)
@@ -68,6 +76,7 @@ def test_limit_load_under_pure_torsion_is_the_plastic_wall():
     d["cases"] = {"drive": {"loads": [{"name": "hub-a", "x": 300, "width": 40, "torque": 100},
                                       {"name": "end", "x": 590, "width": 20, "torque": -100}]}}
     d["fatigue"] = {"cycle": ["drive"]}
+    d["keys"] = []                          # the torque through the seat: no key force on the wall
     m = shaftfem.load(write_case_tmp(d))
     r = shaftfem.check(m, fe=False)
     lim = next(c for c in r.static if c.method == "net section, limit load")
@@ -78,6 +87,29 @@ def test_limit_load_under_pure_torsion_is_the_plastic_wall():
     assert lim.fos == pytest.approx(Tp / 100, rel=1e-9)
     first = next(c for c in r.static if c.method == "net section, first yield")
     assert first.fos == pytest.approx(lim.fos, rel=1e-9)      # thin wall in torsion: first yield = collapse
+
+
+def test_key_hoop_membrane_in_the_net_section():
+    """A key in the ligament's keyseat adds its hoop membrane σθ = f/(2t) (f = 2T/(d·l_b)): first yield
+    Sy/√(σθ² + 3τ²) under pure torsion, and the limit load n solves (n·T/Tp(n))² = 1 with the shear
+    yield √((Sy² − (n·σθ)²)/3) left beside it, i.e. n²(σθ² + 3τ²) = Sy² for a thin wall: the
+    limit load equals first yield here (derived: Tp = 2·A_m·t·τy, τ = T/(2·A_m·t))."""
+    d = base_case()
+    d["cases"] = {"drive": {"loads": [{"name": "hub-a", "x": 300, "width": 40, "torque": 100},
+                                      {"name": "end", "x": 590, "width": 20, "torque": -100}]}}
+    d["fatigue"] = {"cycle": ["drive"]}
+    m = shaftfem.load(write_case_tmp(d))
+    r = shaftfem.check(m, fe=False)
+    first = next(c for c in r.static if c.method == "net section, first yield")
+    lim = next(c for c in r.static if c.method == "net section, limit load")
+    ks = m.shaft.keyseats[0]
+    seg = m.shaft.segment_at(ks.x)
+    t = (seg.od - seg.id) / 2 - ks.depth
+    tau = 100 / (2 * math.pi * ((seg.od + seg.id) / 4) ** 2 * t)
+    hoop = 0.5 * (2 * 100 / seg.od / (ks.length - ks.width)) / t      # form A: l_b = l - b
+    assert first.fos == pytest.approx(m.material.Sy / math.sqrt(hoop**2 + 3 * tau**2), rel=1e-9)
+    assert lim.fos == pytest.approx(first.fos, rel=1e-9)
+    assert "hoop membrane" in first.note
 
 
 def write_case_tmp(d):

@@ -43,8 +43,9 @@ stress is reduced by q (qs for torsion): Neuber's Kf applied to the FE's own pea
 ligament's membrane stress. With notch = "full" the FE stresses are used as they are (q = 1).
 
 Closed form where the charts do not apply (a ligament thinner than the keyseat depth, r/d below
-the fit): the thin-wall estimate, the charts' Kf on the net section's nominal stresses
-(ClosedFormCheck.thin_wall), the charts on the full section kept beside it; with FE the FE governs.
+the fit): the thin-wall estimate, the charts' peak referred to the net section and never below the
+net section's own stress, max(Kf·σ_full, σ_net) (ClosedFormCheck.thin_wall), the charts on the full
+section kept beside it; with FE the FE governs.
 
 Load cycle: every section and every FE surface node takes its worst cycle among the states
 ``fatigue.cycle`` lists (default every case): each state alone and every pair (candidate_cycles).
@@ -262,7 +263,7 @@ class ClosedFormCheck:
             Kt, Kts, r, notes, why = nf.Kt, nf.Kts, nf.r, nf.notes, nf.out_of_range
             q, qs = self.q_pair(r)
         Kf, Kfs = float(fatigue_factor(Kt, q)), float(fatigue_factor(Kts, qs))
-        moduli, nominal = self.thin_wall(keyseat, seg, why)
+        moduli, nominal = self.thin_wall(keyseat, seg, why, Kf, Kfs)
         curve, marin, Sf = self.strength.at(seg.od, finish)
         crit = self.st.criterion
         at = {c: self.statics.cases[c].at(x, side) for c in self.states}
@@ -352,19 +353,27 @@ class ClosedFormCheck:
         self.last_kp = kp
         return f, states, local, float(loops.life[0])
 
-    def thin_wall(self, keyseat, seg, why: str):
-        """Where a keyseat's charts do not apply: the conservative thin-wall estimate.
+    def thin_wall(self, keyseat, seg, why: str, Kf: float = 1.0, Kfs: float = 1.0):
+        """Where a keyseat's charts do not apply: the thin-wall estimate, without the double count.
 
-        The chart's Kf, Kfs (extrapolated) on the net section's nominal stresses (bending on its
-        weakest modulus, Bredt's torsion of the ligament, the net area) instead of the full
-        section's: both raise the stress, so the estimate bounds the FE peak from above (on the
-        CVT axle's 1 mm ligament the FE peak is about 1.6x the Bredt stress in torsion, against a
-        chart Kts of 4.2). Returns (moduli for de_stresses, label), or (None, "full section").
+        Peterson's K is referred to the full section (σ_peak = K·σ_full); the same peak referred to
+        the net section (bending on its weakest modulus, Bredt's torsion of the ligament) is
+        K·σ_full/σ_net, and never below the net section's own stress (K_net ≥ 1). So the estimate
+        takes max(Kf·σ_full, σ_net) for bending and max(Kfs·τ_full, τ_net) for torsion. The chart's
+        K already holds the loss of section its solid shaft's keyseat makes; K on the net section's
+        stress (the estimate before issue 28) counted the cut twice: on the CVT axle's 1 mm
+        ligament τ_net = 3.2·τ_full, so Kfs·τ_net was 2.6× the stress a torque passing the keyseat
+        gives in the FE. Here torsion takes τ_net (3.2 τ_full > Kfs·τ_full = 2.6 τ_full), bending
+        Kf·σ_full, and the FOS lies 11 % below the FE's torque-passing one (0.608 against 0.686,
+        tests/test_ligament.py). Returns (moduli for de_stresses with Kf, Kfs folded in, label), or
+        (None, "full section").
         """
         if not why or keyseat is None:
             return None, "full section"
         ns = net_section(seg.od, seg.id, keyseat.width, keyseat.depth)
-        return (1.0 / ns.Z_min, ns.torsion_stress(1.0), ns.area), "net section (thin-wall estimate)"
+        cb, ct, _ = section_moduli(seg.od, seg.id)
+        return ((max(cb, 1.0 / (ns.Z_min * Kf)), max(ct, ns.torsion_stress(1.0) / Kfs), ns.area),
+                "net section (thin-wall estimate: max(K·σ_full, σ_net))")
 
     def keyseats(self) -> list[SectionCheck]:
         out = []
@@ -1074,8 +1083,8 @@ def _evaluate(model, statics, fe_field, st: FatigueSettings) -> FatigueResult:
         why += "the FE check governs there" if outside else ""
     elif outside:
         thin = any(s.nominal != "full section" for s in outside)
-        why += ("a conservative thin-wall estimate governs there (the charts' Kf on the net section's nominal "
-                "stresses); the 3D FE check is needed to confirm" if thin else
+        why += ("a thin-wall estimate governs there (the charts' peak referred to the net section, never below "
+                "its own stress: max(Kf·σ_full, σ_net)); the 3D FE check is needed to confirm" if thin else
                 "extrapolated charts govern; the 3D FE check is needed to confirm")
         method = f"closed-form ({'thin-wall estimate' if thin else 'charts extrapolated'}: confirm with FE)"
     local = _local_summary(model, st, strength, pool, fe)

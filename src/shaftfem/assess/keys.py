@@ -25,7 +25,7 @@ from dataclasses import dataclass, field
 
 from shaftfem.assess.fatigue import candidate_cycles, cycle_states, key_fatigue
 from shaftfem.model import FatigueSettings, Key, Model
-from shaftfem.strength.keys import bearing_length, keys_carrying
+from shaftfem.strength.keys import bearing_length, key_form, keys_carrying, signed_key_torque
 
 SSY_FACTOR = 0.577  # Ssy/Sy, distortion energy
 PAPER_CRUSH_FACTOR = 1.5  # the paper's crushing allowable 1.5·Sy (DIGEST, shaft 1 keys)
@@ -119,13 +119,6 @@ def _ratio(a: float, b: float) -> float:
     return float("inf") if b == 0 else a / b
 
 
-def signed_key_torque(model: Model, key: Key, case) -> float:
-    """Σ torque of the loads whose hub seat overlaps the key group's keyseats, N·m."""
-    seats = [model.shaft.keyseat(n) for n in key.keyseats]
-    x0, x1 = min(s.x0 for s in seats), max(s.x1 for s in seats)
-    return sum(ld.torque for ld in case.loads if ld.x - ld.width / 2 < x1 and ld.x + ld.width / 2 > x0)
-
-
 def key_torque(model: Model, key: Key, case) -> float:
     """Torque magnitude the key group carries in a case, N·m."""
     return abs(signed_key_torque(model, key, case))
@@ -169,7 +162,7 @@ def check_key(model: Model, key: Key) -> KeyResult:
     d = model.shaft.segment_at(seat.x).od
     b, L, h = seat.width, seat.length, key.height
     t1 = key.t1 if key.t1 is not None else seat.depth
-    form = key.form or ("A" if seat.profile == "end-milled" else "B")
+    form = key_form(key, seat)
     l_b = bearing_length(L, b, form)
     n_eff = keys_carrying(key.n_sharing)
     res = KeyResult(key.name, d, b, h, L, t1, len(key.keyseats), key.n_sharing)

@@ -105,7 +105,7 @@ def run(model: Model, fe: bool = True, mesh: str = "default", progress=None, on_
     if model.duty is not None:
         say("duty: counting the block's cycles")
         a.duty = _timed(tm, "duty", duty_stage.evaluate, model, st, a.fatigue, a.fe_field)
-    a.static = _timed(tm, "static", static_checks, model, st, cf, a.fe_cases)
+    a.static = _timed(tm, "static", static_checks, model, st, cf, a.fe_cases, a.fe_field)
     a.din743 = _timed(tm, "din743", din743_stage.evaluate, model, st, a.fatigue)
     a.checks = checks(model, a.static_fos, keys, a.fatigue, a.dynamics)
     a.checks = din743_stage.governing_checks(a.checks, a.din743, model.required_fos)

@@ -20,9 +20,12 @@ class Check:
 def checks(model, static_fos: float, keys: dict, fatigue, dynamics) -> tuple[Check, ...]:
     """Every check of a run, in report order.
 
-    Static (the smallest static check), each key group (and its fatigue), the critical-speed margin
-    (when a drivetrain gives the operating speed), the bearing slopes against each bearing's limit,
-    fatigue and first-cycle yield (Langer).
+    Static (the smallest static check: gross and net section, FE local, and with FE the linearized
+    ligament and its shakedown), each key group (and its fatigue), the critical-speed margin (when
+    a drivetrain gives the operating speed), the bearing slopes against each bearing's limit, and
+    fatigue. No first-cycle yield (Langer) check: on an elastic FE peak at a notch local yield is
+    expected and says nothing on its own; the static checks judge yield (the linearized ligament,
+    shakedown of its range) and the fatigue stage keeps Langer's number as information.
     """
     req = model.required_fos
     out = [Check("static", static_fos, req.static)]
@@ -37,7 +40,6 @@ def checks(model, static_fos: float, keys: dict, fatigue, dynamics) -> tuple[Che
         out.append(Check("bearing slope", dynamics.slope_ratio[0], 1.0))
     if fatigue is not None:
         out.append(Check("fatigue", fatigue.fos, req.fatigue))
-        out.append(Check("first-cycle yield (Langer)", fatigue.fos_yield, req.static))
     return tuple(out)
 
 

@@ -33,7 +33,9 @@ import numpy as np
 
 from shaftfem.fe.assembly import FacetQuad, load_vector, resultant, seat_basis, solve_pattern
 from shaftfem.model import Keyseat, Model
-from shaftfem.strength.keys import keys_carrying
+from shaftfem.strength.keys import key_form, key_shares
+
+__all__ = ["Flank", "describe", "flank_loads", "flank_torque_vector", "key_shares"]
 
 PLANAR = 0.999   # |n·e_w| of a quadrature point on a flank's plane
 
@@ -48,20 +50,6 @@ class Flank:
     x1: float
     r0: float      # lowest radius of contact in the keyseat's frame (floor + fillet)
     key: str
-
-
-def key_shares(n: int) -> list[float]:
-    """Torque fractions of n keys that share a hub's torque, by the key checks' rule: one key
-    carries all (n = 1); of several, the most loaded carries 1/(n·0.75) (DIN 6892's φ = 0.75,
-    assess.keys), the others the rest equally. Sums to 1.
-
-    >>> [round(s, 4) for s in key_shares(2)]
-    [0.6667, 0.3333]
-    """
-    if n <= 1:
-        return [1.0]
-    first = 1.0 / keys_carrying(n)
-    return [first] + [(1.0 - first) / (n - 1)] * (n - 1)
 
 
 def _band(ks: Keyseat, form: str, x0: float, x1: float) -> tuple[float, float]:
@@ -81,7 +69,7 @@ def flank_loads(model: Model, hubs) -> dict[str, list[Flank]]:
         if key.fe_torque != "flank":
             continue
         seats = [model.shaft.keyseat(n) for n in key.keyseats]
-        form = key.form or ("A" if seats[0].profile == "end-milled" else "B")
+        form = key_form(key, seats[0])
         for hub in hubs:
             under = [ks for ks in seats if ks.x1 > hub.x0 and ks.x0 < hub.x1]
             if not under:

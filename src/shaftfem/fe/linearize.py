@@ -79,7 +79,7 @@ def keyseat_lines(shaft, ks, xs=None) -> list[Line]:
     R, Ri, r = seg.od / 2, seg.id / 2, ks.fillet
     yf, half = R - ks.depth, ks.width / 2
     if xs is None:
-        a, b = _straight_part(ks, seg.od)
+        a, b = straight_part(ks, seg.od)
         xs = np.linspace(a, b, N_STATIONS)
     pts = [(0.0, yf, "floor centre")]
     for side in (+1, -1):
@@ -100,7 +100,7 @@ def keyseat_lines(shaft, ks, xs=None) -> list[Line]:
     return out
 
 
-def _straight_part(ks, od: float) -> tuple[float, float]:
+def straight_part(ks, od: float) -> tuple[float, float]:
     """x range (m) of the keyseat's full-width floor, a quarter width inside it."""
     if ks.profile == "end-milled":
         a, b = ks.x0 + ks.width / 2, ks.x1 - ks.width / 2
@@ -118,12 +118,13 @@ def _to_global(x, w, yl, c, s) -> tuple:
 # --------------------------------------------------------------------------- point location
 
 
-def locate(nodes: np.ndarray, cells: np.ndarray, points: np.ndarray, k: int = 48, newton: int = 4):
+def locate(nodes: np.ndarray, cells: np.ndarray, points: np.ndarray, k: int = 12, newton: int = 4):
     """(cell index, reference coordinates ξ (n, 3)) of each point in the P2 ``cells`` (n, 10):
-    candidates are the k cells of nearest centroid, ranked by the point's barycentric coordinates
-    in their straight vertex tetrahedra; the three best are refined by Newton on the curved
-    (isoparametric) map X(ξ) = Σ N_i(ξ)·X_i, and the one the point lies deepest in is kept (a
-    point the curved surface's faceting leaves just outside keeps its slightly outside ξ).
+    candidates are the k cells of nearest centroid (4k for a point none of them holds), ranked by
+    the point's barycentric coordinates in their straight vertex tetrahedra; the three best are
+    refined by Newton on the curved (isoparametric) map X(ξ) = Σ N_i(ξ)·X_i, and the one the point
+    lies deepest in is kept (a point the curved surface's faceting leaves just outside keeps its
+    slightly outside ξ).
 
     >>> nodes = np.array([[0.0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]])
     >>> nodes = np.vstack([nodes, [(nodes[a] + nodes[b]) / 2 for a, b in _EDGES]])
@@ -135,28 +136,37 @@ def locate(nodes: np.ndarray, cells: np.ndarray, points: np.ndarray, k: int = 48
     lo, hi = points.min(0) - 1e-3, points.max(0) + 1e-3
     near = np.nonzero(np.all((V.max(1) >= lo) & (V.min(1) <= hi), axis=1))[0]
     Vn = V[near]
-    kk = min(k, len(near))
-    _, cand = cKDTree(Vn.mean(1)).query(points, kk)
-    cand = np.asarray(cand).reshape(len(points), kk)
-    A = Vn[cand]                                             # (n, k, 4, 3)
-    T = np.stack([A[:, :, 1] - A[:, :, 0], A[:, :, 2] - A[:, :, 0], A[:, :, 3] - A[:, :, 0]], axis=-1)
-    lam123 = np.linalg.solve(T, (points[:, None, :] - A[:, :, 0])[..., None])[..., 0]     # (n, k, 3)
-    depth = np.minimum(1.0 - lam123.sum(-1), lam123.min(-1))
-    top = np.argsort(-depth, axis=1)[:, :3]
-    i = np.arange(len(points))[:, None]
-    cells_top = near[cand[i, top]]                           # (n, 3)
-    xi = lam123[i, top]                                      # (n, 3, 3)
+    tree = cKDTree(Vn.mean(1))
+    top, xi = _candidates(Vn, tree, points, min(k, len(near)))
+    outside = np.minimum(1.0 - xi[:, 0].sum(-1), xi[:, 0].min(-1)) < -1e-9
+    if outside.any() and len(near) > k:
+        top[outside], xi[outside] = _candidates(Vn, tree, points[outside], min(4 * k, len(near)))
+    cells_top = near[top]                                    # (n, 3)
     X = nodes[cells[cells_top]]                              # (n, 3, 10, 3)
+    Xt = np.swapaxes(X, -1, -2)                              # (n, 3, 3, 10)
     for _ in range(newton):
         N, dN = _p2(xi.reshape(-1, 3))
-        N, dN = N.reshape(xi.shape[:2] + (10,)), dN.reshape(xi.shape[:2] + (10, 3))
-        r = np.einsum("nci,ncia->nca", N, X) - points[:, None]
-        J = np.einsum("ncia,ncid->ncad", X, dN)
-        xi = xi - np.linalg.solve(J, r[..., None])[..., 0]
+        N, dN = N.reshape(xi.shape[:2] + (10, 1)), dN.reshape(xi.shape[:2] + (10, 3))
+        r = (Xt @ N)[..., 0] - points[:, None]              # X(ξ) − p
+        xi = xi - np.linalg.solve(Xt @ dN, r[..., None])[..., 0]
     depth = np.minimum(1.0 - xi.sum(-1), xi.min(-1))
     best = np.argmax(depth, axis=1)
     j = np.arange(len(points))
     return cells_top[j, best], xi[j, best]
+
+
+def _candidates(Vn, tree, points, k):
+    """The three cells (indices into Vn) of the k nearest centroids the points lie deepest in
+    (straight vertex tetrahedra), and the points' reference coordinates in them (n, 3, 3)."""
+    _, cand = tree.query(points, k)
+    cand = np.asarray(cand).reshape(len(points), k)
+    A = Vn[cand]                                             # (n, k, 4, 3)
+    T = np.stack([A[:, :, 1] - A[:, :, 0], A[:, :, 2] - A[:, :, 0], A[:, :, 3] - A[:, :, 0]], axis=-1)
+    lam = np.linalg.solve(T, (points[:, None, :] - A[:, :, 0])[..., None])[..., 0]     # (n, k, 3)
+    depth = np.minimum(1.0 - lam.sum(-1), lam.min(-1))
+    top = np.argsort(-depth, axis=1)[:, :3]
+    i = np.arange(len(points))[:, None]
+    return cand[i, top], lam[i, top]
 
 
 def _p2(xi: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

@@ -180,7 +180,8 @@ def _static_json(a: Assessment) -> dict:
                      "sigma_von_mises_MPa": _mpa(vm)},
            "sigma_von_mises_MPa": _mpa(vm), "Sy_MPa": _mpa(a.model.material.Sy),
            "checks": [{"method": c.method, "fos": significant(c.fos), "at_mm": _mm(c.x), "case": c.case,
-                       "feature": c.feature, "sigma_MPa": _mpa(c.sigma), "tau_MPa": _mpa(c.tau), "note": c.note}
+                       "feature": c.feature, "sigma_MPa": _mpa(c.sigma), "tau_MPa": _mpa(c.tau), "note": c.note,
+                       **_line_json(c.line, a.model.material.Sy)}
                       for c in a.static]}
     if a.fe_cases:
         peak_case = max(a.fe_cases, key=lambda c: a.fe_cases[c].max_von_mises)
@@ -190,6 +191,27 @@ def _static_json(a: Assessment) -> dict:
                           "note": "elastic notch peak; a value below 1 means local yielding at the notch, "
                                   "judged by the 'FE local' check with its plastic support factor"}
     return out
+
+
+def _line_json(ln, Sy: float) -> dict:
+    """The linearized checks' governing stress classification line (assess.static.LinearizedLine):
+    membrane and membrane + bending von Mises and tensors in the line's frame (n, t, x), or the
+    shakedown range, with the limits they are held against."""
+    if ln is None:
+        return {}
+    comps = ("nn", "tt", "xx", "nt", "tx", "nx")
+    line = {"from_mm": [_mm(v) for v in ln.line.start], "to_mm": [_mm(v) for v in ln.line.end],
+            "where": ln.line.where, "thickness_mm": _mm(ln.line.t),
+            "frame": "n along the line (bore to keyseat), t = n × x, x the shaft axis"}
+    if ln.range is not None:
+        return {"range_MPa": _mpa(ln.range), "limit_MPa": _mpa(2 * Sy), "states": list(ln.states),
+                "angles_deg": [significant(math.degrees(v)) for v in ln.angles], "line": line}
+    return {"membrane_MPa": _mpa(ln.sigma_m), "membrane_bending_MPa": _mpa(ln.sigma_mb),
+            "membrane_limit_MPa": _mpa(Sy), "membrane_bending_limit_MPa": _mpa(1.5 * Sy),
+            "angle_deg": significant(math.degrees(ln.angle)),
+            "end": "bore" if ln.end == 0 else "keyseat",
+            "membrane_tensor_MPa": dict(zip(comps, (_mpa(v) for v in ln.membrane))),
+            "bending_tensor_MPa": dict(zip(comps, (_mpa(v) for v in ln.bending))), "line": line}
 
 
 @dataclass

@@ -359,13 +359,20 @@ def _results(doc: Doc, result: Result) -> None:
              + f", case '{gov.case}', x = {f_mm(_mm(gov.x))} mm. The gross section (Sy {f2(_mpa(m.material.Sy))} MPa "
              f"over the full tube's von Mises {f2(_mpa(vm))} MPa) is the paper's reading; the net section is the "
              "wall left under a keyseat (first yield: bending on the net section modulus and Bredt's torsion of the "
-             "ligament, combined by von Mises; limit load: plastic collapse of the net section); FE local: the FE "
-             "peak with FKM's plastic support factor, bounded by the limit load.")
+             "ligament and the key's hoop membrane f/(2t), combined by von Mises; limit load: plastic collapse of "
+             "the net section); FE local: the FE peak with FKM's plastic support factor, bounded by the limit load; "
+             "linearized ligament (with FE): the FE stress linearized through the wall under each keyseat (ASME "
+             "VIII-2 Annex 5-A, lines along the floor and round its fillets), membrane against Sy and membrane + "
+             "bending against 1.5·Sy (§5.2.2.4 with S = Sy/n); shakedown: the range of the linearized membrane + "
+             "bending over the load cycle against 2·Sy (§5.5.6.1). No first-cycle yield check on elastic FE peaks: "
+             "at a 0.2 mm fillet local yield is expected and says nothing on its own.")
     doc.table([Col("check"), Col("where", wrap=True), Col("case"), Col("x (mm)", "right"), Col("σ (MPa)", "right"),
                Col("τ (MPa)", "right"), Col("FOS", "right")],
-              [[c.method, c.feature or "-", c.case, f_mm(_mm(c.x)), f2(_mpa(c.sigma)), f2(_mpa(c.tau)),
+              [[c.method, (c.feature or "-") + (f", {c.line.line.where}" if c.line is not None else ""), c.case,
+                f_mm(_mm(c.x)), f2(_mpa(c.sigma)), f2(_mpa(c.tau)),
                 f_fos(_n(c.fos))] for c in result.static],
-              caption="Static checks (σ: bending or the FE peak; τ: torsion)", size=6.8,
+              caption="Static checks (σ: bending or the FE peak, the linearized membrane + bending, the shakedown "
+                      "range; τ: torsion, the linearized membrane)", size=6.8,
               highlight=lambda i: FAIL_C if result.static[i].fos < m.required_fos.static else None)
     f = result.fatigue
     doc.heading("3.5 Fatigue", 2)
@@ -377,7 +384,7 @@ def _results(doc: Doc, result: Result) -> None:
              f"at x = {f_mm(_mm(f.at_x))} mm under the cycle {' ↔ '.join(f.cycle)} (the worst of every case alone "
              f"and every pair of {', '.join(f.states)}); life {f_life(_n(f.life_cycles))} cycles; Se {f2(_mpa(f.Se))} MPa"
              + (f", fatigue strength at the design life {f2(_mpa(f.Sf))} MPa" if Sf is not None else "")
-             + (f"; first-cycle yield FOS (Langer) {f_fos(fy)}" if fy is not None else "")
+             + (f"; first-cycle yield FOS (Langer, for information: not a check) {f_fos(fy)}" if fy is not None else "")
              + ".")
     if f.local_strain is not None:
         _local_strain_text(doc, result)
@@ -822,6 +829,12 @@ def _figures(result: Result, surf) -> list[FigItem]:
     else:
         items.append(FigItem("fe_surface", f"FE von Mises contour: {_fe_note(result)}.", 0.9,
                               lambda fig: plots.fig_fe_3d(result, surf, next(iter(result.model.cases)), fig)))
+    if plots.linearized_governing(result) is not None:
+        items.append(FigItem("linearized", "Stress linearization through the ligament (ASME VIII-2 Annex 5-A): the "
+                              "governing stress classification line on the keyseat's section, and the FE stress "
+                              "through the wall along it, total, membrane and membrane + bending (the 'linearized "
+                              "ligament' check's line, case and shaft angle).", 3.0,
+                              lambda fig: plots.fig_linearized(result, fig)))
     if result.convergence is not None:
         items.append(FigItem("convergence", "Mesh convergence (--mesh converged): each keyseat's FE peak in its "
                               "largest case and the FE fatigue FOS per level of fillet refinement; at zero size the "

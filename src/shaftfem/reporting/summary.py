@@ -115,7 +115,7 @@ def summary_text(result: Result, color: bool = False) -> str:
     L += ["", "Static checks (the smallest governs):"]
     for c in result.static:
         where = f"{c.feature}, " if c.feature else ""
-        L.append(f"  {c.method:26s} {_g(c.fos):>7s}  {where}{c.case} at {_mm3(c.x)} mm")
+        L.append(f"  {c.method:26s} {_g(c.fos):>7s}  {where}{c.case} at {_mm3(c.x)} mm" + _linearized_text(c))
     f = result.fatigue
     if f is not None:
         L += ["", (f"Fatigue ({f.settings.criterion}): Se {_g(f.Se / MPA)} MPa, FOS {_g(f.fos)}, "
@@ -184,3 +184,14 @@ def din743_lines(result: Result) -> list[str]:
         L.append(f"  not valid at {s.governed_by}: {s.reasons[0]}; rely on {what}"
                  + (f" (FOS {_g(fos)})" if fos is not None else ""))
     return L
+
+
+def _linearized_text(c) -> str:
+    """The linearized checks' stresses: membrane and membrane + bending, or the shakedown range."""
+    ln = c.line
+    if ln is None:
+        return ""
+    at = f"{ln.line.where}, t {ln.line.t * 1e3:.2f} mm"
+    if ln.range is not None:
+        return f": range {_g(ln.range / MPA)} MPa ({at})"
+    return f": membrane {_g(ln.sigma_m / MPA)}, membrane + bending {_g(ln.sigma_mb / MPA)} MPa ({at})"

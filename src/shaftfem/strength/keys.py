@@ -60,3 +60,49 @@ def din6885_key(d: float) -> KeySize:
 def bearing_length(length: float, b: float, form: str) -> float:
     """The key length that carries load (m): l − b (form A), l (B), l − b/2 (C)."""
     return {"A": length - b, "B": length, "C": length - b / 2}[form]
+
+
+def key_shares(n: int) -> list[float]:
+    """Torque fractions of n keys that share a hub's torque, by the key checks' rule: one key
+    carries all (n = 1); of several, the most loaded carries 1/keys_carrying(n) (DIN 6892's φ = 0.75),
+    the others the rest equally. Sums to 1.
+
+    >>> [round(s, 4) for s in key_shares(2)]
+    [0.6667, 0.3333]
+    """
+    if n <= 1:
+        return [1.0]
+    first = 1.0 / keys_carrying(n)
+    return [first] + [(1.0 - first) / (n - 1)] * (n - 1)
+
+
+def key_form(key, keyseat) -> str:
+    """The key's form (A, B, C): as given, else A in an end-milled keyseat, B in a sled-runner one."""
+    return key.form or ("A" if keyseat.profile == "end-milled" else "B")
+
+
+def signed_key_torque(model, key, case) -> float:
+    """Σ torque (N·m) of the case's loads whose hub seat overlaps the key group's keyseats: the
+    torque that crosses those keys into the hub."""
+    seats = [model.shaft.keyseat(n) for n in key.keyseats]
+    x0, x1 = min(s.x0 for s in seats), max(s.x1 for s in seats)
+    return sum(ld.torque for ld in case.loads if ld.x - ld.width / 2 < x1 and ld.x + ld.width / 2 > x0)
+
+
+def flank_force(model, keyseat, case) -> float:
+    """The force per unit bearing length (N/m) the key in ``keyseat`` presses its loaded flank with
+    in a case: its share (:func:`key_shares` of the group's carrying keys, in the group's order) of
+    the hub's torque as the key checks take it, F = 2·T·share/d, over the key's bearing length
+    (:func:`bearing_length`). 0 for a keyseat without a key or one that carries none.
+    """
+    for key in model.keys:
+        if keyseat.name not in key.keyseats:
+            continue
+        carrying = list(key.keyseats)[:key.n_sharing]
+        if keyseat.name not in carrying:
+            return 0.0
+        share = key_shares(len(carrying))[carrying.index(keyseat.name)]
+        d = model.shaft.segment_at(keyseat.x).od
+        l_b = bearing_length(keyseat.length, keyseat.width, key_form(key, keyseat))
+        return 2 * abs(signed_key_torque(model, key, case)) * share / (d * l_b)
+    return 0.0
