@@ -12,6 +12,7 @@ import shaftfem.beam.dynamics as dynamics_stage
 import shaftfem.fe.mesh as fe_mesh
 import shaftfem.fe.system as fe_system
 from shaftfem.fe.convergence import ConvergenceStudy, Level, study
+from shaftfem.assess.basis import StrengthBasis, strength_basis
 from shaftfem.assess.keys import check_keys
 from shaftfem.assess.static import StaticCheck, static_checks
 from shaftfem.assess.verdict import Check, checks, verdict
@@ -40,6 +41,7 @@ class Assessment:
     duty: object | None = None             # assess.duty.DutyResult: damage and life of the duty block
     convergence: ConvergenceStudy | None = None  # with mesh "converged": the peaks per level, extrapolated
     din743: object | None = None           # assess.din743.Din743Result: DIN 743 beside Shigley (fatigue.standards)
+    basis: StrengthBasis | None = None     # the materials' strength basis; the checks on the minimum
     timings: dict = field(default_factory=dict)
     warnings: list = field(default_factory=list)
 
@@ -109,6 +111,7 @@ def run(model: Model, fe: bool = True, mesh: str = "default", progress=None, on_
     a.din743 = _timed(tm, "din743", din743_stage.evaluate, model, st, a.fatigue)
     a.checks = checks(model, a.static_fos, keys, a.fatigue, a.dynamics)
     a.checks = din743_stage.governing_checks(a.checks, a.din743, model.required_fos)
+    a.basis = _timed(tm, "strength_basis", strength_basis, a)
     a.racing_life = _racing_life(model, a.fatigue)
     a.warnings += _warnings(a)
     return a
@@ -123,7 +126,8 @@ def _racing_life(model: Model, fatigue) -> RacingLife | None:
 
 
 CROSS_CHECK_WARN = 0.01   # FE against the closed form at a plain station: the target is 0.5 %
-WARN_WORDS = ("do not apply", "not apply", "extrapolat", "outside", "not converged", "clamped")  # noqa: E501
+WARN_WORDS = ("do not apply", "not apply", "extrapolat", "outside", "not converged", "clamped",  # noqa: E501
+              "strength basis")
 
 
 def _warnings(a: Assessment) -> list[str]:
@@ -140,6 +144,8 @@ def _warnings(a: Assessment) -> list[str]:
                              f"{k.rel_error_with_shear:+.2%} against the closed form with shear "
                              f"({k.distance_d:.1f} diameters from the nearest disturbance)")
     notes += _convergence_notes(a.convergence)
+    if a.basis is not None and a.basis.warning:
+        notes.append(a.basis.warning)
     out = []
     for n in notes:
         if any(w in n for w in WARN_WORDS) and n not in out:

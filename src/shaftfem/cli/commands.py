@@ -118,6 +118,8 @@ def cmd_materials() -> int:
     for n in library_names():
         m = from_library(n)
         print(f"{n:28s} {m.E / 1e9:7.1f} {m.nu:5.3f} {m.Sut / 1e6:8.1f} {m.Sy / 1e6:7.1f} {m.density:6.0f}")
+        print(f"    strength basis: {m.basis}" + (f" (specified minimum Sut {m.minimum[0] / 1e6:g}, Sy "
+                                                  f"{m.minimum[1] / 1e6:g} MPa: {m.minimum_source})" if m.minimum else ""))
         for prop, src in m.sources.items():
             print(f"    {prop}: {src}")
         if m.din743 is not None:

@@ -155,6 +155,10 @@ def _model_json(a: Assessment) -> dict:
         },
         "material": {"name": mat.name, "E_MPa": _mpa(mat.E), "nu": mat.nu, "Sut_MPa": _mpa(mat.Sut),
                      "Sy_MPa": _mpa(mat.Sy), "density_kg_m3": significant(mat.density), "sources": mat.sources,
+                     "basis": mat.basis,
+                     "minimum": None if mat.minimum is None else {"Sut_MPa": _mpa(mat.minimum[0]),
+                                                                  "Sy_MPa": _mpa(mat.minimum[1]),
+                                                                  "source": mat.minimum_source},
                      **({"din743": din743_material_json(mat.din743)} if mat.din743 is not None else {})},
         "surface": m.surface,
         "surfaces": ({"outer": m.surface, "bore": m.surface, "keyseat": m.surface} if m.finish is None else
@@ -263,6 +267,8 @@ def build(a: Assessment, source: Path | None = None) -> dict:
         "static": _static_json(a),
         "timings_s": dict(a.timings),
     }
+    if a.basis is not None:
+        res["strength_basis"] = basis_json(a.basis)
     res["fatigue"] = fatigue_json(a.fatigue, a.model)
     _life_hours(a, res["fatigue"])
     if a.duty is not None:
@@ -280,6 +286,18 @@ def build(a: Assessment, source: Path | None = None) -> dict:
                                    "keyseats (the sense of the torque picks the flank), the key's lateral force "
                                    "balanced on the hub seat; radial forces act on the seat"}
     return res
+
+
+def basis_json(b) -> dict:
+    """``strength_basis``: each material's basis (minimum | typical | unstated) and, where one is
+    typical with a known minimum, every verdict check's FOS on the specified minimum beside it."""
+    return {"materials": [{"part": m.part, "material": m.material, "basis": m.basis, "Sut_MPa": _mpa(m.Sut),
+                           "Sy_MPa": _mpa(m.Sy),
+                           "minimum": None if m.minimum is None else {"Sut_MPa": _mpa(m.minimum[0]),
+                                                                      "Sy_MPa": _mpa(m.minimum[1]), "source": m.source}}
+                          for m in b.materials],
+            "fos_on_minimum": {k: significant(v) for k, v in b.fos_minimum.items()},
+            "warning": b.warning or None}
 
 
 MESH_KEYS = ("nodes", "elements", "dofs", "order", "preset", "solver", "min_scaled_jacobian", "peak_tolerance",

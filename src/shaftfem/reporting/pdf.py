@@ -256,7 +256,12 @@ def _inputs(doc: Doc, result: Result) -> None:
                ["Sy, yield strength", f"{f2(_mpa(mat.Sy))} MPa", src.get("Sy", "-")],
                ["E, Young's modulus", f"{f_g(_mpa(mat.E), 6)} MPa", src.get("E", "-")],
                ["ν, Poisson's ratio", f_g(mat.nu), src.get("nu", "-")],
-               ["density", f"{f_g(_n(mat.density))} kg/m³", src.get("density", "-")]],
+               ["density", f"{f_g(_n(mat.density))} kg/m³", src.get("density", "-")],
+               ["strength basis", mat.basis, "specified minimum Sut {}, Sy {} MPa ({})".format(
+                   f2(_mpa(mat.minimum[0])), f2(_mpa(mat.minimum[1])), mat.minimum_source)
+                if mat.minimum else ("the values are a specified minimum" if mat.basis == "minimum" else
+                                     "not stated: give basis: minimum | typical" if mat.basis == "unstated" else
+                                     "typical values; no specified minimum known")]],
               caption=f"Material: {mat.name}")
     doc.para(f"Surface finish: {m.surface}; reliability {f_g(m.reliability, 6)}.")
     doc.heading("2.3 Loads", 2)
