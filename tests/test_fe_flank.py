@@ -75,8 +75,8 @@ def test_flank_torque_patterns_are_pure_torques(solved):
     for key, want in ((("drive", "T"), 1.0), (("drive", "T-"), -1.0)):
         res = R.T @ system.F[:, system.keys.index(key)]
         assert res == pytest.approx([0, 0, 0, want, 0, 0], abs=1e-9)
-    assert "flank of keyseat k" in field.info["torque_input"]["drive"]
-    assert "no key" in field.info["torque_input"]["out"]
+    assert field.info["torque_input"]["drive"].startswith("uniform flank: keyseat k (drive key, 100% of the torque")
+    assert field.info["torque_input"]["out"].startswith("seat: ") and "no key" in field.info["torque_input"]["out"]
 
 
 @pytest.mark.slow

@@ -34,6 +34,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from functools import lru_cache
 
 import numpy as np
 import scipy.sparse as sp
@@ -259,20 +260,22 @@ def _split(sec: KeySection, X, tri, body, curves, h_fillet) -> Section2D:
 
 
 def _shaft_curve(sec: KeySection, pt: np.ndarray) -> str:
-    """Which of the shaft's boundaries the point ``pt`` (on one of its curves) lies on."""
+    """Which of the shaft's boundaries the point ``pt`` (on one of its curves) lies on: straight
+    edges are exact in P2, arcs within their interpolation (1e-4 of the od, 1e-3 of the fillet)."""
     x, y = pt
-    tol = 1e-6 * sec.od
+    tight = 1e-9 * sec.od
     b, rf, yf = sec.width / 2, sec.fillet, sec.floor
-    if sec.id > 0 and abs(math.hypot(x, y) - sec.id / 2) < tol:
-        return "bore"
-    if abs(math.hypot(x, y) - sec.od / 2) < tol:
-        return "outer"
-    if abs(y - yf) < tol:
+    if abs(y - yf) < tight and abs(x) <= b - rf + tight:
         return "floor"
-    if y < yf + rf - tol and abs(math.hypot(abs(x) - (b - rf), y - (yf + rf)) - rf) < tol:
-        return "fillet+" if x > 0 else "fillet-"
-    if abs(abs(x) - b) < tol:
+    if abs(abs(x) - b) < tight and y >= yf + rf - tight:
         return "flank+" if x > 0 else "flank-"
+    if y <= yf + rf and abs(math.hypot(abs(x) - (b - rf), y - (yf + rf)) - rf) < 1e-3 * rf:
+        return "fillet+" if x > 0 else "fillet-"
+    r = math.hypot(x, y)
+    if sec.id > 0 and abs(r - sec.id / 2) < 1e-4 * sec.od:
+        return "bore"
+    if abs(r - sec.od / 2) < 1e-4 * sec.od:
+        return "outer"
     raise RuntimeError(f"key section: a shaft boundary point ({x * 1e3:.4g}, {y * 1e3:.4g}) mm on no known curve")
 
 
@@ -575,3 +578,175 @@ def fillet_peak(m: Section2D, u: np.ndarray, side: int = +1) -> tuple[float, np.
     s1 = max_principal(nodal_stress(m, u)[idx])
     k = int(np.argmax(s1))
     return float(s1[k]), m.nodes[idx[k]]
+
+
+# --------------------------------------------------------------------------- the shaft alone
+
+
+def shaft_dofs(m: Section2D) -> np.ndarray:
+    """The shaft body's DOFs."""
+    nodes = np.unique(m.tris[m.body == SHAFT])
+    return (2 * nodes[:, None] + np.arange(2)).ravel()
+
+
+def solve_shaft(m: Section2D, f: np.ndarray, K: sp.csr_matrix | None = None) -> np.ndarray:
+    """The shaft alone (no key, no hub) under the loads f (2n,), which must balance: u (2n,)."""
+    K = stiffness(m) if K is None else K
+    d = np.setdiff1d(shaft_dofs(m), _pins(m))
+    u = np.zeros(2 * m.n)
+    u[d] = spla.splu(K[d][:, d].tocsc(), permc_spec="MMD_AT_PLUS_A",
+                     options=dict(DiagPivotThresh=0.0, SymmetricMode=True)).solve(f[d])
+    return u
+
+
+def _edge_quad(m: Section2D, names, n_gauss: int = 4):
+    """Gauss points of the shaft's boundary edges ``names``: (edges (ne, 3), N (3, q), x (ne, q, 2),
+    outward normals (ne, q, 2), weights (ne, q))."""
+    g, wg = np.polynomial.legendre.leggauss(n_gauss)
+    s, wg = (g + 1) / 2, wg / 2
+    N, dN = _edge_p2(s)
+    e = np.vstack([m.shaft_edges[k] for k in names if k in m.shaft_edges])
+    Xe = m.nodes[e]
+    x = np.einsum("iq,eia->eqa", N, Xe)
+    tg = np.einsum("iq,eia->eqa", dN, Xe)
+    L = np.linalg.norm(tg, axis=-1)
+    nrm = np.stack([tg[..., 1], -tg[..., 0]], -1) / L[..., None]
+    # outward of the shaft: away from the centroid of the shaft's triangle on the edge
+    tri = m.tris[m.body == SHAFT]
+    cen = {}
+    for tt in tri:
+        for i, j in ((0, 1), (1, 2), (2, 0)):
+            cen[(min(tt[i], tt[j]), max(tt[i], tt[j]))] = m.nodes[tt[:3]].mean(0)
+    c = np.array([cen[(min(a, b), max(a, b))] for a, b, _ in e])
+    sgn = np.sign(np.einsum("eqa,ea->eq", nrm, x.mean(1) - c))[..., None]
+    return e, N, x, nrm * np.where(sgn == 0, 1, sgn), L * wg
+
+
+def traction_load(m: Section2D, names, traction) -> np.ndarray:
+    """Nodal forces (2n,) of a traction on the shaft's boundary edges ``names``: traction(x, n) with
+    x, n (..., 2) the Gauss points and outward normals, returning (..., 2) Pa."""
+    e, N, x, nrm, w = _edge_quad(m, names)
+    t = traction(x, nrm)
+    f = np.zeros(2 * m.n)
+    for comp in (0, 1):
+        np.add.at(f, 2 * e + comp, np.einsum("iq,eq->ei", N, t[..., comp] * w))
+    return f
+
+
+def _moment(m: Section2D, names, traction) -> tuple[float, np.ndarray]:
+    """(moment about +x (the (Y, −X) sense), force (2,)) of a traction on the shaft's edges."""
+    e, N, x, nrm, w = _edge_quad(m, names)
+    t = traction(x, nrm)
+    return float(((x[..., 1] * t[..., 0] - x[..., 0] * t[..., 1]) * w).sum()), (t * w[..., None]).sum((0, 1))
+
+
+def balancing_load(m: Section2D, force: np.ndarray) -> np.ndarray:
+    """Nodal forces of a radial pressure on the shaft's outer surface, n̂·(a·n̂_X + b·n̂_Y), with the
+    resultant ``force`` (2,) and no moment: the 2D counterpart of the 3D seat's balancing cosine
+    pressure (fe.flank)."""
+    A = np.zeros((2, 2))
+    for j, comp in enumerate((0, 1)):
+        _, F = _moment(m, ["outer"], lambda x, n, c=comp: n * n[..., c:c + 1])
+        A[:, j] = F
+    a, b = np.linalg.solve(A, force)
+    return traction_load(m, ["outer"], lambda x, n: n * (a * n[..., 0:1] + b * n[..., 1:2]))
+
+
+def uniform_flank_load(m: Section2D, t: float = 1.0) -> np.ndarray:
+    """The uniform-flank key load of torque t (N·m per m) on the shaft: uniform pressure on the flank at
+    +b/2 from its fillet to the surface (fe.flank's model), its force balanced by a radial pressure
+    on the outer surface (balancing_load), the torque by the shaft's body force."""
+    def unit(x, n):
+        return -n * np.ones_like(x[..., :1])                # pressure: traction −p·n, p = 1
+    M, F = _moment(m, ["flank+"], unit)
+    p0 = t / M
+    f = p0 * traction_load(m, ["flank+"], unit)
+    return f + balancing_load(m, -p0 * F) + torque_body_force(m, SHAFT, -t)
+
+
+@dataclass(frozen=True)
+class ContactPattern:
+    """The contact key load on a shaft: tractions (Pa) per unit torque per unit length (1 N·m per m,
+    the +T sense) at points (X, Y) (m) of the shaft's boundary in the keyseat's frame, each on one of
+    its curves ("flank+", "flank-", "floor", "outer"; the key's chamfers clear the fillets), with
+    the arc-length weight of the point (m). ``peak``: the shaft's largest principal stress on the
+    loaded fillet under it, Pa per (N·m per m), on the section mesh it came from."""
+
+    x: np.ndarray
+    t: np.ndarray
+    curve: np.ndarray
+    w: np.ndarray
+    mu: float
+    section: KeySection
+    peak: float
+    iterations: int
+
+    def traction(self, X: np.ndarray, Y: np.ndarray, curve: str, sense: int = +1) -> np.ndarray:
+        """(n, 2) traction at points (X, Y) of the shaft's ``curve``, for a unit torque of sign
+        ``sense`` (−1: the mirror image X → −X, the field of a torque of −1 N·m per m through the other
+        flank), interpolated linearly along the curve (by Y on a flank, X on the floor, the angle on
+        the surface); 0 on a curve the pattern does not touch (the fillets)."""
+        X, Y = np.asarray(X, float), np.asarray(Y, float)
+        src = {"flank+": "flank-", "flank-": "flank+"}.get(curve, curve) if sense < 0 else curve
+        on = self.curve == src
+        out = np.zeros((len(X), 2))
+        if not on.any():
+            return out
+        P, Tq = self.x[on] * np.array([sense, 1.0]), self.t[on] * np.array([sense, 1.0])
+        par = _along(curve)
+        q, o = par(P[:, 0], P[:, 1]), np.argsort(par(P[:, 0], P[:, 1]))
+        for c in (0, 1):
+            out[:, c] = np.interp(par(X, Y), q[o], Tq[o, c])
+        return out
+
+    def resultant(self) -> tuple[float, np.ndarray]:
+        """(moment about +x, force (2,)) of the pattern: 1 N·m per m and no force, to the mesh's accuracy."""
+        M = float((self.w * (self.x[:, 1] * self.t[:, 0] - self.x[:, 0] * self.t[:, 1])).sum())
+        return M, (self.t * self.w[:, None]).sum(0)
+
+
+def _along(curve: str):
+    """The coordinate along a shaft curve: Y on a flank, X on the floor, the angle on the surface."""
+    if curve.startswith("flank"):
+        return lambda X, Y: Y
+    if curve == "floor":
+        return lambda X, Y: X
+    return lambda X, Y: np.arctan2(X, Y)
+
+
+CONTACT_CURVES = ("flank+", "flank-", "floor", "outer")
+
+
+PATTERN_H_FILLET = 0.5   # the pattern's mesh at the fillets, × the fillet's radius (tests/test_keycontact.py:
+#                          the pattern of this mesh reproduces the converged contact peak within 3 % frictionless, 6 % μ 0.15)
+
+
+@lru_cache(maxsize=16)
+def contact_pattern(sec: KeySection, mu: float = 0.0, h_fillet: float | None = None) -> ContactPattern:
+    """Solve the section's contact for a unit torque per unit length and return the tractions the key
+    and the hub put on the shaft (:class:`ContactPattern`); the mesh at the fillets ``h_fillet``,
+    default PATTERN_H_FILLET × the fillet's radius. Cached per section and μ (a model's hubs of the
+    same section share it)."""
+    m = section_mesh(sec, h_fillet or PATTERN_H_FILLET * sec.fillet)
+    f = torque_body_force(m, HUB, 1.0) + torque_body_force(m, SHAFT, -1.0)
+    K = stiffness(m)
+    sol = solve(m, f, mu, K)
+    cp = sol.cp
+    on = (cp.a == SHAFT) | (cp.b == SHAFT)
+    tau_dir = np.stack([-cp.n[:, 1], cp.n[:, 0]], -1)
+    t_b = sol.p[:, None] * cp.n + sol.tau[:, None] * tau_dir        # on body b
+    t_shaft = np.where((cp.a == SHAFT)[:, None], -t_b, t_b)
+    curve = np.array([_shaft_curve(sec, x) for x in cp.x[on]])
+    peak, _ = fillet_peak(m, sol.u, +1)
+    return ContactPattern(cp.x[on], t_shaft[on], curve, cp.w[on], mu, sec, peak, sol.iterations)
+
+
+def pattern_load(m: Section2D, pat: ContactPattern, t: float = 1.0) -> np.ndarray:
+    """The contact pattern's tractions (scaled to t N·m per m) on the shaft of mesh m (any mesh of the
+    same section), plus the shaft's body force −t: the shaft alone loaded as the key and hub load it."""
+    f = np.zeros(2 * m.n)
+    for curve in CONTACT_CURVES:
+        if curve in m.shaft_edges:
+            f += t * traction_load(m, [curve], lambda x, n, c=curve: pat.traction(x[..., 0].ravel(), x[..., 1].ravel(), c)
+                                   .reshape(x.shape))
+    return f + torque_body_force(m, SHAFT, -t)

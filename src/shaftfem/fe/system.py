@@ -152,8 +152,7 @@ def build_system(model: Model, mesh: str | M.Preset = "default", progress=None, 
                 cols.append(load_vector(fm, quads[g], pats[g][c]))
                 keys.append((n, c))
         if any(ld.name == n and ld.torque != 0 for cs in model.cases.values() for ld in cs.loads):
-            torque_input[n] = describe(flanks[n]) if n in flanks else \
-                "seat surface, tangential traction (no key declared under this hub)"
+            torque_input[n] = describe(flanks[n]) if n in flanks else _seat_text(model, seat_by[g])
     F = np.empty((fm.ndofs, len(cols)), order="F")   # column-major: the solver's right-hand sides
     for j, col in enumerate(cols):
         F[:, j] = col
@@ -219,6 +218,14 @@ def solve_system(system: FESystem, solver: str = "auto", progress=None, keep_loa
                    unit_stress={k: St[i] for i, k in enumerate(keys)},
                    unit_displacement={k: Ut[i] for i, k in enumerate(keys)},
                    info=info, unit_reaction=unit_reaction, cells=_vtk_cells(fm), regions=regions)
+
+
+def _seat_text(model: Model, seat: G.Seat) -> str:
+    """fe_loads.torque_input of a hub whose torque stays on its seat: why."""
+    keyed = [k.name for k in model.keys if k.fe_torque == "seat" and any(
+        model.shaft.keyseat(n).x1 > seat.x0 and model.shaft.keyseat(n).x0 < seat.x1 for n in k.keyseats)]
+    why = f"{', '.join(keyed)}: fe_torque: seat" if keyed else "no key declared under this hub"
+    return f"seat: tangential traction on the hub seat ({why})"
 
 
 def mesh_warnings(model: Model, sm: M.ShaftMesh) -> list[str]:

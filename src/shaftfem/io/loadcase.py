@@ -25,6 +25,7 @@ from shaftfem.model import (
     Din743Settings,
     FatigueSettings,
     Finish,
+    Hub,
     InputError,
     Key,
     Keyseat,
@@ -48,7 +49,7 @@ from shaftfem.strength.support import FKM_GROUPS
 SURFACES = ("ground", "machined", "cold-drawn", "hot-rolled", "as-forged")
 PROFILES = ("end-milled", "sled-runner")
 NOTCH = ("gradient", "neuber", "full")
-FE_TORQUE = ("flank", "seat")   # how a keyed hub's torque enters the 3D model (fe.flank)
+FE_TORQUE = ("auto", "contact", "flank", "seat")   # how a keyed hub's torque enters the 3D model (fe.flank)
 
 TOP_KEYS = {"name", "description", "shaft", "material", "surface", "reliability", "supports",
             "cases", "keys", "fatigue", "required_fos", "notes", "vehicle", "drivetrain", "duty",
@@ -59,7 +60,8 @@ KEYSEAT_KEYS = {"name", "x", "length", "width", "depth", "angle", "profile", "fi
 FINISH_KEYS = ("outer", "bore", "keyseat")
 SUPPORT_KEYS = {"name", "x", "width", "axial", "type", "slope_limit"}
 CASE_KEYS = {"loads", "description"}
-LOAD_KEYS = {"name", "x", "width", "force", "torque", "axial"}
+LOAD_KEYS = {"name", "x", "width", "force", "torque", "axial", "hub"}
+HUB_KEYS = {"od", "length", "friction"}
 KEY_KEYS = {"name", "keyseats", "height", "material", "sharing", "hub_depth", "standard", "hub_material",
             "width", "t1", "form", "fe_torque"}
 KEY_STANDARDS = ("DIN 6885 A", "DIN 6885 B", "DIN 6885 C")
@@ -425,12 +427,27 @@ def read_load(node, r: Reader, p: str, L: float | None) -> Load | None:
     T = r.num(lm, "torque", "torque", p, default=0.0)
     Fx = r.num(lm, "axial", "force", p, default=0.0)
     F = _read_force(lm, r, p)
-    if None in (name, x, w, T, Fx, F):
+    hub = _read_hub(lm["hub"], r, join(p, "hub"), w) if "hub" in lm else None
+    if None in (name, x, w, T, Fx, F) or ("hub" in lm and hub is None):
         return None
     if L is not None and not _inside(x, L):
         r.bad(join(p, "x"), f"{fmt_mm(x)} lies outside the shaft (0-{L * 1e3:g} mm)")
         return None
-    return Load(name, x, w, F[0], F[1], Fx, T)
+    return Load(name, x, w, F[0], F[1], Fx, T, hub)
+
+
+def _read_hub(node, r: Reader, p: str, width: float) -> Hub | None:
+    """``hub: {od, length, friction}``: the hub's outer diameter, its bore length (default the load's
+    seat width) and the friction coefficient between key, keyseat and bore (default 0)."""
+    hm = r.mapping(node, p, HUB_KEYS, {"od"})
+    if hm is None:
+        return None
+    od = r.num(hm, "od", "length", p, positive=True)
+    length = r.num(hm, "length", "length", p, default=width, positive=True)
+    mu = r.num(hm, "friction", "dimensionless", p, default=0.0, lo=0.0, hi=1.0)
+    if None in (od, length, mu) or "od" not in hm:
+        return None
+    return Hub(od, length, mu)
 
 
 def _check_torque_balance(case: Case, r: Reader, p: str) -> None:
@@ -481,7 +498,10 @@ def read_cases(node, r: Reader, L: float | None, generated: dict | None = None) 
                 r.bad(lp, f"load '{load.name}' sits at x {fmt_mm(load.x)}, width {fmt_mm(load.width)}, but at "
                           f"{fmt_mm(prev[0])}, {fmt_mm(prev[1])} in {prev[2]}: a name means one hub seat")
                 ok = False
-            seats.setdefault(load.name, (load.x, load.width, p))
+            elif prev and len(prev) > 3 and prev[3] != load.hub and load.hub is not None and prev[3] is not None:
+                r.bad(join(lp, "hub"), f"load '{load.name}' has another hub in {prev[2]}: a name means one hub")
+                ok = False
+            seats.setdefault(load.name, (load.x, load.width, p, load.hub))
             if any(o.name == load.name for o in loads):
                 r.bad(join(lp, "name"), f"load name '{load.name}' is used twice in this case")
                 ok = False
@@ -490,7 +510,37 @@ def read_cases(node, r: Reader, L: float | None, generated: dict | None = None) 
         if len(loads) == len(raw):
             _check_torque_balance(case, r, p)
         out[str(cname)] = case
-    return out if ok else None
+    if not ok:
+        return None
+    # a hub's geometry belongs to its seat: given in one case, it holds in every case
+    hubs = {ld.name: ld.hub for c in out.values() for ld in c.loads if ld.hub is not None}
+    return {n: Case(c.name, tuple(Load(ld.name, ld.x, ld.width, ld.Fy, ld.Fz, ld.Fx, ld.torque,
+                                       hubs.get(ld.name)) for ld in c.loads), c.description)
+            for n, c in out.items()}
+
+
+def _check_hubs(cases: dict, shaft: Shaft, keys, r: Reader) -> None:
+    """A hub's bore is the shaft's diameter at its seat: its od must be larger; a key whose hub torque
+    is to enter by contact (fe_torque: contact) needs its hub's geometry."""
+    done = set()
+    for cname, case in cases.items():
+        for i, ld in enumerate(case.loads):
+            if ld.hub is None or ld.name in done:
+                continue
+            done.add(ld.name)
+            d = shaft.segment_at(ld.x).od
+            if ld.hub.od <= d + 1e-9:
+                r.bad(join(join(join("cases", cname), "loads"), i) + ".hub.od",
+                      f"hub od {fmt_mm(ld.hub.od)} is not larger than the shaft's {fmt_mm(d)} at its seat")
+    for i, k in enumerate(keys):
+        if k.fe_torque != "contact":
+            continue
+        seats = [shaft.keyseat(n) for n in k.keyseats]
+        x0, x1 = min(q.x0 for q in seats), max(q.x1 for q in seats)
+        if not any(ld.hub is not None and ld.x - ld.width / 2 < x1 and ld.x + ld.width / 2 > x0
+                   for c in cases.values() for ld in c.loads):
+            r.bad(join(join("keys", i), "fe_torque"), "contact needs the hub's geometry: give the hub's load "
+                                                       "hub: {od, length}")
 
 
 # ------------------------------------------------------------------ keys, fatigue, fos
@@ -516,7 +566,7 @@ def read_keys(node, r: Reader, shaft: Shaft | None, shaft_material: Material | N
         t1 = r.num(km, "t1", "length", p, positive=True)
         t2 = r.num(km, "hub_depth", "length", p, positive=True)
         form = r.text(km, "form", p, choices=FORMS)
-        fe_torque = r.text(km, "fe_torque", p, default="flank", choices=FE_TORQUE)
+        fe_torque = r.text(km, "fe_torque", p, default="auto", choices=FE_TORQUE)
         sharing = km.get("sharing")     # None: every key of the group, as DIN 6892 counts them
         mat = read_material(km["material"], r, join(p, "material")) if "material" in km else None
         hub = read_material(km["hub_material"], r, join(p, "hub_material")) if "hub_material" in km else None
@@ -812,6 +862,8 @@ def parse_model(data, path: Path, label: str | None = None) -> Model:
         r.bad("material", f"fatigue.standards lists din743, but {material.name!r} has no DIN 743-3 data: give "
                           "material.din743: {class, sigma_B, sigma_S, d_B} inline, or a library steel that has "
                           "them (`shaftfem materials`)")
+    if shaft is not None and cases is not None and keys is not None:
+        _check_hubs(cases, shaft, keys, r)
     if r.problems:
         raise InputError(r.problems)
     if "din743" in m and "din743" not in standards:

@@ -282,9 +282,12 @@ def build(a: Assessment, source: Path | None = None) -> dict:
         if a.convergence is not None:
             res["mesh"]["convergence"] = convergence_json(a.convergence)
         res["fe_loads"] = {"torque_input": dict(a.fe_field.info.get("torque_input", {})),
-                           "note": "a keyed hub's torque enters as uniform pressure on the loaded flank of its "
-                                   "keyseats (the sense of the torque picks the flank), the key's lateral force "
-                                   "balanced on the hub seat; radial forces act on the seat"}
+                           "note": "a keyed hub's torque enters through its keys (the sense of the torque picks "
+                                   "the loaded flank): 'contact', the tractions of key, keyseat and hub bore in "
+                                   "plane-strain contact where the hub's geometry is given (hub: {od, length}), else "
+                                   "'uniform flank', uniform pressure on the loaded flank (the upper bound), or "
+                                   "'seat' (fe_torque: seat); the key's lateral force balanced on the hub seat; "
+                                   "radial forces act on the seat"}
     return res
 
 

@@ -11,6 +11,7 @@ from shaftfem.model.core import (
                                  DutyEvent,
                                  FatigueSettings,
                                  Finish,
+                                 Hub,
                                  Key,
                                  Keyseat,
                                  Load,
@@ -24,6 +25,6 @@ from shaftfem.model.core import (
 )
 from shaftfem.model.errors import InputError, Problem
 
-__all__ = ["Case", "CyclicProperties", "Din743Material", "Din743Settings", "FatigueSettings", "Finish", "InputError",
+__all__ = ["Case", "CyclicProperties", "Din743Material", "Din743Settings", "FatigueSettings", "Finish", "Hub", "InputError",
            "Key", "Keyseat", "Load", "Material", "Model", "Problem",
            "Duty", "DutyEvent", "RequiredFos", "SNCurve", "Segment", "Shaft", "Support"]

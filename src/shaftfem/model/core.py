@@ -223,10 +223,22 @@ class Support:
 
 
 @dataclass(frozen=True)
+class Hub:
+    """The hub on a load's seat (m): outer diameter ``od``, bore length ``length`` (centred on the
+    load's x), and the Coulomb friction coefficient ``friction`` between key, keyseat and hub bore
+    (0: frictionless). With it a keyed hub's torque enters the 3D model as the contact of key,
+    keyseat and hub bore (fe.keycontact)."""
+
+    od: float
+    length: float
+    friction: float = 0.0
+
+
+@dataclass(frozen=True)
 class Load:
     """Forces (N) and torque (N·m) applied through a hub seat centred at x (m), ``width`` wide.
 
-    Fy, Fz transverse components, Fx axial, torque about +x.
+    Fy, Fz transverse components, Fx axial, torque about +x; ``hub``: the hub's geometry, if given.
     """
 
     name: str
@@ -236,6 +248,7 @@ class Load:
     Fz: float = 0.0
     Fx: float = 0.0
     torque: float = 0.0
+    hub: Hub | None = None
 
 
 @dataclass(frozen=True)
@@ -266,7 +279,9 @@ class Key:
     form: str | None = None         # A | B | C: the ends, which set the bearing length (None: from the keyseat)
     hub_material: Material | None = None  # None: the shaft's material
     t1: float | None = None         # m, the key's depth in the shaft (None: the keyseat's depth)
-    fe_torque: str = "flank"        # 3D model: the hub torque through the key's flank, or "seat" traction
+    fe_torque: str = "auto"         # 3D model: how the hub torque enters (fe.flank): "contact" (key, keyseat and
+    #                                 hub bore in contact), "flank" (uniform flank pressure), "seat" (traction on the
+    #                                 seat); "auto": contact where the hub's geometry is given, else flank
 
     @property
     def n_sharing(self) -> int:
