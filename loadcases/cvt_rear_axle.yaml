@@ -18,6 +18,10 @@
 #   10.54·0.95·3.133 = 31.37 N·m; brake Tb = 153.58 N·m at the disc (DIGEST).
 # - No chain pull, tractive or caliper forces: the paper leaves them out (DIGEST "left out" 2);
 #   loadcases/cvt_rear_axle_vehicle.yaml derives the loads from the vehicle with the full load path.
+# Hubs: the keyed hubs' outer diameter is not in the paper: 56 mm assumed (a kart hub's body for this
+#   shaft), bore length the seat's width. With it a key's torque enters the 3D model as the contact of
+#   key, keyseat and hub bore (fe_torque auto, frictionless: hub friction 0); `fe_torque: flank` on a key
+#   gives the uniform flank pressure instead, the upper bound. The hand calculation does not use it.
 name: CVT rear axle (paper shaft 3)
 shaft: ../geometry/cvt_rear_axle.yaml
 material: AISI 1020 as rolled   # DIN 743 (see the library, `shaftfem materials`): structural-steel class, the paper's
@@ -33,8 +37,8 @@ cases:
     loads:
       - {name: wheel-left,  x: 0,   width: 40, force: [-536.25, 0]}
       - {name: wheel-right, x: 880, width: 40, force: [-536.25, 0], torque: -128.785}
-      - {name: sprocket,    x: 200, width: 50, force: [-39.2, 0], torque: 128.785}
-      - {name: disc,        x: 680, width: 50, force: [-29.4, 0]}
+      - {name: sprocket,    x: 200, width: 50, hub: {od: 56}, force: [-39.2, 0], torque: 128.785}
+      - {name: disc,        x: 680, width: 50, hub: {od: 56}, force: [-29.4, 0]}
   top-speed:
     description: CVT ratio 0.95, no acceleration (the paper's fatigue start state, +31.37 N·m)
     loads:

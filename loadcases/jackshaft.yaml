@@ -9,6 +9,10 @@
 #   Mt2 = Te2·Cmax = 10.54·3.9 = 41.106 N·m; at top speed Te2·Cmin = 10.54·0.95 = 10.01 N·m
 #   (the paper's fatigue run: 41.106 -> 10 N·m).
 # - No chain pull (the paper leaves it out; loadcases/jackshaft_vehicle.yaml adds it).
+# Hubs: the keyed hubs' outer diameter is not in the paper: 40 mm assumed (a kart hub's body for this
+#   shaft), bore length the seat's width. With it a key's torque enters the 3D model as the contact of
+#   key, keyseat and hub bore (fe_torque auto, frictionless: hub friction 0); `fe_torque: flank` on a key
+#   gives the uniform flank pressure instead, the upper bound. The hand calculation does not use it.
 name: CVT jackshaft (paper shaft 2)
 shaft: ../geometry/jackshaft.yaml
 material: AISI 1020 as rolled   # DIN 743 (see the library, `shaftfem materials`): structural-steel class, the paper's
@@ -22,8 +26,8 @@ cases:
   acceleration:
     description: full CVT ratio 3.9 at 5000 rpm peak torque
     loads:
-      - {name: cvt,      x: 20,  width: 40, torque: 41.106}
-      - {name: sprocket, x: 100, width: 30, force: [-19.6, 0], torque: -41.106}
+      - {name: cvt,      x: 20,  width: 40, hub: {od: 40}, torque: 41.106}
+      - {name: sprocket, x: 100, width: 30, hub: {od: 40}, force: [-19.6, 0], torque: -41.106}
   top-speed:
     description: CVT ratio 0.95
     loads:

@@ -19,6 +19,10 @@
 #   Tb = 153.58 N·m at the disc is reacted by the right wheel.
 # - No chain pull, tractive or caliper forces: the paper leaves them out (DIGEST "left out" 2);
 #   loadcases/manual_rear_axle_vehicle.yaml derives the loads from the vehicle instead.
+# Hubs: the keyed hubs' outer diameter is not in the paper: 60 mm assumed (a kart hub's body for this
+#   shaft), bore length the seat's width. With it a key's torque enters the 3D model as the contact of
+#   key, keyseat and hub bore (fe_torque auto, frictionless: hub friction 0); `fe_torque: flank` on a key
+#   gives the uniform flank pressure instead, the upper bound. The hand calculation does not use it.
 name: Manual-gearbox rear axle (paper shaft 1)
 shaft: ../geometry/manual_rear_axle.yaml
 material: AISI 1020 as rolled   # DIN 743 (see the library, `shaftfem materials`): structural-steel class, the paper's
@@ -34,8 +38,8 @@ cases:
     loads:
       - {name: wheel-left,  x: 0,   width: 40, force: [-536.25, 0], torque: -153.02}
       - {name: wheel-right, x: 880, width: 40, force: [-536.25, 0]}
-      - {name: disc,        x: 200, width: 50, force: [-29.4, 0]}
-      - {name: sprocket,    x: 645, width: 50, force: [-39.2, 0], torque: 153.02}
+      - {name: disc,        x: 200, width: 50, hub: {od: 60}, force: [-29.4, 0]}
+      - {name: sprocket,    x: 645, width: 50, hub: {od: 60}, force: [-39.2, 0], torque: 153.02}
   braking:
     description: 0.7 g stop, all braking on the rear axle, brake torque reacted by the right wheel
     loads:

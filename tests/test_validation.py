@@ -131,6 +131,14 @@ CASES = {
     "sharing larger than the group's keys": (_set(["keys", 0, "sharing"], 2), "keys[0].sharing",
                                              "2 keys cannot share the torque of a group of 1"),
     "sharing not a whole number": (_set(["keys", 0, "sharing"], 1.5), "keys[0].sharing", "a whole number from 1 to 1"),
+    "hub no larger than the shaft": (_set(["cases", "drive", "loads", 0, "hub"], {"od": 30}),
+                                     "cases.drive.loads[0].hub.od", "is not larger than the shaft's 30 mm"),
+    "hub without od": (_set(["cases", "drive", "loads", 0, "hub"], {"length": 40}), "cases.drive.loads[0].hub.od",
+                       "missing required key"),
+    "hub friction out of range": (_set(["cases", "drive", "loads", 0, "hub"], {"od": 50, "friction": 1.5}),
+                                  "cases.drive.loads[0].hub", "must lie between"),
+    "contact key load without the hub": (_set(["keys", 0, "fe_torque"], "contact"), "keys[0].fe_torque",
+                                         "contact needs the hub's geometry"),
 }
 
 

@@ -44,8 +44,8 @@ SHAFT, KEY, HUB = 0, 1, 2
 BODY_NAMES = ("shaft", "key", "hub")
 PENALTY = 1e3            # k = PENALTY·E/h at an interface edge of length h
 MAX_ITERATIONS = 80      # active-set steps (the sets settle in 5-20)
-SPRING = 1e-9            # grounding springs on the key and the hub (× the stiffness's mean diagonal): only an
-#                          open state's rigid motion needs them; their force is below 1e-9 of the load
+SPRING = 1e-12           # grounding springs on the key and the hub (× the stiffness's mean diagonal): only an
+#                          open state's rigid motion needs them; they take about 1e-7 of the torque
 
 
 @dataclass(frozen=True)
