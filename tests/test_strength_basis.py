@@ -33,7 +33,7 @@ def test_cvt_axle_margin_on_the_minimum():
     assert [m.part for m in b.materials] == ["shaft", "key sprocket keys", "key disc keys"]
     assert b.fos["static"] == pytest.approx(r.static_fos)
     assert b.fos_minimum["static"] == pytest.approx(r.static_fos * 210 / 294.74, rel=1e-9)
-    assert b.fos_minimum["fatigue"] < b.fos["fatigue"]               # Se = 0.5·Sut·Marin follows Sut
+    assert b.fos_minimum["fatigue"] is None                          # fails already: not run again
     # the keys' SS 304 is a minimum and is the weaker part of the key's crushing: unchanged
     assert b.fos_minimum["key disc keys"] == pytest.approx(b.fos["key disc keys"], rel=1e-12)
     w = [n for n in r.warnings if n.startswith("strength basis")]
@@ -42,6 +42,19 @@ def test_cvt_axle_margin_on_the_minimum():
     js = r.to_dict()
     assert js["model"]["material"]["basis"] == "typical" and js["model"]["material"]["minimum"]["Sy_MPa"] == 210
     assert js["strength_basis"]["fos_on_minimum"]["static"] == pytest.approx(b.fos_minimum["static"], rel=1e-5)
+
+
+def test_a_passing_fatigue_check_is_run_again_on_the_minimum(tmp_path):
+    """Where fatigue passes on the typical values its margin rests on them: the check runs again on
+    the minimum (Se = 0.5·Sut·Marin follows Sut: a lower FOS)."""
+    d = base_case()
+    drive = d["cases"]["drive"]["loads"]
+    drive[0].update(force=[-300, 0], torque=30)
+    drive[1]["torque"] = -30
+    r = shaftfem.check(write_case(tmp_path, d), fe=False)
+    b = r.basis
+    assert b.fos["fatigue"] >= r.model.required_fos.fatigue
+    assert b.fos_minimum["fatigue"] < b.fos["fatigue"]
 
 
 def test_a_minimum_material_has_no_warning(tmp_path):

@@ -42,7 +42,7 @@ class StrengthBasis:
 
     materials: tuple
     fos: dict                 # verdict check name -> FOS on the strengths in use
-    fos_minimum: dict         # the same checks on the specified minimum ({} when nothing changes)
+    fos_minimum: dict         # the same checks on the specified minimum ({} when no minimum is known; None: not run)
     warning: str = ""
 
 
@@ -63,21 +63,35 @@ def on_minimum(model):
     return replace(model, material=model.material.on_minimum(), keys=keys)
 
 
+LINEARIZED = ("linearized ligament", "shakedown")   # static checks exactly proportional to Sy
+
+
 def strength_basis(a) -> StrengthBasis:
-    """The strength basis of an assessment (assess.pipeline.Assessment) after its checks ran."""
+    """The strength basis of an assessment (assess.pipeline.Assessment) after its checks ran.
+
+    On the minimum: the static checks again (the linearized ones scaled by Sy_min/Sy, which they are
+    exactly proportional to: no second linearization), the keys, and fatigue where it passes on the
+    strengths in use (the margin that rests on them; a fatigue check that fails already is not run
+    again, its FOS on the minimum is None).
+    """
     mats = _materials(a.model)
     fos = {c.name: c.fos for c in a.checks}
     typical = [m for m in mats if m.basis == "typical"]
     if not typical:
         return StrengthBasis(tuple(mats), fos, {})
-    low = [m for m in typical if m.minimum is not None]
     fos_min = {}
-    if low:
+    if any(m.minimum is not None for m in typical):
         mm = on_minimum(a.model)
-        cf = closed_form(mm, a.statics)
-        static = static_checks(mm, a.statics, cf, a.fe_cases, a.fe_field)
-        fat = fatigue_stage.evaluate(mm, a.statics, a.fe_field) if a.fatigue is not None else None
+        ratio = mm.material.Sy / a.model.material.Sy
+        static = list(static_checks(mm, a.statics, closed_form(mm, a.statics), a.fe_cases))
+        static += [replace(c, fos=c.fos * ratio) for c in a.static if c.method in LINEARIZED]
+        fat = a.fatigue
+        again = fat is not None and fat.fos >= a.model.required_fos.fatigue
+        if again:
+            fat = fatigue_stage.evaluate(mm, a.statics, a.fe_field)
         fos_min = {c.name: c.fos for c in checks(mm, min(c.fos for c in static), check_keys(mm), fat, a.dynamics)}
+        if fat is not None and not again:
+            fos_min["fatigue"] = None
     return StrengthBasis(tuple(mats), fos, fos_min, _warning(typical, fos, fos_min))
 
 
@@ -87,8 +101,11 @@ def _warning(typical, fos: dict, fos_min: dict) -> str:
                      + (f", specified minimum Sut {m.minimum[0] / 1e6:.4g}, Sy {m.minimum[1] / 1e6:.4g} MPa "
                         f"({m.source})" if m.minimum else ", no specified minimum known")
                      for m in typical)
-    changed = [(n, v, fos_min[n]) for n, v in fos.items() if n in fos_min and abs(fos_min[n] - v) > 1e-9 * abs(v)]
+    changed = [(n, v, fos_min[n]) for n, v in fos.items()
+               if fos_min.get(n) is not None and abs(fos_min[n] - v) > 1e-9 * abs(v)]
     on = ("; on the minimum: " + ", ".join(f"{n} {_g(v)} -> {_g(w)}" for n, v, w in changed)) if changed else ""
+    if "fatigue" in fos_min and fos_min["fatigue"] is None:
+        on += "; fatigue fails on the strengths in use already (not run again on the minimum)"
     return (f"strength basis: the margins rest on typical, not minimum, strengths ({what}){on}"
             + ("" if fos_min else "; the margins on a minimum may be lower"))
 

@@ -300,6 +300,9 @@ def basis_json(b) -> dict:
                                                                       "Sy_MPa": _mpa(m.minimum[1]), "source": m.source}}
                           for m in b.materials],
             "fos_on_minimum": {k: significant(v) for k, v in b.fos_minimum.items()},
+            "method": "every verdict check again with each material's specified minimum Sut and Sy (the linearized "
+                      "static checks scaled by Sy_min/Sy); fatigue only where it passes on the values in use "
+                      "(null: not run again)",
             "warning": b.warning or None}
 
 
