@@ -66,6 +66,9 @@ class Flank:
     key: str
     R: float = 0.0                      # the shaft's outer radius at the keyseat
     pattern: ContactPattern | None = None
+    height: str = "uniform"             # uniform flank only: the pressure over the flank's height, "uniform",
+    #                                     or rising linearly from zero at the floor ("surface") or at the surface
+    #                                     ("floor"): the sensitivity study's variants (studies.keyload)
 
     @property
     def model(self) -> str:
@@ -99,8 +102,9 @@ def _band(ks: Keyseat, form: str, x0: float, x1: float) -> tuple[float, float]:
     return max(a, x0), min(b, x1)
 
 
-def flank_loads(model: Model, hubs) -> dict[str, list[Flank]]:
-    """Per hub seat (fe.geometry.Seat of kind "hub"), the flanks its torque enters through."""
+def flank_loads(model: Model, hubs, height: str = "uniform") -> dict[str, list[Flank]]:
+    """Per hub seat (fe.geometry.Seat of kind "hub"), the flanks its torque enters through (``height``:
+    the uniform flank's pressure over its height, :class:`Flank`)."""
     out: dict[str, list[Flank]] = {}
     for key in model.keys:
         if key.fe_torque == "seat":
@@ -124,7 +128,7 @@ def flank_loads(model: Model, hubs) -> dict[str, list[Flank]]:
                 R = model.shaft.segment_at(ks.x).od / 2
                 pat = contact_pattern(key_section(model, key, ks, geo), geo.friction) if contact else None
                 out.setdefault(hub.name, []).append(Flank(ks, share, x0, x1, R - ks.depth + ks.fillet, key.name,
-                                                          R, pat))
+                                                          R, pat, height))
     return out
 
 
@@ -141,7 +145,9 @@ def _flank_traction(q: FacetQuad, fl: Flank, side: int) -> np.ndarray:
     _, yl, ew, _ = _local(q, fl)
     along = np.einsum("c,cfq->fq", ew, q.normals)
     on = ((-side * along) > PLANAR) & (yl >= fl.r0 - 1e-9) & (x >= fl.x0) & (x <= fl.x1)
-    return side * ew[:, None, None] * on[None]
+    h = np.clip((yl - fl.r0) / (fl.R - fl.r0), 0.0, 1.0) if fl.R > fl.r0 else np.ones_like(yl)
+    shape = {"uniform": np.ones_like(yl), "surface": h, "floor": 1.0 - h}[fl.height]
+    return side * ew[:, None, None] * (on * shape)[None]
 
 
 SURFACE_TOL = 1e-4   # × the od: a quadrature point on the shaft's surface (its facets' sag is below)
