@@ -33,7 +33,9 @@ from shaftfem.fe.crosscheck import section_resultants
 from shaftfem.fe.field import von_mises
 from shaftfem.fe.flank import flank_loads, key_shares
 from shaftfem.fe.geometry import seats
-from shaftfem.model import Case, Key, Keyseat, Load, Material, Model, Segment, Shaft, Support
+from dataclasses import replace
+
+from shaftfem.model import Case, Hub, Key, Keyseat, Load, Material, Model, Segment, Shaft, Support
 
 OD, ID, TQ = 0.032, 0.025, 60.0
 STEEL = Material("steel", E=205e9, nu=0.29, Sut=400e6, Sy=300e6, density=7850)
@@ -119,3 +121,57 @@ def test_kts_fe_stays_petersons_when_the_torque_enters_through_the_flank(solved)
     m, _, field = solved
     feats = fe_case_results(m, solve_statics(m), field)["fwd"].features["k"]
     assert feats.kts_fe is None and feats.kts_fe_case > 10
+
+
+# --------------------------------------------------------------------------- the contact key load (issue 28)
+
+HUB = Hub(0.050, 0.030, 0.0)   # the hub on "drive": od 50 mm, the seat's 30 mm
+
+
+def contact_model() -> Model:
+    m = keyed_model()
+    cases = {n: Case(c.name, tuple(replace(ld, hub=HUB) if ld.name == "drive" else ld for ld in c.loads))
+             for n, c in m.cases.items()}
+    return replace(m, cases=cases)
+
+
+@pytest.fixture(scope="module")
+def solved_contact():
+    m = contact_model()
+    system = fe.build_system(m, "default")
+    return m, system, fe.solve_system(system)
+
+
+@pytest.mark.slow
+def test_contact_key_load_is_a_pure_torque_through_its_sections(solved_contact):
+    """With the hub's geometry the key load is the section's contact (fe.keycontact): still a pure
+    unit torque (1e-9), the FE torque through every section the statics' (1 %), as the uniform model."""
+    m, system, field = solved_contact
+    R = rigid_modes(system.fm.nodes)
+    for key, want in ((("drive", "T"), 1.0), (("drive", "T-"), -1.0)):
+        assert R.T @ system.F[:, system.keys.index(key)] == pytest.approx([0, 0, 0, want, 0, 0], abs=1e-9)
+    assert field.info["torque_input"]["drive"].startswith("contact: keyseat k (drive key, 100% of the torque")
+    st = solve_statics(m)
+    for cname, case in m.cases.items():
+        S = field.stress(case)
+        for x in (0.050, 0.130, 0.160):
+            assert abs(section_resultants(field, S, x, OD, ID)[3] - st.cases[cname].at(x, +1).T) <= 0.01 * TQ
+
+
+@pytest.mark.slow
+def test_contact_peak_below_the_uniform_flank_and_on_the_loaded_side(solved, solved_contact):
+    """The uniform flank is the upper bound (measured 382 against 244 MPa here), and the contact's
+    peak, too, sits on the flank the torque's sense picks."""
+    _, _, uniform = solved
+    m, _, field = solved_contact
+    reg = field.regions["keyseat:k"]
+    X = field.nodes[reg]
+    peaks = {}
+    for cname in m.cases:
+        v = von_mises(field.stress(m.cases[cname], parts=("T",)))[reg]
+        vu = von_mises(uniform.stress(m.cases[cname], parts=("T",)))[uniform.regions["keyseat:k"]]
+        i = int(np.argmax(v))
+        peaks[cname] = (v[i], X[i, 2])
+        assert v[i] < 0.8 * vu.max()
+    assert peaks["fwd"][0] == pytest.approx(peaks["rev"][0], rel=0.05)
+    assert peaks["fwd"][1] * peaks["rev"][1] < 0

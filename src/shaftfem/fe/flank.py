@@ -44,11 +44,11 @@ from dataclasses import dataclass
 import numpy as np
 
 from shaftfem.fe.assembly import FacetQuad, load_vector, resultant, seat_basis, solve_pattern
-from shaftfem.fe.keycontact import ContactPattern, KeySection, contact_pattern
+from shaftfem.fe.keycontact import ContactPattern, KeySection, contact_pattern, start_patterns
 from shaftfem.model import Hub, Keyseat, Model
 from shaftfem.strength.keys import key_form, key_shares
 
-__all__ = ["Flank", "describe", "flank_loads", "flank_torque_vector", "key_shares"]
+__all__ = ["Flank", "describe", "flank_loads", "flank_torque_vector", "key_shares", "start_contact"]
 
 PLANAR = 0.999   # |n·e_w| of a quadrature point on a flank's plane
 
@@ -100,6 +100,26 @@ def _band(ks: Keyseat, form: str, x0: float, x1: float) -> tuple[float, float]:
     if form == "A":
         b -= ks.width / 2
     return max(a, x0), min(b, x1)
+
+
+def _contact_hubs(model: Model, hubs):
+    """(key, hub seat, Hub, keyseats under it) of every hub whose torque enters by contact."""
+    for key in model.keys:
+        if key.fe_torque not in ("auto", "contact"):
+            continue
+        seats = [model.shaft.keyseat(n) for n in key.keyseats]
+        for hub in hubs:
+            geo = hub_of(model, hub.name)
+            under = [ks for ks in seats if ks.x1 > hub.x0 and ks.x0 < hub.x1]
+            if geo is not None and under:
+                yield key, hub, geo, under[:key.n_sharing]
+
+
+def start_contact(model: Model, hubs):
+    """Start the contact solutions of the model's keyed hubs' sections (fe.keycontact.start_patterns):
+    a future to wait on before :func:`flank_loads`."""
+    return start_patterns([(key_section(model, key, ks, geo), geo.friction)
+                           for key, _, geo, under in _contact_hubs(model, hubs) for ks in under])
 
 
 def flank_loads(model: Model, hubs, height: str = "uniform") -> dict[str, list[Flank]]:

@@ -33,12 +33,14 @@ keyseat (where the hub bore pushes back).
 from __future__ import annotations
 
 import math
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
-from functools import lru_cache
 
 import numpy as np
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
+
+from shaftfem.fe.geometry import gmsh_session
 
 SHAFT, KEY, HUB = 0, 1, 2
 BODY_NAMES = ("shaft", "key", "hub")
@@ -202,8 +204,6 @@ def _sizes(gmsh, sec: KeySection, surfaces: dict, h_fillet: float) -> None:
 def section_mesh(sec: KeySection, h_fillet: float | None = None) -> Section2D:
     """Mesh the section (curved P2 triangles, ``h_fillet`` on the floor fillets, default a fifth of
     the fillet's radius) and split it into its three bodies."""
-    from shaftfem.fe.geometry import gmsh_session
-
     h_fillet = h_fillet or sec.fillet / 5
     with gmsh_session("shaftfem-key-section") as gmsh:
         surfaces = _geometry(gmsh, sec)
@@ -719,18 +719,50 @@ CONTACT_CURVES = ("flank+", "flank-", "floor", "outer")
 
 PATTERN_H_FILLET = 0.5   # the pattern's mesh at the fillets, × the fillet's radius (tests/test_keycontact.py:
 #                          the pattern of this mesh reproduces the converged contact peak within 3 % frictionless, 6 % μ 0.15)
+_PATTERNS: dict = {}     # (section, μ, h_fillet) -> ContactPattern: a model's hubs of one section share it
 
 
-@lru_cache(maxsize=16)
+def _key(sec: KeySection, mu: float, h_fillet: float | None):
+    return sec, float(mu), float(h_fillet or PATTERN_H_FILLET * sec.fillet)
+
+
 def contact_pattern(sec: KeySection, mu: float = 0.0, h_fillet: float | None = None) -> ContactPattern:
     """Solve the section's contact for a unit torque per unit length and return the tractions the key
     and the hub put on the shaft (:class:`ContactPattern`); the mesh at the fillets ``h_fillet``,
-    default PATTERN_H_FILLET × the fillet's radius. Cached per section and μ (a model's hubs of the
-    same section share it)."""
-    m = section_mesh(sec, h_fillet or PATTERN_H_FILLET * sec.fillet)
+    default PATTERN_H_FILLET × the fillet's radius. Cached per section, μ and mesh."""
+    key = _key(sec, mu, h_fillet)
+    if key not in _PATTERNS:
+        _remember(key, _pattern(section_mesh(sec, key[2]), mu))
+    return _PATTERNS[key]
+
+
+def _remember(key, pat: ContactPattern) -> None:
+    if len(_PATTERNS) >= 16:
+        _PATTERNS.pop(next(iter(_PATTERNS)))
+    _PATTERNS[key] = pat
+
+
+def start_patterns(specs):
+    """Mesh the sections of ``specs`` [(KeySection, μ)] now (gmsh is one per process) and solve their
+    contact in a thread: the 3D meshing that follows runs in gmsh's C++ and leaves the GIL, so the
+    solve takes a core the meshing leaves idle. Returns a future whose ``result()`` re-raises a
+    failure; :func:`contact_pattern` then finds the patterns cached."""
+    todo = []
+    for sec, mu in dict.fromkeys(specs):
+        key = _key(sec, mu, None)
+        if key not in _PATTERNS:
+            todo.append((key, section_mesh(sec, key[2])))
+    pool = ThreadPoolExecutor(max_workers=1, thread_name_prefix="shaftfem-key-contact")
+    fut = pool.submit(lambda: [_remember(k, _pattern(m, k[1])) for k, m in todo])
+    pool.shutdown(wait=False)
+    return fut
+
+
+def _pattern(m: Section2D, mu: float) -> ContactPattern:
+    """The contact pattern of a meshed section (:func:`contact_pattern`)."""
+    sec = m.sec
     f = torque_body_force(m, HUB, 1.0) + torque_body_force(m, SHAFT, -1.0)
-    K = stiffness(m)
-    sol = solve(m, f, mu, K)
+    sol = solve(m, f, mu, stiffness(m))
     cp = sol.cp
     on = (cp.a == SHAFT) | (cp.b == SHAFT)
     tau_dir = np.stack([-cp.n[:, 1], cp.n[:, 0]], -1)

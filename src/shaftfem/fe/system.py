@@ -71,7 +71,7 @@ from shaftfem.fe.assembly import (
     stiffness,
 )
 from shaftfem.fe.field import COMPONENTS, FEField
-from shaftfem.fe.flank import describe, flank_loads, flank_torque_vector
+from shaftfem.fe.flank import describe, flank_loads, flank_torque_vector, start_contact
 from shaftfem.fe.linsolve import Analysis, solve_constrained, start_analysis
 from shaftfem.fe.recovery import nodal_stress
 from shaftfem.model import Model
@@ -125,6 +125,9 @@ def build_system(model: Model, mesh: str | M.Preset = "default", progress=None, 
     PARDISO orders and analyses the stiffness's pattern in a thread while its values, the load
     patterns and the loads are computed (used by the first :func:`solve_system`)."""
     say = progress or (lambda msg: None)
+    t_c = time.perf_counter()
+    contact = start_contact(model, [s for s in G.seats(model) if s.kind == "hub"])   # beside the meshing
+    t_c = time.perf_counter() - t_c
     sm = M.generate(model, mesh, progress=say)
     timings = {"geometry": sm.info["timings"]["geometry"],
                "mesh": sum(v for k, v in sm.info["timings"].items() if k != "geometry")}
@@ -137,6 +140,9 @@ def build_system(model: Model, mesh: str | M.Preset = "default", progress=None, 
     seat_by = {s.group: s for s in G.seats(model)}
     quads = {g: facet_quad(fm, fm.groups[g]) for g in seat_by}
     pats = {g: seat_patterns(quads[g], seat_by[g].x) for g in seat_by}
+    t_w = time.perf_counter()
+    contact.result()
+    timings["key_contact"] = t_c + time.perf_counter() - t_w    # the section meshes and the wait for the solve
     flanks = flank_loads(model, [s for s in seat_by.values() if s.kind == "hub"])
     kq = {fl.keyseat.name: facet_quad(fm, fm.groups[G.KEYSEAT + fl.keyseat.name])
           for fls in flanks.values() for fl in fls}
