@@ -160,8 +160,8 @@ def test_contact_key_load_is_a_pure_torque_through_its_sections(solved_contact):
 
 @pytest.mark.slow
 def test_contact_peak_below_the_uniform_flank_and_on_the_loaded_side(solved, solved_contact):
-    """The uniform flank is the upper bound (measured 382 against 244 MPa here), and the contact's
-    peak, too, sits on the flank the torque's sense picks."""
+    """The uniform flank lies above the contact here (measured 382 against 244 MPa), and the
+    contact's peak, too, sits on the flank the torque's sense picks."""
     _, _, uniform = solved
     m, _, field = solved_contact
     reg = field.regions["keyseat:k"]

@@ -76,7 +76,7 @@ def test_flank_model_sensitivities(study):
         assert abs(res[label].peak("disc-a", "braking") / base - 1) < 0.05
     assert res["uniform, DIN"].peak("disc-a", "braking") / base - 1 == pytest.approx(-0.27, abs=0.05)
     assert res["seat"].peak("disc-a", "braking") / base - 1 == pytest.approx(-0.83, abs=0.05)
-    assert res["contact"].peak("disc-a", "braking") < base                  # uniform flank: the upper bound
+    assert res["contact"].peak("disc-a", "braking") < base                  # uniform flank above contact here
     assert res["contact"].torque_input["disc"].startswith("contact: keyseat disc-a (disc keys, 100% of the torque")
     assert res["uniform"].torque_input["disc"].startswith("uniform flank: keyseat disc-a")
     assert res["seat"].torque_input["disc"].startswith("seat: ")

@@ -18,8 +18,11 @@ diagrams, which shaftfem does not have, so no distribution along the key is mode
 - "uniform flank" (``fe_torque: flank``, and where no hub geometry is given): uniform pressure over
   the key's engaged depth in the shaft, from the floor fillet (the key's chamfer clears it) to the
   outer surface, p = 2T/(d·(h − t1)·l_tr) as DIN 6892 method C takes it. It ends in a step at the
-  fillet's edge, where the peak sits, and lacks where the key and hub push back: the upper bound
-  (on the CVT axle's section about 2x the contact peak, tests/test_keycontact.py).
+  fillet's edge, where the peak sits, and lacks where the key and hub push back: about 2x the
+  contact peak on the CVT axle's section (tests/test_keycontact.py) and 1.4-1.6x in 3D on the
+  paper's axles, but not a bound everywhere: on the jackshaft's 3/32 in key in its thick wall the
+  contact peak is 11 % above it, the key's corner bearing on the floor beside the fillet
+  (docs/KEYS.md).
 
 A single key's flank force F = T/r also pushes the shaft sideways; the hub balances it through its
 seat: a radial (cosine) pressure on the seat with exactly the opposite force and moment (for the
@@ -231,7 +234,7 @@ def describe(flanks: list[Flank]) -> str:
         where = (f"keyseat {fl.keyseat.name} ({fl.key}, {fl.share:.0%} of the torque, over x "
                  f"{fl.x0 * 1e3:.4g}-{fl.x1 * 1e3:.4g} mm, {(fl.x1 - fl.x0) * 1e3:.4g} mm")
         if fl.pattern is None:
-            parts.append(f"uniform flank: {where}; uniform pressure on the loaded flank, the upper bound)")
+            parts.append(f"uniform flank: {where}; uniform pressure on the loaded flank, DIN 6892 method C)")
         else:
             sec = fl.pattern.section
             mu = "frictionless" if fl.pattern.mu == 0 else f"Coulomb friction {fl.pattern.mu:g}"

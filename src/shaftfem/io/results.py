@@ -285,7 +285,7 @@ def build(a: Assessment, source: Path | None = None) -> dict:
                            "note": "a keyed hub's torque enters through its keys (the sense of the torque picks "
                                    "the loaded flank): 'contact', the tractions of key, keyseat and hub bore in "
                                    "plane-strain contact where the hub's geometry is given (hub: {od, length}), else "
-                                   "'uniform flank', uniform pressure on the loaded flank (the upper bound), or "
+                                   "'uniform flank', uniform pressure on the loaded flank (DIN 6892 method C), or "
                                    "'seat' (fe_torque: seat); the key's lateral force balanced on the hub seat; "
                                    "radial forces act on the seat"}
     return res
