@@ -65,9 +65,8 @@ def build(gmsh, args):
     key = occ.addBox(k0, yf, -B / 2, k1 - k0, H, B)
     occ.synchronize()
     kfaces_ = [abs(s) for _, s in gmsh.model.getBoundary([(3, key)], oriented=False)]
-    floor = next(s for s in kfaces_ if abs(gmsh.model.getBoundingBox(2, s)[4] - yf) < 1e-9)
-    kedges = [abs(e) for _, e in gmsh.model.getBoundary([(2, floor)], oriented=False)
-              if abs(gmsh.model.getBoundingBox(1, abs(e))[3] - gmsh.model.getBoundingBox(1, abs(e))[0]) > B]
+    floor = next(s for s in kfaces_ if abs(occ.getCenterOfMass(2, s)[1] - yf) < 1e-7)
+    kedges = [abs(e) for _, e in gmsh.model.getBoundary([(2, floor)], oriented=False) if occ.getMass(1, abs(e)) > B]
     keyv = occ.chamfer([key], kedges, [floor] * len(kedges), [RF], removeVolume=True)[0][1]
     hub = occ.cut([(3, occ.addCylinder(XH - LH / 2, 0, 0, LH, 0, 0, RH))],
                   [(3, occ.addCylinder(XH - LH / 2, 0, 0, LH, 0, 0, R))])[0]
@@ -88,8 +87,8 @@ def build(gmsh, args):
             continue
         for _, s in gmsh.model.getBoundary([(3, v)], oriented=False):
             if gmsh.model.getType(2, abs(s)) in ("Cylinder", "Torus", "BSplineSurface", "SurfaceOfRevolution"):
-                bb = gmsh.model.getBoundingBox(2, abs(s))
-                if bb[4] < yf + RF + 1e-6 and bb[1] > yf - 1e-6 and bb[5] - bb[2] < B:
+                cm = occ.getCenterOfMass(2, abs(s))
+                if yf - 1e-7 < cm[1] < yf + RF and abs(cm[2]) < B / 2:
                     fil.append(abs(s))
     kfaces = [abs(s) for v, bd in owner.items() if bd == KEY for _, s in gmsh.model.getBoundary([(3, v)], oriented=False)]
     f = gmsh.model.mesh.field
@@ -285,6 +284,13 @@ def main() -> None:
     xs, s1 = fillet_profile(nodes, S3, shaft_nodes)
     # the flank force along the key: the pressure on the shaft's loaded flank, per 2 mm of x
     p = kq * np.maximum(-(G @ U), 0.0)
+    fc = G.T @ (W * p)                                   # contact forces on every DOF
+    sd = (3 * np.nonzero(on_shaft)[0][:, None] + np.arange(3)).ravel()
+    Fs = np.zeros(3 * n)
+    Fs[sd] = fc[sd]
+    Fs = Fs.reshape(-1, 3)
+    print(f"torque the contacts put into the shaft: {(nodes[:, 1] * Fs[:, 2] - nodes[:, 2] * Fs[:, 1]).sum():.2f} N·m "
+          f"of {T}; by the flank alone {(nodes[:, 1] * Fs[:, 2] - nodes[:, 2] * Fs[:, 1])[np.abs(nodes[:, 2] - B / 2) < 1e-7].sum():.2f}")
     flank = (np.abs(xq[:, 2] - B / 2) < 1e-7) & (xq[:, 1] < R) & (xq[:, 1] > R - D)
     bins = np.arange(XH - LKS / 2, XH + LKS / 2 + 1e-9, 2 * MM)
     force = np.histogram(xq[flank, 0], bins, weights=(p * W)[flank])[0] / (2 * MM)
