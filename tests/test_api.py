@@ -86,7 +86,9 @@ def test_on_stage_fe_comes_after_the_fe_stage_and_before_fatigue(monkeypatch):
         seen.append((name, isinstance(result, Result), result.fe_field is field_, result.fatigue))
 
     shaftfem.check(LOADCASES / "jackshaft.yaml", on_stage=hook)
-    assert order == ["fe", "post", "fe", "fatigue"]
+    # the second "fatigue": the strength basis runs the passing fatigue check again on the material's
+    # specified minimum (assess.basis, issue 28), after the stage itself
+    assert order == ["fe", "post", "fe", "fatigue", "fatigue"]
     assert seen == [("fe", True, True, None)]
     seen.clear()
     shaftfem.check(LOADCASES / "jackshaft.yaml", fe=False, on_stage=hook)

@@ -239,19 +239,26 @@ def test_switching_rule():
 # ---------------------------------------------------------------- the paper's CVT axle (closed form)
 
 def test_cvt_axle_life_past_yield_closed_form(tmp_path):
-    # The review's band (issue 23): 1e3-2e4 cycles of the governing pair, 100-3000 laps; the FE run is in
-    # test_fe_paper. Here the closed form's thin-wall estimate at the disc keyseat.
-    rc, res = check_json(LOADCASES / "cvt_rear_axle.yaml", tmp_path)
+    # The review's band (issue 23) for the FE run is in test_fe_paper. Here the closed form's thin-wall
+    # estimate at the disc keyseat; since issue 28 it no longer counts the keyseat twice and its root
+    # stays elastic with Neuber's q (a stress life of 3.1e4 cycles), so the check takes notch: full
+    # (Kf = Kt, the chart's peak on the full section): the root yields, local strain 3.5e4 cycles, 3600 laps.
+    import yaml
+
+    d = yaml.safe_load((LOADCASES / "cvt_rear_axle.yaml").read_text())
+    d["shaft"] = str(LOADCASES.parent / "geometry" / "cvt_rear_axle.yaml")
+    d["fatigue"]["notch"] = "full"
+    rc, res = check_json(write_case(tmp_path, d), tmp_path)
     f = res["fatigue"]
     assert f["life_method"] == "local-strain"
-    assert 1e3 <= f["life_cycles"] <= 2e4
+    assert 1e4 <= f["life_cycles"] <= 1e5
     lsj = f["local_strain"]
     assert lsj["method"] == "neuber" and lsj["damage_parameter"] == "swt"
     assert lsj["elastic_notch_max_MPa"] > lsj["cyclic"]["cyclic_yield_MPa"]
     assert lsj["sigma_max_MPa"] < lsj["elastic_notch_max_MPa"]           # the root yielded
     assert "SAE J1099" in lsj["material_source"] and lsj["estimated"] is False
     du = f["duty"]
-    assert du["life_method"] == "local-strain" and 100 <= du["life_blocks"] <= 3000
+    assert du["life_method"] == "local-strain" and 1000 <= du["life_blocks"] <= 10000
     keys = {s["feature"]: s["life_method"] for s in f["sections"]}
     assert keys["keyseat disc-a"] == "local-strain" and keys["plain"] == "stress-life"
 
@@ -259,8 +266,8 @@ def test_cvt_axle_life_past_yield_closed_form(tmp_path):
 def test_stress_life_mode_never_reads_the_line_below_1e3(tmp_path):
     d = base_case()
     d["fatigue"]["life"] = "stress-life"
-    d["cases"]["drive"]["loads"][0]["torque"] = 600     # a hub torque that yields the keyseat root
-    d["cases"]["drive"]["loads"][1]["torque"] = -600
+    d["cases"]["drive"]["loads"][0]["torque"] = 1000    # a hub torque that yields the keyseat root (the local
+    d["cases"]["drive"]["loads"][1]["torque"] = -1000   # strain life below 1e3: 755 cycles since issue 28's thin wall)
     rc, res = check_json(write_case(tmp_path, d), tmp_path)
     f = res["fatigue"]
     assert f["life_method"] == "stress-life" and f["life_cycles"] == 1000
@@ -306,8 +313,10 @@ def test_library_cyclic_blocks_are_physical():
 
 def test_duty_counts_local_loops_with_memory(tmp_path):
     # the CVT axle's lap: 8 braking events of 44 revolutions; the big loop (acceleration <-> braking) is
-    # counted once per braking event and the revolutions' inner loops hang from the yielded root
+    # counted once per braking event and the revolutions' inner loops hang from the yielded root (notch:
+    # full: the closed form's root yields since issue 28's thin-wall estimate only with Kf = Kt)
     m = shaftfem.load(LOADCASES / "cvt_rear_axle.yaml")
+    m = dataclasses.replace(m, fatigue=dataclasses.replace(m.fatigue, notch="full"))
     res = shaftfem.check(m, fe=False)
     d = res.duty
     assert d.life_method == "local-strain" and d.local_path is not None
@@ -315,7 +324,7 @@ def test_duty_counts_local_loops_with_memory(tmp_path):
     assert big.count == pytest.approx(8.0)
     inner = [c for c in d.cycles if c.events[0] == c.events[1] and c.count > 1]
     assert inner and all(c.sigma_max_local < big.sigma_max_local * 1.0001 for c in inner)
-    assert sum(c.damage for c in inner) < 0.05 * big.damage       # relaxed: the small cycles barely count
+    assert sum(c.damage for c in inner) < 0.25 * big.damage       # relaxed: the small cycles count less (0.21)
     forced = shaftfem.check(dataclasses.replace(m, fatigue=dataclasses.replace(m.fatigue, life="stress-life")),
                             fe=False)
     assert forced.duty.life_method == "stress-life"
@@ -329,6 +338,7 @@ def test_extended_neuber_option_takes_kp_from_the_limit_load(tmp_path):
 
     d = yaml.safe_load((LOADCASES / "cvt_rear_axle.yaml").read_text())
     d["shaft"] = str(LOADCASES.parent / "geometry" / "cvt_rear_axle.yaml")
+    d["fatigue"]["notch"] = "full"              # the closed form's root yields (issue 28's thin-wall estimate)
     lives = {}
     for rule in ("neuber", "extended-neuber"):
         d["fatigue"]["notch_rule"] = rule

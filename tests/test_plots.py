@@ -140,14 +140,16 @@ def test_sn_curve_follows_the_stage_parameters(paper_results):
     assert S[2] == pytest.approx(sn["a_MPa"] * 1e3 ** sn["b"], rel=2e-4)
     assert S[3] == pytest.approx(sn["endurance_MPa"], abs=0.005)
     # a local-strain life (issue 23) is not a point of the S-N line: it is marked as a line at that life
-    assert f.life_method == "local-strain"
+    # (notch: full: the closed form's root yields since issue 28's thin-wall estimate only with Kf = Kt)
+    m = result.model
+    ls = shaftfem.check(dataclasses.replace(m, fatigue=dataclasses.replace(m.fatigue, notch="full")), fe=False)
+    assert ls.fatigue.life_method == "local-strain"
     with plots.style():
-        fig = plots.fig_sn(result)
+        fig = plots.fig_sn(ls)
     mark = [ln for ln in fig.axes[0].get_lines() if ln.get_label().startswith("local-strain life")][0]
-    assert mark.get_xdata()[0] == f.life_cycles
+    assert mark.get_xdata()[0] == ls.fatigue.life_cycles
     assert not [ln for ln in fig.axes[0].get_lines() if ln.get_label().startswith("life point")]
     # a stress-life life lies on the curve: S(life) is the life's amplitude
-    m = result.model
     sl = shaftfem.check(dataclasses.replace(m, fatigue=dataclasses.replace(m.fatigue, life="stress-life")), fe=False)
     life = sl.fatigue.life_cycles
     assert isinstance(life, float) and np.isfinite(life)

@@ -139,16 +139,17 @@ def test_catalogue_picks_the_lightest_passing_tube():
 
 
 def test_vary_id_finds_the_largest_bore():
-    # 35/28 with 2.5 mm keyseats: the static FOS is the net section's (1.0 mm ligament), 1.71; it
-    # falls as the bore grows (1.31 at 28.5 mm, 0.89 at 29 mm: the ligament thins to 0.5 mm)
+    # 35/28 with 2.5 mm keyseats: the static FOS is the net section's (1.0 mm ligament), 1.38 with the
+    # key's hoop membrane in the ligament (issue 28; 1.71 without); it falls as the bore grows (the
+    # ligament thins), so 1.5 is reached at a bore a little below 28 mm (measured 27.85 mm)
     m = load_model(LOADCASES / "manual_rear_axle.yaml")
     res = sizing.size(m, target_fos=1.5, vary="id", checks=("static",))
     assert res.od == pytest.approx(0.035) and res.limited_by == ""
-    assert 0.028 < res.id < 0.0285
+    assert 0.0275 < res.id < 0.028
     assert res.fos["static"] >= 1.5
     bigger = sizing.with_section(m, res.od, res.id + 1e-5)
     assert sizing.default_checks()(bigger)["static"] < 1.5
-    assert res.saving_kg > 0  # a larger bore than the file's 28 mm
+    assert res.saving_kg < 0  # a smaller bore than the file's 28 mm: the file's tube fails the target
     # a low target: the bore limit from the keyseats, wall = 2.5 mm depth + 0.5 mm ligament
     res2 = sizing.size(m, target_fos=0.5, vary="id", checks=("static",))
     assert res2.id == pytest.approx(0.035 - 2 * (0.0025 + 0.0005), rel=1e-9)

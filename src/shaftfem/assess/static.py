@@ -305,7 +305,7 @@ def _lin_states(model):
 
 def ligament_checks(model, fe_field, fe_cases=None) -> list[StaticCheck]:
     """"linearized ligament" and "shakedown" at every keyseat of a hollow segment (module docstring)."""
-    if fe_field is None or fe_field.cells is None:
+    if getattr(fe_field, "cells", None) is None or not getattr(fe_field, "unit_stress", None):
         return []
     Sy = model.material.Sy
     states, angles = _lin_states(model)

@@ -80,6 +80,7 @@ AISI 4340 aircraft quality:
   cyclic: {K_prime: 1655, n_prime: 0.131, sigma_f: 1758, b: -0.0977, eps_f: 2.12, c: -0.774,
            source: "Dowling, Mechanical Behavior of Materials, 4th ed., Table 14.1: AISI 4340 aircraft quality"}
   aliases: [AISI 4340]
+  basis: typical                  # one tested heat's values (Dowling), no specified minimum known here
   sources:
     strengths: "Dowling, Mechanical Behavior of Materials, 4th ed., Table 14.1: AISI 4340 aircraft quality, the tested heat's ultimate and 0.2 % yield (typical values of one heat, not minimums)"
     E: Dowling 4th ed. Table 14.1
@@ -129,6 +130,7 @@ S235:
   Sy: 235
   aliases: [S235JR, "1.0038"]
   din743: {class: structural, sigma_B: 360, sigma_S: 235, d_B: 16, source: *din743_note}
+  basis: minimum                 # DIN 743-3 Annex A: minimum values at d_B
   sources: {Sut: "DIN 743-3 Table A.1 (EN 10025-2), sigma_B at d_B", Sy: "DIN 743-3 Table A.1, sigma_S at d_B 16 mm", E: "Shigley 9th ed. Table A-5, carbon steel", nu: "Shigley 9th ed. Table A-5, carbon steel", density: "Shigley 9th ed. Table A-5, carbon steel"}
 S355:
   <<: *carbon_steel
@@ -136,6 +138,7 @@ S355:
   Sy: 355
   aliases: [S355J2, "1.0570"]
   din743: {class: structural, sigma_B: 470, sigma_S: 355, d_B: 16, source: *din743_note}
+  basis: minimum                 # DIN 743-3 Annex A: minimum values at d_B
   sources: {Sut: "DIN 743-3 Table A.1 (EN 10025-2), sigma_B at d_B", Sy: "DIN 743-3 Table A.1, sigma_S at d_B 16 mm", E: "Shigley 9th ed. Table A-5, carbon steel", nu: "Shigley 9th ed. Table A-5, carbon steel", density: "Shigley 9th ed. Table A-5, carbon steel"}
 E335:
   <<: *carbon_steel
@@ -143,6 +146,7 @@ E335:
   Sy: 335
   aliases: ["1.0060"]
   din743: {class: structural, sigma_B: 570, sigma_S: 335, d_B: 16, source: *din743_note}
+  basis: minimum                 # DIN 743-3 Annex A: minimum values at d_B
   sources: {Sut: "DIN 743-3 Table A.1 (EN 10025-2), sigma_B at d_B", Sy: "DIN 743-3 Table A.1, sigma_S at d_B 16 mm", E: "Shigley 9th ed. Table A-5, carbon steel", nu: "Shigley 9th ed. Table A-5, carbon steel", density: "Shigley 9th ed. Table A-5, carbon steel"}
 C45:
   <<: *carbon_steel
@@ -150,6 +154,7 @@ C45:
   Sy: 490
   aliases: [C45+QT, "1.0503"]
   din743: {class: quenched and tempered, sigma_B: 700, sigma_S: 490, d_B: 16, source: *din743_note}
+  basis: minimum                 # DIN 743-3 Annex A: minimum values at d_B
   sources: {Sut: "DIN 743-3 Table A.4 (EN 10083-2 +QT), sigma_B at d_B 16 mm", Sy: "DIN 743-3 Table A.4, sigma_S at d_B 16 mm", E: "Shigley 9th ed. Table A-5, carbon steel", nu: "Shigley 9th ed. Table A-5, carbon steel", density: "Shigley 9th ed. Table A-5, carbon steel"}
 C50:
   <<: *carbon_steel
@@ -157,6 +162,7 @@ C50:
   Sy: 520
   aliases: [C50+QT, "1.0540"]
   din743: {class: quenched and tempered, sigma_B: 750, sigma_S: 520, d_B: 16, source: *din743_note}
+  basis: minimum                 # DIN 743-3 Annex A: minimum values at d_B
   sources: {Sut: "DIN 743-3 Table A.4 (EN 10083-2 +QT), sigma_B at d_B 16 mm", Sy: "DIN 743-3 Table A.4, sigma_S at d_B 16 mm", E: "Shigley 9th ed. Table A-5, carbon steel", nu: "Shigley 9th ed. Table A-5, carbon steel", density: "Shigley 9th ed. Table A-5, carbon steel"}
 34CrMo4:
   <<: *carbon_steel
@@ -164,6 +170,7 @@ C50:
   Sy: 800
   aliases: [34CrMo4+QT, "1.7220"]
   din743: {class: quenched and tempered, sigma_B: 1000, sigma_S: 800, d_B: 16, source: *din743_note}
+  basis: minimum                 # DIN 743-3 Annex A: minimum values at d_B
   sources: {Sut: "DIN 743-3 Table A.4 (EN 10083-3 +QT), sigma_B at d_B 16 mm", Sy: "DIN 743-3 Table A.4, sigma_S at d_B 16 mm", E: "Shigley 9th ed. Table A-5, carbon steel", nu: "Shigley 9th ed. Table A-5, carbon steel", density: "Shigley 9th ed. Table A-5, carbon steel"}
 42CrMo4:
   <<: *carbon_steel
@@ -171,6 +178,7 @@ C50:
   Sy: 900
   aliases: [42CrMo4+QT, "1.7225"]
   din743: {class: quenched and tempered, sigma_B: 1100, sigma_S: 900, d_B: 16, source: *din743_note}
+  basis: minimum                 # DIN 743-3 Annex A: minimum values at d_B
   sources: {Sut: "DIN 743-3 Table A.4 (EN 10083-3 +QT), sigma_B at d_B 16 mm", Sy: "DIN 743-3 Table A.4, sigma_S at d_B 16 mm", E: "Shigley 9th ed. Table A-5, carbon steel", nu: "Shigley 9th ed. Table A-5, carbon steel", density: "Shigley 9th ed. Table A-5, carbon steel"}
 50CrMo4:
   <<: *carbon_steel
@@ -178,6 +186,7 @@ C50:
   Sy: 900
   aliases: [50CrMo4+QT, "1.7228"]
   din743: {class: quenched and tempered, sigma_B: 1100, sigma_S: 900, d_B: 16, source: *din743_note}
+  basis: minimum                 # DIN 743-3 Annex A: minimum values at d_B
   sources: {Sut: "DIN 743-3 Table A.4 (EN 10083-3 +QT), sigma_B at d_B 16 mm", Sy: "DIN 743-3 Table A.4, sigma_S at d_B 16 mm", E: "Shigley 9th ed. Table A-5, carbon steel", nu: "Shigley 9th ed. Table A-5, carbon steel", density: "Shigley 9th ed. Table A-5, carbon steel"}
 34CrNiMo6:
   <<: *carbon_steel
@@ -185,6 +194,7 @@ C50:
   Sy: 1000
   aliases: [34CrNiMo6+QT, "1.6582"]
   din743: {class: quenched and tempered, sigma_B: 1200, sigma_S: 1000, d_B: 16, source: *din743_note}
+  basis: minimum                 # DIN 743-3 Annex A: minimum values at d_B
   sources: {Sut: "DIN 743-3 Table A.4 (EN 10083-3 +QT), sigma_B at d_B 16 mm", Sy: "DIN 743-3 Table A.4, sigma_S at d_B 16 mm", E: "Shigley 9th ed. Table A-5, carbon steel", nu: "Shigley 9th ed. Table A-5, carbon steel", density: "Shigley 9th ed. Table A-5, carbon steel"}
 16MnCr5:
   <<: *carbon_steel
@@ -192,6 +202,7 @@ C50:
   Sy: 695
   aliases: ["1.7131"]
   din743: {class: case hardening, sigma_B: 1000, sigma_S: 695, d_B: 16, source: *din743_note}
+  basis: minimum                 # DIN 743-3 Annex A: minimum values at d_B
   sources: {Sut: "DIN 743-3 Table A.3 (EN 10084), core strength blank-hardened, at d_B 16 mm", Sy: "DIN 743-3 Table A.3, at d_B 16 mm", E: "Shigley 9th ed. Table A-5, carbon steel", nu: "Shigley 9th ed. Table A-5, carbon steel", density: "Shigley 9th ed. Table A-5, carbon steel"}
 18CrNiMo7-6:
   <<: *carbon_steel
@@ -199,6 +210,7 @@ C50:
   Sy: 850
   aliases: ["1.6587"]
   din743: {class: case hardening CrNiMo, sigma_B: 1200, sigma_S: 850, d_B: 16, source: *din743_note}
+  basis: minimum                 # DIN 743-3 Annex A: minimum values at d_B
   sources: {Sut: "DIN 743-3 Table A.3 (EN 10084), core strength blank-hardened, at d_B 16 mm", Sy: "DIN 743-3 Table A.3, at d_B 16 mm", E: "Shigley 9th ed. Table A-5, carbon steel", nu: "Shigley 9th ed. Table A-5, carbon steel", density: "Shigley 9th ed. Table A-5, carbon steel"}
 
 AISI 4130 normalized:
@@ -208,6 +220,7 @@ AISI 4130 normalized:
   Sut: 670
   Sy: 435
   aliases: [AISI 4130, "4130", chromoly]
+  basis: typical                  # MatWeb's typical values; no specified minimum known here
   # DIN 743: 4130 is EN 10083-3's 25CrMo4 (1.7218), a quenched-and-tempered steel; its K1 curves (DIN 743-2
   # eqs. (12), (14)) fall faster with size than the structural-steel ones: conservative for a normalized tube.
   din743: {class: quenched and tempered, sigma_B: 670, sigma_S: 435, d_B: 16,
