@@ -9,6 +9,10 @@
 #   Mt2 = Te2·Cmax = 10.54·3.9 = 41.106 N·m; at top speed Te2·Cmin = 10.54·0.95 = 10.01 N·m
 #   (the paper's fatigue run: 41.106 -> 10 N·m).
 # - No chain pull (the paper leaves it out; loadcases/jackshaft_vehicle.yaml adds it).
+# Hubs: the keyed hubs' outer diameter is not in the paper: 40 mm assumed (a kart hub's body for this
+#   shaft), bore length the seat's width. With it a key's torque enters the 3D model as the contact of
+#   key, keyseat and hub bore (fe_torque auto, frictionless: hub friction 0); `fe_torque: flank` on a key
+#   gives the uniform flank pressure instead, the upper bound. The hand calculation does not use it.
 name: CVT jackshaft (paper shaft 2)
 shaft: ../geometry/jackshaft.yaml
 material: AISI 1020 as rolled   # DIN 743 (see the library, `shaftfem materials`): structural-steel class, the paper's
@@ -22,16 +26,19 @@ cases:
   acceleration:
     description: full CVT ratio 3.9 at 5000 rpm peak torque
     loads:
-      - {name: cvt,      x: 20,  width: 40, torque: 41.106}
-      - {name: sprocket, x: 100, width: 30, force: [-19.6, 0], torque: -41.106}
+      - {name: cvt,      x: 20,  width: 40, hub: {od: 40}, torque: 41.106}
+      - {name: sprocket, x: 100, width: 30, hub: {od: 40}, force: [-19.6, 0], torque: -41.106}
   top-speed:
     description: CVT ratio 0.95
     loads:
       - {name: cvt,      x: 20,  width: 40, torque: 10.013}
       - {name: sprocket, x: 100, width: 30, force: [-19.6, 0], torque: -10.013}
+# Keys: the paper's hand calculation (key shear 2T/(d·b·L), crushing 4T/(d·h·L)) lets ONE key of each
+# pair carry the hub's whole torque, so `sharing: 1` here; without it the two keys would share the
+# torque as DIN 6892 counts them (2 × 0.75), the default.
 keys:
-  - {name: cvt keys,      keyseats: [cvt-a, cvt-b],           height: "3/32 in", material: SS 304}
-  - {name: sprocket keys, keyseats: [sprocket-a, sprocket-b], height: "3/32 in", material: SS 304}
+  - {name: cvt keys,      keyseats: [cvt-a, cvt-b],           height: "3/32 in", material: SS 304, sharing: 1}
+  - {name: sprocket keys, keyseats: [sprocket-a, sprocket-b], height: "3/32 in", material: SS 304, sharing: 1}
 fatigue:
   cycle: all                     # the worst cycle over every case and every pair of cases
                                   # (the paper's runs cycled [acceleration, top-speed] only)

@@ -19,6 +19,10 @@
 #   Tb = 153.58 N·m at the disc is reacted by the right wheel.
 # - No chain pull, tractive or caliper forces: the paper leaves them out (DIGEST "left out" 2);
 #   loadcases/manual_rear_axle_vehicle.yaml derives the loads from the vehicle instead.
+# Hubs: the keyed hubs' outer diameter is not in the paper: 60 mm assumed (a kart hub's body for this
+#   shaft), bore length the seat's width. With it a key's torque enters the 3D model as the contact of
+#   key, keyseat and hub bore (fe_torque auto, frictionless: hub friction 0); `fe_torque: flank` on a key
+#   gives the uniform flank pressure instead, the upper bound. The hand calculation does not use it.
 name: Manual-gearbox rear axle (paper shaft 1)
 shaft: ../geometry/manual_rear_axle.yaml
 material: AISI 1020 as rolled   # DIN 743 (see the library, `shaftfem materials`): structural-steel class, the paper's
@@ -34,8 +38,8 @@ cases:
     loads:
       - {name: wheel-left,  x: 0,   width: 40, force: [-536.25, 0], torque: -153.02}
       - {name: wheel-right, x: 880, width: 40, force: [-536.25, 0]}
-      - {name: disc,        x: 200, width: 50, force: [-29.4, 0]}
-      - {name: sprocket,    x: 645, width: 50, force: [-39.2, 0], torque: 153.02}
+      - {name: disc,        x: 200, width: 50, hub: {od: 60}, force: [-29.4, 0]}
+      - {name: sprocket,    x: 645, width: 50, hub: {od: 60}, force: [-39.2, 0], torque: 153.02}
   braking:
     description: 0.7 g stop, all braking on the rear axle, brake torque reacted by the right wheel
     loads:
@@ -52,9 +56,12 @@ cases:
       - {name: wheel-right, x: 880, width: 40, force: [-536.25, 0]}
       - {name: disc,        x: 200, width: 50, force: [-29.4, 0]}
       - {name: sprocket,    x: 645, width: 50, force: [-39.2, 0], torque: 51.64}
+# Keys: the paper's hand calculation (key shear 2T/(d·b·L), crushing 4T/(d·h·L)) lets ONE key of each
+# pair carry the hub's whole torque, so `sharing: 1` here; without it the two keys would share the
+# torque as DIN 6892 counts them (2 × 0.75), the default.
 keys:
-  - {name: sprocket keys, keyseats: [sprocket-a, sprocket-b], standard: DIN 6885 A, width: 4, height: 4, t1: 2.5, material: SS 304}
-  - {name: disc keys,     keyseats: [disc-a, disc-b], standard: DIN 6885 A, width: 4, height: 4, t1: 2.5, material: SS 304}
+  - {name: sprocket keys, keyseats: [sprocket-a, sprocket-b], standard: DIN 6885 A, width: 4, height: 4, t1: 2.5, material: SS 304, sharing: 1}
+  - {name: disc keys,     keyseats: [disc-a, disc-b], standard: DIN 6885 A, width: 4, height: 4, t1: 2.5, material: SS 304, sharing: 1}
 fatigue:
   # The paper cycled the torque 153 -> 51.64 N·m (1st -> 5th gear) with bending held (rotating: false).
   # A rotating axle sees its bending fully reversed every revolution: rotating: true is the physical case.

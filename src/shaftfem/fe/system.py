@@ -71,7 +71,7 @@ from shaftfem.fe.assembly import (
     stiffness,
 )
 from shaftfem.fe.field import COMPONENTS, FEField
-from shaftfem.fe.flank import describe, flank_loads, flank_torque_vector
+from shaftfem.fe.flank import describe, flank_loads, flank_torque_vector, start_contact
 from shaftfem.fe.linsolve import Analysis, solve_constrained, start_analysis
 from shaftfem.fe.recovery import nodal_stress
 from shaftfem.model import Model
@@ -125,6 +125,9 @@ def build_system(model: Model, mesh: str | M.Preset = "default", progress=None, 
     PARDISO orders and analyses the stiffness's pattern in a thread while its values, the load
     patterns and the loads are computed (used by the first :func:`solve_system`)."""
     say = progress or (lambda msg: None)
+    t_c = time.perf_counter()
+    contact = start_contact(model, [s for s in G.seats(model) if s.kind == "hub"])   # beside the meshing
+    t_c = time.perf_counter() - t_c
     sm = M.generate(model, mesh, progress=say)
     timings = {"geometry": sm.info["timings"]["geometry"],
                "mesh": sum(v for k, v in sm.info["timings"].items() if k != "geometry")}
@@ -137,6 +140,9 @@ def build_system(model: Model, mesh: str | M.Preset = "default", progress=None, 
     seat_by = {s.group: s for s in G.seats(model)}
     quads = {g: facet_quad(fm, fm.groups[g]) for g in seat_by}
     pats = {g: seat_patterns(quads[g], seat_by[g].x) for g in seat_by}
+    t_w = time.perf_counter()
+    contact.result()
+    timings["key_contact"] = t_c + time.perf_counter() - t_w    # the section meshes and the wait for the solve
     flanks = flank_loads(model, [s for s in seat_by.values() if s.kind == "hub"])
     kq = {fl.keyseat.name: facet_quad(fm, fm.groups[G.KEYSEAT + fl.keyseat.name])
           for fls in flanks.values() for fl in fls}
@@ -152,8 +158,7 @@ def build_system(model: Model, mesh: str | M.Preset = "default", progress=None, 
                 cols.append(load_vector(fm, quads[g], pats[g][c]))
                 keys.append((n, c))
         if any(ld.name == n and ld.torque != 0 for cs in model.cases.values() for ld in cs.loads):
-            torque_input[n] = describe(flanks[n]) if n in flanks else \
-                "seat surface, tangential traction (no key declared under this hub)"
+            torque_input[n] = describe(flanks[n]) if n in flanks else _seat_text(model, seat_by[g])
     F = np.empty((fm.ndofs, len(cols)), order="F")   # column-major: the solver's right-hand sides
     for j, col in enumerate(cols):
         F[:, j] = col
@@ -219,6 +224,14 @@ def solve_system(system: FESystem, solver: str = "auto", progress=None, keep_loa
                    unit_stress={k: St[i] for i, k in enumerate(keys)},
                    unit_displacement={k: Ut[i] for i, k in enumerate(keys)},
                    info=info, unit_reaction=unit_reaction, cells=_vtk_cells(fm), regions=regions)
+
+
+def _seat_text(model: Model, seat: G.Seat) -> str:
+    """fe_loads.torque_input of a hub whose torque stays on its seat: why."""
+    keyed = [k.name for k in model.keys if k.fe_torque == "seat" and any(
+        model.shaft.keyseat(n).x1 > seat.x0 and model.shaft.keyseat(n).x0 < seat.x1 for n in k.keyseats)]
+    why = f"{', '.join(keyed)}: fe_torque: seat" if keyed else "no key declared under this hub"
+    return f"seat: tangential traction on the hub seat ({why})"
 
 
 def mesh_warnings(model: Model, sm: M.ShaftMesh) -> list[str]:

@@ -12,12 +12,11 @@ from pathlib import Path
 
 import shaftfem.io.materials as materials
 import shaftfem.loads.vehicle as vehicle_loads
-from shaftfem.beam.dynamics import BEARING_SLOPE_LIMITS
 from shaftfem.io.duty import read_duty
 from shaftfem.io.presets import preset, preset_names
 from shaftfem.io.reader import PLAUSIBLE, Reader, describe, fmt_mm, join
 from shaftfem.io.units import UnitProblem, to_si
-from shaftfem.io.vehicle import read_sections
+from shaftfem.io.vehicle import read_bearing_type, read_sections
 from shaftfem.io.yamlfile import read_yaml
 from shaftfem.model import (
     Case,
@@ -26,6 +25,7 @@ from shaftfem.model import (
     Din743Settings,
     FatigueSettings,
     Finish,
+    Hub,
     InputError,
     Key,
     Keyseat,
@@ -49,7 +49,7 @@ from shaftfem.strength.support import FKM_GROUPS
 SURFACES = ("ground", "machined", "cold-drawn", "hot-rolled", "as-forged")
 PROFILES = ("end-milled", "sled-runner")
 NOTCH = ("gradient", "neuber", "full")
-FE_TORQUE = ("flank", "seat")   # how a keyed hub's torque enters the 3D model (fe.flank)
+FE_TORQUE = ("auto", "contact", "flank", "seat")   # how a keyed hub's torque enters the 3D model (fe.flank)
 
 TOP_KEYS = {"name", "description", "shaft", "material", "surface", "reliability", "supports",
             "cases", "keys", "fatigue", "required_fos", "notes", "vehicle", "drivetrain", "duty",
@@ -60,7 +60,8 @@ KEYSEAT_KEYS = {"name", "x", "length", "width", "depth", "angle", "profile", "fi
 FINISH_KEYS = ("outer", "bore", "keyseat")
 SUPPORT_KEYS = {"name", "x", "width", "axial", "type", "slope_limit"}
 CASE_KEYS = {"loads", "description"}
-LOAD_KEYS = {"name", "x", "width", "force", "torque", "axial"}
+LOAD_KEYS = {"name", "x", "width", "force", "torque", "axial", "hub"}
+HUB_KEYS = {"od", "length", "friction"}
 KEY_KEYS = {"name", "keyseats", "height", "material", "sharing", "hub_depth", "standard", "hub_material",
             "width", "t1", "form", "fe_torque"}
 KEY_STANDARDS = ("DIN 6885 A", "DIN 6885 B", "DIN 6885 C")
@@ -68,11 +69,13 @@ FATIGUE_KEYS = {"cycle", "rotating", "criterion", "design_life", "sn", "notch", 
                 "temperature", "life", "damage_parameter", "notch_rule", "standards"}
 LIFE_METHODS = ("auto", "stress-life", "local-strain")
 FOS_KEYS = {"static", "fatigue", "key"}
-MATERIAL_KEYS = {"name", "E", "nu", "Sut", "Sy", "density", "sn_curve", "sources", "group", "cyclic", "din743"}
+MATERIAL_KEYS = {"name", "E", "nu", "Sut", "Sy", "density", "sn_curve", "sources", "group", "cyclic", "din743", "basis",
+                 "minimum"}
 DIN743_MATERIAL_KEYS = {"class", "sigma_B", "sigma_S", "d_B", "source"}
 DIN743_KEYS = {"case", "d_eff", "K_V", "hard_surface", "press_fits"}
 STANDARDS = ("shigley", "din743")
 FINISH_SPEC_KEYS = {"finish", "Rz"}
+BASES = ("minimum", "typical", "unstated")   # what a material's Sut and Sy are (model.Material.basis)
 
 DEFAULT_SUPPORT_WIDTH = 0.020  # m
 # Magnitudes (SI) beyond which a value is a typo, not a shaft: keeps overflow out of the solvers.
@@ -240,8 +243,36 @@ def read_material(node, r: Reader, path: str) -> Material | None:
     if group is None or ("din743" in m and din is None):
         return None
     srcs = m.get("sources") if isinstance(m.get("sources"), dict) else {"all": "given inline in the load-case file"}
+    basis = r.text(m, "basis", path, default="unstated", choices=BASES)
+    minimum, min_src = _read_minimum(m, r, path, Sut, Sy) if "minimum" in m else (None, "")
+    if basis is None or ("minimum" in m and minimum is None):
+        return None
+    if minimum is not None and basis == "minimum":
+        r.bad(join(path, "minimum"), "a material whose values are the specified minimum (basis: minimum) has no "
+                                     "other minimum: give basis: typical")
+        return None
     return Material(str(m.get("name", "inline material")), E, nu, Sut, Sy, rho, srcs, sn, group=group, cyclic=cyc,
-                    din743=din)
+                    din743=din, basis="typical" if minimum is not None and basis == "unstated" else basis,
+                    minimum=minimum, minimum_source=min_src)
+
+
+def _read_minimum(m: dict, r: Reader, path: str, Sut: float, Sy: float):
+    """``minimum: {Sut, Sy, source}`` of an inline material: (Sut, Sy) Pa and the source, or (None, "")."""
+    p = join(path, "minimum")
+    mn = r.mapping(m["minimum"], p, {"Sut", "Sy", "source"}, {"Sut", "Sy"})
+    if mn is None:
+        return None, ""
+    su, sy = r.num(mn, "Sut", "stress", p, positive=True), r.num(mn, "Sy", "stress", p, positive=True)
+    if su is None or sy is None:
+        return None, ""
+    for q, v, typ in (("Sut", su, Sut), ("Sy", sy, Sy)):
+        if v > typ + 1e-6:
+            r.bad(join(p, q), f"the minimum {v / 1e6:g} MPa lies above the material's own {typ / 1e6:g} MPa")
+            return None, ""
+    if sy > su:
+        r.bad(join(p, "Sy"), f"minimum yield {sy / 1e6:g} MPa exceeds the minimum ultimate {su / 1e6:g} MPa")
+        return None, ""
+    return (su, sy), str(mn.get("source", "given inline in the load-case file"))
 
 
 CYCLIC_KEYS = ("K_prime", "n_prime", "sigma_f", "b", "eps_f", "c")
@@ -342,7 +373,7 @@ def read_supports(node, r: Reader, L: float | None) -> list[Support] | None:
         x = r.num(sm, "x", "length", p)
         w = r.num(sm, "width", "length", p, default=DEFAULT_SUPPORT_WIDTH, positive=True)
         axial = r.flag(sm, "axial", p, False)
-        btype = r.choice(sm, "type", p, tuple(BEARING_SLOPE_LIMITS), None)
+        btype = read_bearing_type(sm, p, r)
         slope = r.num(sm, "slope_limit", "angle", p, positive=True)
         if None in (name, x, w) or ("type" in sm and btype is None) or ("slope_limit" in sm and slope is None):
             ok = False
@@ -396,12 +427,27 @@ def read_load(node, r: Reader, p: str, L: float | None) -> Load | None:
     T = r.num(lm, "torque", "torque", p, default=0.0)
     Fx = r.num(lm, "axial", "force", p, default=0.0)
     F = _read_force(lm, r, p)
-    if None in (name, x, w, T, Fx, F):
+    hub = _read_hub(lm["hub"], r, join(p, "hub"), w) if "hub" in lm else None
+    if None in (name, x, w, T, Fx, F) or ("hub" in lm and hub is None):
         return None
     if L is not None and not _inside(x, L):
         r.bad(join(p, "x"), f"{fmt_mm(x)} lies outside the shaft (0-{L * 1e3:g} mm)")
         return None
-    return Load(name, x, w, F[0], F[1], Fx, T)
+    return Load(name, x, w, F[0], F[1], Fx, T, hub)
+
+
+def _read_hub(node, r: Reader, p: str, width: float) -> Hub | None:
+    """``hub: {od, length, friction}``: the hub's outer diameter, its bore length (default the load's
+    seat width) and the friction coefficient between key, keyseat and bore (default 0)."""
+    hm = r.mapping(node, p, HUB_KEYS, {"od"})
+    if hm is None:
+        return None
+    od = r.num(hm, "od", "length", p, positive=True)
+    length = r.num(hm, "length", "length", p, default=width, positive=True)
+    mu = r.num(hm, "friction", "dimensionless", p, default=0.0, lo=0.0, hi=1.0)
+    if None in (od, length, mu) or "od" not in hm:
+        return None
+    return Hub(od, length, mu)
 
 
 def _check_torque_balance(case: Case, r: Reader, p: str) -> None:
@@ -452,7 +498,10 @@ def read_cases(node, r: Reader, L: float | None, generated: dict | None = None) 
                 r.bad(lp, f"load '{load.name}' sits at x {fmt_mm(load.x)}, width {fmt_mm(load.width)}, but at "
                           f"{fmt_mm(prev[0])}, {fmt_mm(prev[1])} in {prev[2]}: a name means one hub seat")
                 ok = False
-            seats.setdefault(load.name, (load.x, load.width, p))
+            elif prev and len(prev) > 3 and prev[3] != load.hub and load.hub is not None and prev[3] is not None:
+                r.bad(join(lp, "hub"), f"load '{load.name}' has another hub in {prev[2]}: a name means one hub")
+                ok = False
+            seats.setdefault(load.name, (load.x, load.width, p, load.hub))
             if any(o.name == load.name for o in loads):
                 r.bad(join(lp, "name"), f"load name '{load.name}' is used twice in this case")
                 ok = False
@@ -461,7 +510,37 @@ def read_cases(node, r: Reader, L: float | None, generated: dict | None = None) 
         if len(loads) == len(raw):
             _check_torque_balance(case, r, p)
         out[str(cname)] = case
-    return out if ok else None
+    if not ok:
+        return None
+    # a hub's geometry belongs to its seat: given in one case, it holds in every case
+    hubs = {ld.name: ld.hub for c in out.values() for ld in c.loads if ld.hub is not None}
+    return {n: Case(c.name, tuple(Load(ld.name, ld.x, ld.width, ld.Fy, ld.Fz, ld.Fx, ld.torque,
+                                       hubs.get(ld.name)) for ld in c.loads), c.description)
+            for n, c in out.items()}
+
+
+def _check_hubs(cases: dict, shaft: Shaft, keys, r: Reader) -> None:
+    """A hub's bore is the shaft's diameter at its seat: its od must be larger; a key whose hub torque
+    is to enter by contact (fe_torque: contact) needs its hub's geometry."""
+    done = set()
+    for cname, case in cases.items():
+        for i, ld in enumerate(case.loads):
+            if ld.hub is None or ld.name in done:
+                continue
+            done.add(ld.name)
+            d = shaft.segment_at(ld.x).od
+            if ld.hub.od <= d + 1e-9:
+                r.bad(join(join(join("cases", cname), "loads"), i) + ".hub.od",
+                      f"hub od {fmt_mm(ld.hub.od)} is not larger than the shaft's {fmt_mm(d)} at its seat")
+    for i, k in enumerate(keys):
+        if k.fe_torque != "contact":
+            continue
+        seats = [shaft.keyseat(n) for n in k.keyseats]
+        x0, x1 = min(q.x0 for q in seats), max(q.x1 for q in seats)
+        if not any(ld.hub is not None and ld.x - ld.width / 2 < x1 and ld.x + ld.width / 2 > x0
+                   for c in cases.values() for ld in c.loads):
+            r.bad(join(join("keys", i), "fe_torque"), "contact needs the hub's geometry: give the hub's load "
+                                                       "hub: {od, length}")
 
 
 # ------------------------------------------------------------------ keys, fatigue, fos
@@ -487,8 +566,8 @@ def read_keys(node, r: Reader, shaft: Shaft | None, shaft_material: Material | N
         t1 = r.num(km, "t1", "length", p, positive=True)
         t2 = r.num(km, "hub_depth", "length", p, positive=True)
         form = r.text(km, "form", p, choices=FORMS)
-        fe_torque = r.text(km, "fe_torque", p, default="flank", choices=FE_TORQUE)
-        sharing = km.get("sharing", 1)
+        fe_torque = r.text(km, "fe_torque", p, default="auto", choices=FE_TORQUE)
+        sharing = km.get("sharing")     # None: every key of the group, as DIN 6892 counts them
         mat = read_material(km["material"], r, join(p, "material")) if "material" in km else None
         hub = read_material(km["hub_material"], r, join(p, "hub_material")) if "hub_material" in km else None
         kss = r.seq(km.get("keyseats"), join(p, "keyseats"), 1) if "keyseats" in km else None
@@ -554,8 +633,12 @@ def read_keys(node, r: Reader, shaft: Shaft | None, shaft_material: Material | N
                 f"a {seat.width * 1e3:g} × {h * 1e3:g} key"
             notes.append(f"keys[{i}] ({name}): {what} in a {d * 1e3:g} mm shaft is not the DIN 6885-1 key for "
                          f"that diameter ({din.b * 1e3:g} × {din.h * 1e3:g}, t1 {din.t1 * 1e3:g} mm)")
-        if not isinstance(sharing, int) or isinstance(sharing, bool) or not 1 <= sharing <= len(kss):
-            r.bad(join(p, "sharing"), f"how many keys share the torque: a whole number from 1 to {len(kss)}")
+        if sharing is not None and (not isinstance(sharing, int) or isinstance(sharing, bool)
+                                    or not 1 <= sharing <= len(kss)):
+            what = (f"{sharing} keys cannot share the torque of a group of {len(kss)}" if isinstance(sharing, int)
+                    and not isinstance(sharing, bool) and sharing > len(kss) else f"got {describe(sharing)}")
+            r.bad(join(p, "sharing"), f"{what}: how many of the group's keys share the torque, a whole number "
+                                      f"from 1 to {len(kss)} (default all of them, as DIN 6892 counts them)")
             ok = False
             continue
         out.append(Key(name, tuple(kss), h, mat, sharing, t2, std, form, hub, t1, fe_torque))
@@ -779,6 +862,8 @@ def parse_model(data, path: Path, label: str | None = None) -> Model:
         r.bad("material", f"fatigue.standards lists din743, but {material.name!r} has no DIN 743-3 data: give "
                           "material.din743: {class, sigma_B, sigma_S, d_B} inline, or a library steel that has "
                           "them (`shaftfem materials`)")
+    if shaft is not None and cases is not None and keys is not None:
+        _check_hubs(cases, shaft, keys, r)
     if r.problems:
         raise InputError(r.problems)
     if "din743" in m and "din743" not in standards:

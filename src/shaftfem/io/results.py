@@ -155,6 +155,10 @@ def _model_json(a: Assessment) -> dict:
         },
         "material": {"name": mat.name, "E_MPa": _mpa(mat.E), "nu": mat.nu, "Sut_MPa": _mpa(mat.Sut),
                      "Sy_MPa": _mpa(mat.Sy), "density_kg_m3": significant(mat.density), "sources": mat.sources,
+                     "basis": mat.basis,
+                     "minimum": None if mat.minimum is None else {"Sut_MPa": _mpa(mat.minimum[0]),
+                                                                  "Sy_MPa": _mpa(mat.minimum[1]),
+                                                                  "source": mat.minimum_source},
                      **({"din743": din743_material_json(mat.din743)} if mat.din743 is not None else {})},
         "surface": m.surface,
         "surfaces": ({"outer": m.surface, "bore": m.surface, "keyseat": m.surface} if m.finish is None else
@@ -180,7 +184,8 @@ def _static_json(a: Assessment) -> dict:
                      "sigma_von_mises_MPa": _mpa(vm)},
            "sigma_von_mises_MPa": _mpa(vm), "Sy_MPa": _mpa(a.model.material.Sy),
            "checks": [{"method": c.method, "fos": significant(c.fos), "at_mm": _mm(c.x), "case": c.case,
-                       "feature": c.feature, "sigma_MPa": _mpa(c.sigma), "tau_MPa": _mpa(c.tau), "note": c.note}
+                       "feature": c.feature, "sigma_MPa": _mpa(c.sigma), "tau_MPa": _mpa(c.tau), "note": c.note,
+                       **_line_json(c.line, a.model.material.Sy)}
                       for c in a.static]}
     if a.fe_cases:
         peak_case = max(a.fe_cases, key=lambda c: a.fe_cases[c].max_von_mises)
@@ -190,6 +195,27 @@ def _static_json(a: Assessment) -> dict:
                           "note": "elastic notch peak; a value below 1 means local yielding at the notch, "
                                   "judged by the 'FE local' check with its plastic support factor"}
     return out
+
+
+def _line_json(ln, Sy: float) -> dict:
+    """The linearized checks' governing stress classification line (assess.static.LinearizedLine):
+    membrane and membrane + bending von Mises and tensors in the line's frame (n, t, x), or the
+    shakedown range, with the limits they are held against."""
+    if ln is None:
+        return {}
+    comps = ("nn", "tt", "xx", "nt", "tx", "nx")
+    line = {"from_mm": [_mm(v) for v in ln.line.start], "to_mm": [_mm(v) for v in ln.line.end],
+            "where": ln.line.where, "thickness_mm": _mm(ln.line.t),
+            "frame": "n along the line (bore to keyseat), t = n × x, x the shaft axis"}
+    if ln.range is not None:
+        return {"range_MPa": _mpa(ln.range), "limit_MPa": _mpa(2 * Sy), "states": list(ln.states),
+                "angles_deg": [significant(math.degrees(v)) for v in ln.angles], "line": line}
+    return {"membrane_MPa": _mpa(ln.sigma_m), "membrane_bending_MPa": _mpa(ln.sigma_mb),
+            "membrane_limit_MPa": _mpa(Sy), "membrane_bending_limit_MPa": _mpa(1.5 * Sy),
+            "angle_deg": significant(math.degrees(ln.angle)),
+            "end": "bore" if ln.end == 0 else "keyseat",
+            "membrane_tensor_MPa": dict(zip(comps, (_mpa(v) for v in ln.membrane))),
+            "bending_tensor_MPa": dict(zip(comps, (_mpa(v) for v in ln.bending))), "line": line}
 
 
 @dataclass
@@ -241,6 +267,8 @@ def build(a: Assessment, source: Path | None = None) -> dict:
         "static": _static_json(a),
         "timings_s": dict(a.timings),
     }
+    if a.basis is not None:
+        res["strength_basis"] = basis_json(a.basis)
     res["fatigue"] = fatigue_json(a.fatigue, a.model)
     _life_hours(a, res["fatigue"])
     if a.duty is not None:
@@ -254,10 +282,28 @@ def build(a: Assessment, source: Path | None = None) -> dict:
         if a.convergence is not None:
             res["mesh"]["convergence"] = convergence_json(a.convergence)
         res["fe_loads"] = {"torque_input": dict(a.fe_field.info.get("torque_input", {})),
-                           "note": "a keyed hub's torque enters as uniform pressure on the loaded flank of its "
-                                   "keyseats (the sense of the torque picks the flank), the key's lateral force "
-                                   "balanced on the hub seat; radial forces act on the seat"}
+                           "note": "a keyed hub's torque enters through its keys (the sense of the torque picks "
+                                   "the loaded flank): 'contact', the tractions of key, keyseat and hub bore in "
+                                   "plane-strain contact where the hub's geometry is given (hub: {od, length}), else "
+                                   "'uniform flank', uniform pressure on the loaded flank (DIN 6892 method C), or "
+                                   "'seat' (fe_torque: seat); the key's lateral force balanced on the hub seat; "
+                                   "radial forces act on the seat"}
     return res
+
+
+def basis_json(b) -> dict:
+    """``strength_basis``: each material's basis (minimum | typical | unstated) and, where one is
+    typical with a known minimum, every verdict check's FOS on the specified minimum beside it."""
+    return {"materials": [{"part": m.part, "material": m.material, "basis": m.basis, "Sut_MPa": _mpa(m.Sut),
+                           "Sy_MPa": _mpa(m.Sy),
+                           "minimum": None if m.minimum is None else {"Sut_MPa": _mpa(m.minimum[0]),
+                                                                      "Sy_MPa": _mpa(m.minimum[1]), "source": m.source}}
+                          for m in b.materials],
+            "fos_on_minimum": {k: significant(v) for k, v in b.fos_minimum.items()},
+            "method": "every verdict check again with each material's specified minimum Sut and Sy (the linearized "
+                      "static checks scaled by Sy_min/Sy); fatigue only where it passes on the values in use "
+                      "(null: not run again)",
+            "warning": b.warning or None}
 
 
 MESH_KEYS = ("nodes", "elements", "dofs", "order", "preset", "solver", "min_scaled_jacobian", "peak_tolerance",

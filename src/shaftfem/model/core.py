@@ -8,7 +8,7 @@ Axes (contract): x along the shaft from its left end, y vertical up, z = x × y.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 
@@ -172,7 +172,10 @@ class Material:
 
     ``sources`` maps a property name to where its value comes from. ``cyclic``: the stable
     cyclic curve and strain-life constants (None: estimated from Sut where the local strain
-    approach needs them).
+    approach needs them). ``basis``: what Sut and Sy are, "minimum" (a specified minimum: ASTM,
+    EN), "typical" (a handbook's or a supplier's typical value, not guaranteed) or "unstated" (an
+    inline material that does not say); ``minimum``: the specified minimum (Sut, Sy) of a material
+    whose values are typical, with ``minimum_source``.
     """
 
     name: str
@@ -187,6 +190,16 @@ class Material:
     group: str = "steel"          # FKM material group (strength.support.FKM_GROUPS): notch support
     cyclic: CyclicProperties | None = None
     din743: Din743Material | None = None  # DIN 743-3 class and strengths (None: not given)
+    basis: str = "unstated"       # minimum | typical | unstated: what Sut, Sy are
+    minimum: tuple[float, float] | None = None   # (Sut, Sy) specified minimum, Pa, where the values are typical
+    minimum_source: str = ""
+
+    def on_minimum(self) -> "Material":
+        """This material with its specified minimum Sut and Sy (itself when it has none)."""
+        if self.minimum is None:
+            return self
+        return replace(self, name=f"{self.name} (specified minimum)", Sut=self.minimum[0], Sy=self.minimum[1],
+                       basis="minimum", minimum=None)
 
     @property
     def G(self) -> float:
@@ -210,10 +223,22 @@ class Support:
 
 
 @dataclass(frozen=True)
+class Hub:
+    """The hub on a load's seat (m): outer diameter ``od``, bore length ``length`` (centred on the
+    load's x), and the Coulomb friction coefficient ``friction`` between key, keyseat and hub bore
+    (0: frictionless). With it a keyed hub's torque enters the 3D model as the contact of key,
+    keyseat and hub bore (fe.keycontact)."""
+
+    od: float
+    length: float
+    friction: float = 0.0
+
+
+@dataclass(frozen=True)
 class Load:
     """Forces (N) and torque (N·m) applied through a hub seat centred at x (m), ``width`` wide.
 
-    Fy, Fz transverse components, Fx axial, torque about +x.
+    Fy, Fz transverse components, Fx axial, torque about +x; ``hub``: the hub's geometry, if given.
     """
 
     name: str
@@ -223,6 +248,7 @@ class Load:
     Fz: float = 0.0
     Fx: float = 0.0
     torque: float = 0.0
+    hub: Hub | None = None
 
 
 @dataclass(frozen=True)
@@ -238,21 +264,29 @@ class Key:
 
     height (m) is the key height h; the key width b and length L come from its keyseats, t1 (the
     key's depth in the shaft) from the keyseat's depth unless given.
-    ``sharing``: how many of the keys are assumed to carry the hub torque together
-    (1 = one key carries it all, as the paper's hand calculation assumes).
+    ``sharing``: how many of the keys carry the hub torque together, as DIN 6892 counts them
+    (n keys carry n·φ times one key's torque, φ = 0.75 for more than one); None = every key of the
+    group (the default); 1 = one key carries it all, as the paper's hand calculation assumes.
     """
 
     name: str
     keyseats: tuple[str, ...]
     height: float
     material: Material
-    sharing: int = 1
+    sharing: int | None = None
     hub_depth: float | None = None  # t2, m (default h - shaft keyseat depth)
     standard: str | None = None     # "DIN 6885 A" | "DIN 6885 B" | "DIN 6885 C" (None: not declared)
     form: str | None = None         # A | B | C: the ends, which set the bearing length (None: from the keyseat)
     hub_material: Material | None = None  # None: the shaft's material
     t1: float | None = None         # m, the key's depth in the shaft (None: the keyseat's depth)
-    fe_torque: str = "flank"        # 3D model: the hub torque through the key's flank, or "seat" traction
+    fe_torque: str = "auto"         # 3D model: how the hub torque enters (fe.flank): "contact" (key, keyseat and
+    #                                 hub bore in contact), "flank" (uniform flank pressure), "seat" (traction on the
+    #                                 seat); "auto": contact where the hub's geometry is given, else flank
+
+    @property
+    def n_sharing(self) -> int:
+        """The keys that share the torque: ``sharing``, or every key of the group."""
+        return len(self.keyseats) if self.sharing is None else self.sharing
 
 
 @dataclass(frozen=True)
