@@ -11,7 +11,7 @@ from conftest import LOADCASES
 from helpers import base_case, run_cli, write_case
 
 SHIPPED = sorted(LOADCASES.glob("*.yaml"))
-WALL_CLOCK = ("timings_s", "files")  # how long each stage took, and where this run wrote its files
+WALL_CLOCK = ("timings_s", "files", "run")  # how long each stage took, where this run wrote its files, its id
 
 
 def _without(d: dict, keys=WALL_CLOCK) -> dict:

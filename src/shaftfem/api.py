@@ -12,6 +12,7 @@ from pathlib import Path
 
 import shaftfem.assess.pipeline as pipeline
 import shaftfem.io.results as results
+from shaftfem.io.atomic import OutputSet
 from shaftfem.io.loadcase import load_model
 from shaftfem.io.results import Result
 from shaftfem.model import Model
@@ -83,7 +84,7 @@ def check(model, fe: bool = True, mesh: str = "default", progress=None, on_stage
     return Result.of(pipeline.run(model, fe=fe, mesh=mesh, progress=progress, on_stage=hook))
 
 
-def start_figures(result: Result, *, png: bool = False):
+def start_figures(result: Result, *, png: bool = False, folder=None):
     """Start drawing, beside this process, the report figures that ``result`` already fixes:
     the shaft, the closed-form stress plots and, with FE, the FE contours (not the ones that
     show fatigue or duty results). Give the returned job to :func:`report` (``early=``); it is
@@ -96,6 +97,9 @@ def start_figures(result: Result, *, png: bool = False):
         A Result at the "fe" stage of :func:`check` or later.
     png : bool
         Also the 300 dpi PNGs (must match :func:`report`'s ``png`` for the job to be used).
+    folder : path-like, optional
+        Where the job draws (a new temporary folder by default; ``shaftfem check`` gives one in
+        its output set's staging folder, so that nothing is left elsewhere if it is killed).
 
     Returns
     -------
@@ -113,12 +117,26 @@ def start_figures(result: Result, *, png: bool = False):
     """
     from shaftfem.reporting.early import EarlyFigures   # not matplotlib: the job imports it
 
-    return EarlyFigures(result, png=png)
+    return EarlyFigures(result, png=png, folder=folder)
+
+
+def output_set(out_dir, command: str = "shaftfem.report") -> OutputSet:
+    """An :class:`~shaftfem.io.atomic.OutputSet` for a check's files in ``out_dir`` (not yet
+    opened): :func:`report` makes one itself; ``shaftfem check`` opens it before the FE stage
+    (the folder is locked from the start, and its STL child writes into it) and hands it to
+    :func:`report`."""
+    return OutputSet(out_dir, "results.json", legacy=results.REPORT_FILES, command=command)
 
 
 def report(result: Result, out_dir, *, pdf: bool = True, plots: bool = True, fields: bool = True,
-           png: bool = False, stl: bool = True, early=None) -> dict:
-    """Write a result's files into ``out_dir``.
+           png: bool = False, stl: bool = True, early=None, outputs: OutputSet | None = None, wait=()) -> dict:
+    """Write a result's files into ``out_dir``, all of them or none.
+
+    Every file is written into a staging folder and published with results.json last, which
+    lists them (size, SHA-256) under ``run`` with the run's id (the report prints it): an
+    interrupted or failed report leaves the folder's previous files as they were, and files of
+    the previous run that this one does not write (a report.pdf beside a ``pdf=False``
+    results.json) are removed (:class:`~shaftfem.io.atomic.OutputSet`).
 
     Parameters
     ----------
@@ -139,11 +157,22 @@ def report(result: Result, out_dir, *, pdf: bool = True, plots: bool = True, fie
     early : reporting.early.EarlyFigures, optional
         From :func:`start_figures` on this result: its figures are taken instead of drawn again
         (waited for; without ``pdf`` it is waited for and its figures dropped).
+    outputs : io.atomic.OutputSet, optional
+        The open set of ``out_dir`` to write into (:func:`output_set`); default a new one,
+        opened here.
+    wait : sequence, optional
+        Jobs writing into ``outputs`` (``finish()``: a reporting.background.Background), waited
+        for before the set is published.
 
     Returns
     -------
     dict
         kind -> path of every file written (also kept in ``result.files``).
+
+    Raises
+    ------
+    OutputLocked
+        Another shaftfem run is writing ``out_dir``.
 
     Examples
     --------
@@ -157,26 +186,39 @@ def report(result: Result, out_dir, *, pdf: bool = True, plots: bool = True, fie
     from shaftfem.io.vtu import write_vtu
     from shaftfem.reporting.pdf import write_report
 
+    import shaftfem.reporting.background as background
+
     out = Path(out_dir)
-    out.mkdir(parents=True, exist_ok=True)
-    side, local = [], []
-    if fields and result.fe_field is not None:
-        extra = getattr(result.fatigue, "node_fields", None) or None
-        side.append(lambda: write_vtu(out / "stress.vtu", result.model, result.fe_field, extra_point_data=extra))
-        result.files["vtu"] = out / "stress.vtu"
-        if stl:
-            local.append(lambda: write_stl(result.model, out / "shaft.stl"))   # gmsh: not in a forked child
-            result.files["stl"] = out / "shaft.stl"
-    result.files["results"] = out / "results.json"
-    if pdf:
-        result.files["report"] = out / "report.pdf"
-    results.write(result.to_dict(), out / "results.json")
-    if pdf:
-        # the VTU in the report's worker process, the STL here, both beside the report's figures
-        write_report(result, out, plot_files=plots, png=png, side_jobs=side, local_jobs=local, early=early)
-    else:
-        for job in side + local:
-            job()
-        if early is not None:
-            early.collect(out / "plots", [])
+    outs = outputs if outputs is not None else output_set(out).open()
+    outs.on_abort(background.stop_all)      # the report's children, before their staging folder goes
+    try:
+        result.run = {"id": outs.run_id}
+        side, local = [], []
+        if fields and result.fe_field is not None:
+            extra = getattr(result.fatigue, "node_fields", None) or None
+            vtu = outs.path("stress.vtu")
+            side.append(lambda: write_vtu(vtu, result.model, result.fe_field, extra_point_data=extra))
+            result.files["vtu"] = out / "stress.vtu"
+            if stl:
+                stl_path = outs.path("shaft.stl")
+                local.append(lambda: write_stl(result.model, stl_path))   # gmsh: not in a forked child
+                result.files["stl"] = out / "shaft.stl"
+        result.files["results"] = out / "results.json"
+        if pdf:
+            # the VTU in the report's worker process, the STL here, both beside the report's figures
+            write_report(result, outs.staging, plot_files=plots, png=png, side_jobs=side, local_jobs=local,
+                         early=early)
+            result.files["report"] = out / "report.pdf"
+        else:
+            for job in side + local:
+                job()
+            if early is not None:
+                early.collect(outs.path("plots"), [])
+        for job in wait:
+            job.finish()
+        result.run = {"id": outs.run_id, "files": outs.manifest()}
+        outs.commit(results.dumps(result.to_dict()))
+    finally:
+        if outs.state != "committed":
+            outs.abort()
     return dict(result.files)

@@ -9,6 +9,7 @@ import shaftfem.assess.fatigue as fatigue_stage
 import shaftfem.assess.din743 as din743_stage
 import shaftfem.assess.duty as duty_stage
 import shaftfem.beam.dynamics as dynamics_stage
+import shaftfem.fe.memory as fe_memory
 import shaftfem.fe.mesh as fe_mesh
 import shaftfem.fe.system as fe_system
 from shaftfem.fe.convergence import ConvergenceStudy, Level, study
@@ -186,10 +187,14 @@ def _run_converged(model: Model, st, say, tm: dict):
     levels, peaks, fos = [], [], []
     spent = {"fe_total": 0.0, "fe_postprocess": 0.0, "fatigue": 0.0}
     presets = None
+    # the meshes still to solve, for the memory guard (fe.memory): the first level checks them all
+    keys = ["default"] + [fe_memory.refine_key(CONVERGENCE_RATIO**k) for k in range(1, CONVERGENCE_LEVELS)]
     for k in range(CONVERGENCE_LEVELS):
         say(f"mesh convergence: level {k + 1} of {CONVERGENCE_LEVELS}")
+        field_ = fe_cases = fat = None      # the last level's are the check's: free the others' first
         t = time.perf_counter()
-        field_ = fe_system.run(model, mesh="default" if k == 0 else presets[k], progress=say)
+        field_ = fe_system.run(model, mesh="default" if k == 0 else presets[k], progress=say,
+                               plan=fe_memory.Plan("converged", tuple(keys[k:])))
         t1 = time.perf_counter()
         fe_cases = fe_case_results(model, st, field_)
         t2 = time.perf_counter()

@@ -3,6 +3,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import signal
 import sys
 from pathlib import Path
 
@@ -10,11 +11,22 @@ import shaftfem.api as api
 import shaftfem.cli.compare as cli_compare
 import shaftfem.cli.size as cli_size
 import shaftfem.cli.sweep as cli_sweep
-from shaftfem.cli.common import EXIT_FAIL, EXIT_INPUT, EXIT_OK, Progress, load_or_report
+from shaftfem.cli.common import (
+    EXIT_CANNOT,
+    EXIT_FAIL,
+    EXIT_INPUT,
+    EXIT_OK,
+    Progress,
+    interrupt_notes,
+    load_or_report,
+    outputs_note,
+)
 from shaftfem.io.materials import from_library, library_names
 from shaftfem.io.results import write
 from shaftfem.io.stl import write_stl
 from shaftfem.io.version import __version__
+from shaftfem.model import InsufficientMemory, OutputLocked, interrupts
+import shaftfem.reporting.background as background
 from shaftfem.reporting.background import Background
 from shaftfem.reporting.early import Warmup
 from shaftfem.reporting.summary import summary_text
@@ -53,16 +65,50 @@ def _parser() -> argparse.ArgumentParser:
 
 
 def main(argv=None) -> int:
+    """Run one command; its exit status (cli.common: 0 pass, 1 fail, 2 bad input, 3 cannot run
+    here, 130 / 143 / 129 stopped by SIGINT / SIGTERM / SIGHUP)."""
     args = _parser().parse_args(argv)
+    installed = interrupts.install()
+    interrupt_notes()        # none left over from an earlier command in this process
     try:
         if args.command == "check":
             return cmd_check(args)
         if args.command == "materials":
             return cmd_materials()
         return args.run(args)
-    except KeyboardInterrupt:
-        print("shaftfem: interrupted", file=sys.stderr)
-        return 130
+    except (KeyboardInterrupt, interrupts.Terminated) as e:
+        signum = getattr(e, "signum", signal.SIGINT)
+        notes = interrupt_notes()
+        print(f"shaftfem {args.command}: stopped by {signal.Signals(signum).name}"
+              + (f"; {'; '.join(notes)}" if notes else ""), file=sys.stderr)
+        return interrupts.EXIT.get(int(signum), 128 + int(signum))
+    except (OutputLocked, InsufficientMemory) as e:
+        print(f"shaftfem {args.command}: {e}", file=sys.stderr)
+        return EXIT_CANNOT
+    finally:
+        if installed:
+            interrupts.restore()
+
+
+def _stop_children() -> None:
+    """Kill this process's children (the report's and STL's forks, a sweep's Dask workers) the
+    moment a signal stops the run: they only write into its staging folder or cache, which
+    the unwinding removes or keeps, and must not outlive it. Dask's shutdown warnings are muted."""
+    import logging
+
+    import psutil
+
+    logging.getLogger("distributed").setLevel(logging.CRITICAL)
+    procs = psutil.Process().children(recursive=True)
+    for p in procs:
+        try:
+            p.kill()
+        except psutil.Error:
+            pass
+    psutil.wait_procs(procs, timeout=2.0)
+
+
+interrupts.on_stop(_stop_children)
 
 
 def cmd_check(args) -> int:
@@ -71,29 +117,33 @@ def cmd_check(args) -> int:
         return EXIT_INPUT
     say = Progress(args.quiet)
     out = args.out or Path("reports") / args.file.stem
-    # the STL needs only the model: written beside the FE stage's single-threaded parts
-    stl = Background(write_stl, model, out / "shaft.stl") if not args.no_fe else None
-    # after the fork above: the report's imports and matplotlib's first use beside the meshing,
-    # once the STL is written
-    warm = Warmup(after=stl) if not args.no_report else None
-    early = []   # the figures the FE stage fixes, drawn beside the fatigue stage
+    # the folder is locked from here (a second check on it is refused at once); every file goes
+    # into its staging folder and is published with results.json last (io.atomic)
+    with api.output_set(out, command=f"shaftfem check {args.file}") as outs:
+        outputs_note(outs)
+        outs.on_abort(background.stop_all)      # the STL's and the figures' children first
+        # the STL needs only the model: written beside the FE stage's single-threaded parts
+        stl = Background(write_stl, model, outs.path("shaft.stl")) if not args.no_fe else None
+        # after the fork above: the report's imports and matplotlib's first use beside the meshing,
+        # once the STL is written
+        warm = Warmup(after=stl) if not args.no_report else None
+        early = []   # the figures the FE stage fixes, drawn beside the fatigue stage
 
-    def on_stage(name, partial):
-        if name == "fe" and not args.no_report:
+        def on_stage(name, partial):
+            if name == "fe" and not args.no_report:
+                warm.join()
+                early.append(api.start_figures(partial, png=args.png, folder=outs.staging / ".early"))
+
+        result = api.check(model, fe=not args.no_fe, mesh=args.mesh, progress=say, on_stage=on_stage)
+        result.source = args.file
+        if say and not args.no_report:
+            say("report: plots and report.pdf")
+        if stl is not None:
+            result.files["stl"] = out / "shaft.stl"
+        if warm is not None:
             warm.join()
-            early.append(api.start_figures(partial, png=args.png))
-
-    result = api.check(model, fe=not args.no_fe, mesh=args.mesh, progress=say, on_stage=on_stage)
-    result.source = args.file
-    if say and not args.no_report:
-        say("report: plots and report.pdf")
-    if stl is not None:
-        result.files["stl"] = out / "shaft.stl"
-    if warm is not None:
-        warm.join()
-    api.report(result, out, pdf=not args.no_report, png=args.png, stl=stl is None, early=next(iter(early), None))
-    if stl is not None:
-        stl.finish()
+        api.report(result, out, pdf=not args.no_report, png=args.png, stl=stl is None,
+                   early=next(iter(early), None), outputs=outs, wait=[stl] if stl is not None else [])
     res = result.to_dict()
     if args.json:
         write(res, args.json)

@@ -1,4 +1,5 @@
-"""What every command shares: exit codes and reading a load-case file with its problems printed."""
+"""What every command shares: exit codes, reading a load-case file with its problems printed,
+and what an interrupted command says about its outputs."""
 from __future__ import annotations
 
 import re
@@ -8,18 +9,50 @@ from pathlib import Path
 
 import shaftfem.api as api
 from shaftfem.model import InputError
+from shaftfem.model.hooks import checkpoint
 
-EXIT_OK, EXIT_FAIL, EXIT_INPUT = 0, 1, 2
+# 0 every check passes, 1 a check fails, 2 bad input or usage, 3 the command cannot run here (its
+# output folder is in use by another run, or the 3D model does not fit in the free memory);
+# 130 / 143 / 129: stopped by SIGINT (Ctrl-C) / SIGTERM / SIGHUP (model.interrupts.EXIT)
+EXIT_OK, EXIT_FAIL, EXIT_INPUT, EXIT_CANNOT = 0, 1, 2, 3
+
+_notes: list = []   # callables: what an interrupted command leaves (cli.commands prints them)
+
+
+def interrupt_note(fn) -> None:
+    """Register ``fn() -> str``: a sentence on what the command leaves if a signal stops it
+    (the output set's state, a sweep's cache); the one line of an interrupt ends with it."""
+    _notes.append(fn)
+
+
+def interrupt_notes() -> list[str]:
+    """The registered sentences, taken (each command run starts with none)."""
+    out = []
+    for fn in _notes:
+        try:
+            out.append(fn())
+        except Exception:  # noqa: BLE001 - a note must not turn an interrupt into a traceback
+            pass
+    _notes.clear()
+    return [n for n in out if n]
+
+
+def outputs_note(outs) -> None:
+    """Register what an :class:`~shaftfem.io.atomic.OutputSet` leaves if the command is stopped."""
+    interrupt_note(lambda: f"the results are in {outs.folder}" if outs.state == "committed"
+                   else f"nothing was written: {outs.folder} keeps its previous files")
 
 
 def load_or_report(path: Path):
     """The validated model, or None after printing one line per problem to stderr."""
     try:
-        return api.load(path)
+        model = api.load(path)
     except InputError as e:
         for p in e.problems:
             print(p, file=sys.stderr)
         return None
+    checkpoint("loaded")
+    return model
 
 
 class Progress:

@@ -15,7 +15,8 @@ import json
 import sys
 from pathlib import Path
 
-from shaftfem.cli.common import EXIT_INPUT, EXIT_OK, Progress, load_or_report
+from shaftfem.cli.common import EXIT_INPUT, EXIT_OK, Progress, load_or_report, outputs_note
+from shaftfem.io.atomic import OutputSet
 from shaftfem.studies.compare import compare
 
 
@@ -43,10 +44,13 @@ def cmd_compare(args) -> int:
     if any(m is None for m in models):
         return EXIT_INPUT
     say = Progress(args.quiet)
-    from shaftfem.reporting.compare import text_table, write_outputs   # matplotlib: only here
+    from shaftfem.reporting.compare import COMPARE_FILES, text_table, write_outputs   # matplotlib: only here
 
-    cmp, _ = compare(args.files, models, fe=args.fe, mesh=args.mesh, progress=say)
-    cmp = write_outputs(cmp, args.out)
+    with OutputSet(args.out, "compare.json", legacy=COMPARE_FILES,
+                   command="shaftfem compare " + " ".join(map(str, args.files))) as outs:
+        outputs_note(outs)
+        cmp, _ = compare(args.files, models, fe=args.fe, mesh=args.mesh, progress=say)
+        cmp = write_outputs(cmp, outs)
     if args.format == "json":
         print(json.dumps(cmp, indent=1))
     else:

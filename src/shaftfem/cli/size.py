@@ -13,6 +13,7 @@ from pathlib import Path
 
 import shaftfem.studies.sizing as sizing
 from shaftfem.cli.common import EXIT_FAIL, EXIT_INPUT, EXIT_OK, load_or_report
+from shaftfem.io.atomic import atomic_write
 from shaftfem.io.catalogue import load_catalogue
 
 
@@ -107,8 +108,7 @@ def run(args) -> int:
     out["name"] = model.name
     out["file"] = str(args.file)
     if args.json:
-        args.json.parent.mkdir(parents=True, exist_ok=True)
-        args.json.write_text(json.dumps(out, indent=1, default=str) + "\n")
+        atomic_write(args.json, json.dumps(out, indent=1, default=str) + "\n")
     if args.format == "json":
         print(json.dumps(out, indent=1, default=str))
     else:

@@ -9,8 +9,9 @@ from __future__ import annotations
 import sys
 from pathlib import Path
 
-from shaftfem.cli.common import EXIT_INPUT, EXIT_OK, Progress, load_or_report
-from shaftfem.io.sweepdoc import designs, parse_vary, write_outputs
+from shaftfem.cli.common import EXIT_INPUT, EXIT_OK, Progress, interrupt_note, load_or_report
+from shaftfem.io.atomic import OutputSet
+from shaftfem.io.sweepdoc import SWEEP_FILES, designs, parse_vary, write_outputs
 from shaftfem.io.version import __version__
 from shaftfem.studies.sweep import lightest_feasible, pareto_front, sweep
 
@@ -46,28 +47,38 @@ def cmd_sweep(args) -> int:
         return EXIT_INPUT
     out = args.out or Path("reports") / f"{args.file.stem}-sweep"
     say = Progress(args.quiet)
-    res = sweep(args.file, varies, fe=args.fe, mesh=args.mesh, workers=args.workers, scheduler=args.scheduler,
-                out=out, write_designs=args.write_designs, progress=say)
-    front = pareto_front(res.rows)
-    best = lightest_feasible(res.rows)
-    meta = {"schema": "shaftfem-sweep/1", "version": __version__, "file": str(args.file),
-            "vary": {p: v for p, v in varies}, "fe": args.fe, "mesh": args.mesh if args.fe else None,
-            "workers": res.workers, "reused": res.reused, "computed": res.computed,
-            "pareto": [res.rows[i]["hash"] for i in front], "lightest_feasible": None if best is None else best["hash"]}
-    from shaftfem.reporting import figures as plots   # matplotlib: only here
+    with OutputSet(out, "sweep.json", legacy=SWEEP_FILES, command=f"shaftfem sweep {args.file}") as outs:
+        interrupt_note(lambda: _resume_note(out))
+        res = sweep(args.file, varies, fe=args.fe, mesh=args.mesh, workers=args.workers, scheduler=args.scheduler,
+                    out=out, write_designs=args.write_designs, progress=say)
+        front = pareto_front(res.rows)
+        best = lightest_feasible(res.rows)
+        meta = {"schema": "shaftfem-sweep/1", "version": __version__, "file": str(args.file),
+                "vary": {p: v for p, v in varies}, "fe": args.fe, "mesh": args.mesh if args.fe else None,
+                "workers": res.workers, "reused": res.reused, "computed": res.computed,
+                "pareto": [res.rows[i]["hash"] for i in front],
+                "lightest_feasible": None if best is None else best["hash"]}
+        from shaftfem.reporting import figures as plots   # matplotlib: only here
 
-    js, csv_path = write_outputs(out, res.rows, meta)
-    with plots.style():
-        fig = plots.fig_pareto(res.rows, front)
-        figs = plots.save(fig, out, "pareto")
+        with plots.style():
+            fig = plots.fig_pareto(res.rows, front)
+            plots.save(fig, outs.staging, "pareto")
+        js, csv_path = write_outputs(outs, res.rows, meta)
     print(_table(res.rows, front))
     print("")
     print("lightest feasible design: " + ("none passes" if best is None else
           ", ".join(f"{p} = {v:g}" for p, v in best["values"].items())
           + f" ({best['mass_kg']:g} kg, governing {best['governing_check']} at {best['governing_ratio']:g} × required)"))
     print(f"sweep: {len(res.rows)} designs ({res.reused} reused, {res.computed} run; {res.workers}); "
-          f"{js}, {csv_path}, {figs[0]}")
+          f"{js}, {csv_path}, {out / 'pareto.pdf'}")
     return EXIT_OK
+
+
+def _resume_note(out: Path) -> str:
+    """What an interrupted sweep leaves: its finished designs, cached for the same command."""
+    n = len(list((out / "cache").glob("*.json"))) if (out / "cache").is_dir() else 0
+    return (f"{n} finished design{'s' if n != 1 else ''} cached in {out / 'cache'}: the same command resumes "
+            f"from {'them' if n != 1 else 'it'}")
 
 
 def _table(rows: list, front: list) -> str:

@@ -25,7 +25,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from shaftfem.model import Keyseat, Model, Shaft
+from shaftfem.model import Keyseat, Model, Shaft, interrupts
 
 # gmsh physical-group name prefixes (also used for scikit-fem boundary tags)
 HUB, BEARING, KEYSEAT, FILLET, SHOULDER = "hub:", "bearing:", "keyseat:", "fillet:", "shoulder:"
@@ -112,7 +112,7 @@ def gmsh_session(name: str = "shaftfem"):
         yield gmsh
     finally:
         omp.restore_original_limits()
-        if own:
+        if own and not interrupts.abandoned():      # never under a mesher a signal left running
             gmsh.finalize()
         else:
             try:

@@ -13,6 +13,7 @@ import numpy as np
 import scipy.sparse as sp
 
 from shaftfem.fe.assembly import full_from_upper, rigid_modes
+from shaftfem.model import interrupts
 
 # --------------------------------------------------------------------------- linear solvers
 
@@ -127,11 +128,15 @@ class _Pardiso:
         c = self._c
         i32 = c.POINTER(c.c_int32)
         err = c.c_int32(0)
-        self._fn(self.pt.ctypes.data_as(c.POINTER(c.c_int64)), c.byref(c.c_int32(1)), c.byref(c.c_int32(1)),
-                 c.byref(c.c_int32(2)), c.byref(c.c_int32(phase)), c.byref(c.c_int32(len(self.perm))),
-                 self.data.ctypes.data, self.indptr.ctypes.data_as(i32), self.indices.ctypes.data_as(i32),
-                 self.perm.ctypes.data_as(i32), c.byref(c.c_int32(nrhs)), self.iparm.ctypes.data_as(i32),
-                 c.byref(c.c_int32(0)), b.ctypes.data, x.ctypes.data, c.byref(err))
+        ints = [c.c_int32(v) for v in (1, 1, 2, phase, len(self.perm), nrhs, 0)]
+        # the factorisation and the solves take seconds inside MKL: run where a signal still
+        # stops the command (model.interrupts.blocking; a plain call outside the command line)
+        interrupts.blocking(
+            self._fn, self.pt.ctypes.data_as(c.POINTER(c.c_int64)), c.byref(ints[0]), c.byref(ints[1]),
+            c.byref(ints[2]), c.byref(ints[3]), c.byref(ints[4]),
+            self.data.ctypes.data, self.indptr.ctypes.data_as(i32), self.indices.ctypes.data_as(i32),
+            self.perm.ctypes.data_as(i32), c.byref(ints[5]), self.iparm.ctypes.data_as(i32),
+            c.byref(ints[6]), b.ctypes.data, x.ctypes.data, c.byref(err))
         if err.value != 0:
             raise RuntimeError(f"PARDISO phase {phase} failed: error {err.value} "
                                f"({self.ERRORS.get(err.value, 'see the MKL manual')})")
@@ -143,8 +148,9 @@ class _Pardiso:
         return X.reshape(B.shape)
 
     def free(self):
-        """Release PARDISO's memory (once: later calls do nothing)."""
-        if self.pt.any():
+        """Release PARDISO's memory (once: later calls do nothing; never under a factorisation
+        that an interrupt left running, model.interrupts.abandoned)."""
+        if self.pt.any() and not interrupts.abandoned():
             self._released = self.memory_bytes
             self._call(-1, np.zeros(1), np.zeros(1), 1)
             self.pt[:] = 0

@@ -30,7 +30,9 @@ from dataclasses import dataclass, field, replace
 import numpy as np
 
 import shaftfem.fe.geometry as G
-from shaftfem.model import Model, Shaft
+import shaftfem.fe.memory as memory
+from shaftfem.model import Model, Shaft, interrupts
+from shaftfem.model.hooks import checkpoint
 
 
 @dataclass(frozen=True)
@@ -228,10 +230,33 @@ def size_fields(gmsh, shaft: Shaft, geo: G.Geometry, preset: Preset) -> dict:
     gmsh.option.setNumber("Mesh.MeshSizeFromPoints", 0)
     gmsh.option.setNumber("Mesh.MeshSizeFromCurvature", 0)
     end = _rungs(preset, rung)[1]
-    return {"h_plain": h_plain, "rung": rung, "fillet_h_over_r": frac, "grading": grading,
+    return {"h_plain": h_plain, "rung": rung, "fillet_h_over_r": frac, "grading": grading, "fillets": fillets,
             "budget_limited": bool(fillets) and preset.fixed is None and rung > preset.rung,
             "end_rung": end, "end_fillet_h_over_r": LADDER[end][0], "fillet_elements_estimate": est,
             "refine": preset.refine}
+
+
+def dof_estimates(shaft: Shaft, fillets, refines=(1.0,), custom: Preset | None = None) -> dict:
+    """DOFs each preset would give this shaft, estimated from its budget before meshing
+    (fe.memory: tets from the fillet-zone estimate of the rung the preset would choose and the
+    surface at its plain size), by preset name; and for each refinement factor r != 1 of a
+    convergence study ("refine <r>": the default preset's rung, fillet sizes divided by r).
+    ``fillets``: :func:`size_fields`' list; ``custom``: also this preset's ("custom")."""
+    area = memory.surface_area(shaft)
+
+    def dofs(p: Preset) -> float:
+        est = choose_rung(p, fillets)[1] * p.refine
+        return 3 * memory.NODES_PER_TET * memory.tets_estimate(est, area, p.plain * plain_size(shaft))
+
+    out = {name: dofs(p) for name, p in PRESETS.items()}
+    base = PRESETS["default"]
+    rung = choose_rung(base, fillets)[0]
+    for r in refines:
+        if r != 1.0:
+            out[memory.refine_key(r)] = dofs(replace(base, fixed=rung, refine=r, budget=math.inf))
+    if custom is not None:
+        out["custom"] = dofs(custom)
+    return out
 
 
 def distinct_nodes(idx) -> np.ndarray:
@@ -301,12 +326,14 @@ def _straighten(gmsh, elements) -> list[int]:
     return moved
 
 
-def generate(model_or_shaft, preset: str | Preset = "default", progress=None) -> ShaftMesh:
+def generate(model_or_shaft, preset: str | Preset = "default", progress=None, before_volume=None) -> ShaftMesh:
     """Mesh the shaft (with its seats when a Model is given) with curved P2 tets.
 
-    ``preset``: a name of :data:`PRESETS` or a :class:`Preset`. Raises ValueError on an
-    unknown preset and RuntimeError when curved elements stay folded (minimum scaled
-    Jacobian below MIN_SCALED_JACOBIAN) after straightening.
+    ``preset``: a name of :data:`PRESETS` or a :class:`Preset`. ``before_volume(shaft,
+    fillets)``: called once the sizes are chosen, before any mesh is made (the memory guard,
+    fe.memory; it may raise). Raises ValueError on an unknown preset and RuntimeError when
+    curved elements stay folded (minimum scaled Jacobian below MIN_SCALED_JACOBIAN) after
+    straightening.
     """
     if isinstance(preset, Preset):
         p, preset = preset, "custom"
@@ -327,6 +354,8 @@ def generate(model_or_shaft, preset: str | Preset = "default", progress=None) ->
             gmsh.model.addPhysicalGroup(2, faces, name=name)
         gmsh.model.addPhysicalGroup(3, geo.volumes, name="shaft")
         sizes = size_fields(gmsh, shaft, geo, p)
+        if before_volume is not None:
+            before_volume(shaft, sizes["fillets"])
         h_plain = sizes["h_plain"]
         timings["geometry"] = time.perf_counter() - t0
         say(f"meshing ({preset}: {h_plain*1e3:.2g} mm in plain tube, "
@@ -340,11 +369,13 @@ def generate(model_or_shaft, preset: str | Preset = "default", progress=None) ->
         # the size field is integrated along every curve to this precision: the default
         # 1e-9 spends 3.7 s on the CVT axle's curves, 1e-6 0.5 s, the same 1D mesh
         gmsh.option.setNumber("Mesh.LcIntegrationPrecision", 1e-6)
-        gmsh.model.mesh.generate(3)
+        checkpoint("fe:meshing")
+        # seconds inside gmsh: run where a signal still stops the command (model.interrupts)
+        interrupts.blocking(gmsh.model.mesh.generate, 3)
         timings["mesh_linear"] = time.perf_counter() - t0
         t0 = time.perf_counter()
         gmsh.option.setNumber("Mesh.SecondOrderLinear", 0)  # curved: new nodes on the CAD surface
-        gmsh.model.mesh.setOrder(2)
+        interrupts.blocking(gmsh.model.mesh.setOrder, 2)
         etags, enodes = gmsh.model.mesh.getElementsByType(TET10)
         q = np.asarray(gmsh.model.mesh.getElementQualities(etags, "minSJ"))
         straightened = 0

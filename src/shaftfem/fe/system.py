@@ -61,6 +61,7 @@ import numpy as np
 import scipy.sparse as sp
 
 import shaftfem.fe.geometry as G
+import shaftfem.fe.memory as memory
 import shaftfem.fe.mesh as M
 from shaftfem.fe.assembly import (
     FEMesh,
@@ -120,12 +121,27 @@ class FESystem:
     analysis: Analysis | None = None  # PARDISO's analysis of Ku, run while the rest was assembled
 
 
-def build_system(model: Model, mesh: str | M.Preset = "default", progress=None, analyse: bool = True) -> FESystem:
+def build_system(model: Model, mesh: str | M.Preset = "default", progress=None, analyse: bool = True,
+                 plan: memory.Plan | None = None) -> FESystem:
     """Mesh the model and assemble stiffness, unit loads and support functionals. With ``analyse``
     PARDISO orders and analyses the stiffness's pattern in a thread while its values, the load
-    patterns and the loads are computed (used by the first :func:`solve_system`)."""
+    patterns and the loads are computed (used by the first :func:`solve_system`).
+
+    The memory guard (fe.memory) runs before meshing and before assembly, for ``plan``: the
+    meshes the check still solves, this one first (default: this mesh alone, a named preset);
+    it raises :class:`~shaftfem.model.InsufficientMemory` when they cannot fit."""
     say = progress or (lambda msg: None)
-    sm = M.generate(model, mesh, progress=say)
+    if plan is None:
+        plan = memory.Plan.of(mesh if isinstance(mesh, str) else "custom")
+    estimates: dict = {}
+
+    def before_volume(shaft, fillets):
+        estimates.update(M.dof_estimates(shaft, fillets, plan.refines(),
+                                         custom=mesh if isinstance(mesh, M.Preset) else None))
+        memory.check_before_mesh(model, plan, estimates)
+
+    sm = M.generate(model, mesh, progress=say, before_volume=before_volume)
+    memory.check_before_assembly(model, plan, 3 * len(sm.nodes), estimates)
     timings = {"geometry": sm.info["timings"]["geometry"],
                "mesh": sum(v for k, v in sm.info["timings"].items() if k != "geometry")}
     mat = model.material
@@ -237,7 +253,7 @@ def mesh_warnings(model: Model, sm: M.ShaftMesh) -> list[str]:
     return out
 
 
-def run(model: Model, mesh: str = "default", progress=None) -> FEField:
+def run(model: Model, mesh: str = "default", progress=None, plan: memory.Plan | None = None) -> FEField:
     """Mesh, assemble, factor once, solve every unit load, recover nodal stresses.
 
     Returns an FEField whose unit_stress / unit_displacement / unit_reaction are keyed
@@ -248,7 +264,7 @@ def run(model: Model, mesh: str = "default", progress=None) -> FEField:
     """
     say = progress or (lambda msg: None)
     t_all = time.perf_counter()
-    system = build_system(model, mesh, progress=say)
+    system = build_system(model, mesh, progress=say, plan=plan)
     fld = solve_system(system, solver="auto", progress=say, keep_loads=False)
     fld.info["timings"]["total"] = time.perf_counter() - t_all
     say(f"FE done in {fld.info['timings']['total']:.1f} s ({fld.info['solver']})")

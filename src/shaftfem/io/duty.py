@@ -18,6 +18,7 @@ from shaftfem.model import Case, Duty, DutyEvent, Load
 from shaftfem.strength.sn import MINER_RULES
 
 DUTY_KEYS = {"block", "distance_km", "duration_h", "miner", "events", "series"}
+MAX_SERIES_BYTES = 64 * 2**20   # a logged series at 1 kHz for over an hour; rainflow needs far fewer rows
 
 
 def _weighted_state(name: str, weights: dict, cases: dict) -> Case:
@@ -39,8 +40,16 @@ def _read_series(path: Path, r: Reader, p: str, cases: dict):
     if not path.is_file():
         r.bad(p, f"file not found: {path}")
         return None
-    with path.open(newline="") as fh:
-        rows = list(csv.reader(fh))
+    if path.stat().st_size > MAX_SERIES_BYTES:
+        r.bad(p, f"{path.name}: larger than {MAX_SERIES_BYTES // 2**20} MB, the most a duty series may be "
+                 f"(resample it: rainflow counting needs the turning points, not every sample)")
+        return None
+    try:
+        with path.open(newline="", encoding="utf-8-sig") as fh:
+            rows = list(csv.reader(fh))
+    except (OSError, UnicodeDecodeError, csv.Error) as e:
+        r.bad(p, f"{path.name}: cannot read it as CSV text ({str(e).splitlines()[0][:100]})")
+        return None
     if len(rows) < 3:
         r.bad(p, f"{path.name}: needs a header and at least two rows")
         return None

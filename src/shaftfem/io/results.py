@@ -18,6 +18,7 @@ from shaftfem.assess.local_strain import SN_FLOOR
 from shaftfem.assess.din743 import STANDARD as DIN743_STANDARD
 from shaftfem.assess.din743 import surface_rz
 from shaftfem.assess.pipeline import Assessment
+from shaftfem.io.atomic import atomic_write
 from shaftfem.io.fmt import shown
 from shaftfem.io.version import __version__
 from shaftfem.strength.din743 import K1, K1_equation
@@ -201,6 +202,7 @@ class Result(Assessment):
 
     source: Path | None = None
     files: dict = field(default_factory=dict)  # kind -> path of every output written
+    run: dict = field(default_factory=dict)    # {"id", "files"} of the output set written (io.atomic)
 
     @classmethod
     def of(cls, a: Assessment, source=None) -> "Result":
@@ -213,6 +215,8 @@ class Result(Assessment):
         res = build(self, self.source)
         if self.files:
             res["files"] = {k: str(v) for k, v in self.files.items()}
+        if self.run:
+            res["run"] = dict(self.run)
         return res
 
     def write_json(self, path) -> Path:
@@ -302,9 +306,19 @@ def _life_hours(a: Assessment, fat: dict) -> None:
                                       else getattr(h, f.name)) for f in fields(h)}
 
 
+# the files of a check's output set besides results.json (io.atomic.OutputSet's ``legacy``: what an
+# older results.json without a ``run`` block stands for)
+REPORT_FILES = ("report.pdf", "stress.vtu", "shaft.stl", "plots/*.pdf", "plots/*.png")
+
+
+def dumps(res: dict) -> str:
+    """The results file's text of a results dict."""
+    return json.dumps(res, indent=1, default=_json_default) + "\n"
+
+
 def write(res: dict, path: Path) -> None:
-    path.parent.mkdir(parents=True, exist_ok=True)
-    path.write_text(json.dumps(res, indent=1, default=_json_default) + "\n")
+    """Write a results dict as JSON at ``path``, whole or not at all (io.atomic)."""
+    atomic_write(Path(path), dumps(res))
 
 
 def _json_default(o):

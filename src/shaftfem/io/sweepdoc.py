@@ -17,6 +17,7 @@ import json
 import re
 from pathlib import Path
 
+from shaftfem.io.atomic import OutputSet, atomic_write
 from shaftfem.io.version import __version__
 from shaftfem.io.yamlfile import read_yaml
 from shaftfem.model import InputError, Problem
@@ -137,23 +138,23 @@ def read_cached(cache: Path, h: str) -> dict | None:
 
 
 def write_cached(cache: Path, h: str, row: dict) -> None:
-    """Written to a temporary name and renamed, so a killed sweep never leaves half a row."""
-    cache.mkdir(parents=True, exist_ok=True)
-    tmp = cache / f".{h}.tmp"
-    tmp.write_text(json.dumps(row, indent=1))
-    tmp.replace(cache / f"{h}.json")
+    """Written to a temporary name and renamed (io.atomic), so a killed sweep never leaves half a row."""
+    atomic_write(cache / f"{h}.json", json.dumps(row, indent=1))
 
 
-def write_outputs(out: Path, rows: list[dict], meta: dict) -> tuple[Path, Path]:
-    """sweep.json ({"rows": [...]} and the sweep's settings) and sweep.csv (one flat row per design)."""
-    out.mkdir(parents=True, exist_ok=True)
-    js = out / "sweep.json"
-    js.write_text(json.dumps({**meta, "rows": rows}, indent=1))
+SWEEP_FILES = ("sweep.csv", "pareto.pdf", "pareto.png")   # the set beside sweep.json (io.atomic's legacy)
+
+
+def write_outputs(outputs: OutputSet, rows: list[dict], meta: dict) -> tuple[Path, Path]:
+    """Stage sweep.csv (one flat row per design) in ``outputs`` and publish it with sweep.json
+    ({"rows": [...]}, the sweep's settings and ``run``: the set's id and files, io.atomic), the
+    record, last; whatever else was staged (the Pareto plot) is published with them. Returns
+    the final (sweep.json, sweep.csv)."""
     paths = list(dict.fromkeys(p for r in rows for p in r["values"]))
     cols = paths + ["verdict", "fos_static", "fos_fatigue", "fos_key", "din743_S_D", "din743_S_F",
                     "governing_ratio", "life_cycles", "life_method", "mass_kg", "max_deflection_mm", "governed_by",
                     "error", "hash"]
-    with (out / "sweep.csv").open("w", newline="") as fh:
+    with outputs.path("sweep.csv").open("w", newline="") as fh:
         w = csv.writer(fh)
         w.writerow(cols)
         for r in rows:
@@ -164,4 +165,6 @@ def write_outputs(out: Path, rows: list[dict], meta: dict) -> tuple[Path, Path]:
                 r.get("governing_ratio"), r.get("life_cycles"), r.get("life_method"), r.get("mass_kg"),
                 r.get("max_deflection_mm"), r.get("governed_by"),
                 r.get("error"), r.get("hash")])
-    return js, out / "sweep.csv"
+    record = {**meta, "rows": rows, "run": {"id": outputs.run_id, "files": outputs.manifest()}}
+    outputs.commit(json.dumps(record, indent=1))
+    return outputs.final("sweep.json"), outputs.final("sweep.csv")

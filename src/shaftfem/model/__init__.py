@@ -22,8 +22,8 @@ from shaftfem.model.core import (
                                  SNCurve,
                                  Support,
 )
-from shaftfem.model.errors import InputError, Problem
+from shaftfem.model.errors import InputError, InsufficientMemory, OutputLocked, Problem
 
 __all__ = ["Case", "CyclicProperties", "Din743Material", "Din743Settings", "FatigueSettings", "Finish", "InputError",
-           "Key", "Keyseat", "Load", "Material", "Model", "Problem",
+           "InsufficientMemory", "Key", "Keyseat", "Load", "Material", "Model", "OutputLocked", "Problem",
            "Duty", "DutyEvent", "RequiredFos", "SNCurve", "Segment", "Shaft", "Support"]

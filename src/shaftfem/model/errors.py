@@ -21,3 +21,14 @@ class InputError(Exception):
     def __init__(self, problems: list[Problem]):
         self.problems = list(problems)
         super().__init__("\n".join(str(p) for p in self.problems))
+
+
+class OutputLocked(RuntimeError):
+    """Another shaftfem run holds the output folder (io.atomic): nothing was written.
+    ``str()`` is one line naming the folder and that run."""
+
+
+class InsufficientMemory(MemoryError):
+    """The 3D model will not fit in the memory that is free (fe.memory), found before meshing or
+    before assembly: nothing was allocated for it. ``str()`` is one line that says what it
+    needs, what is free and which mesh preset fits."""

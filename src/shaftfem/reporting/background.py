@@ -10,6 +10,9 @@ import multiprocessing
 import multiprocessing.connection
 import os
 import sys
+import threading
+import time
+import weakref
 
 TIMEOUT_S = 300.0   # the jobs take seconds; past this the child is presumed stuck
 
@@ -33,6 +36,7 @@ class Background:
                 self.proc = multiprocessing.get_context("fork").Process(target=_quietly, args=(fn, args, nice),
                                                                         daemon=True)
                 self.proc.start()
+                _LIVE.add(self)
             except (OSError, ValueError):
                 self.proc = None
 
@@ -48,7 +52,16 @@ class Background:
             return True
         return bool(multiprocessing.connection.wait([self.proc.sentinel], timeout))
 
+    def stop(self) -> None:
+        """Kill the child now (its work is dropped; :meth:`finish` then redoes nothing: the
+        caller is giving up, e.g. an output set being aborted)."""
+        if self.proc is not None and self.proc.is_alive():
+            self.proc.kill()
+            self.proc.join()
+        _LIVE.discard(self)
+
     def finish(self) -> None:
+        _LIVE.discard(self)
         if self.proc is not None:
             self.proc.join(TIMEOUT_S)
             if self.proc.is_alive():
@@ -59,11 +72,34 @@ class Background:
         self.fn(*self.args)
 
 
+_LIVE: weakref.WeakSet = weakref.WeakSet()   # Backgrounds whose child may still run
+
+
+def stop_all() -> None:
+    """Kill every child still running (:meth:`Background.stop`): before the staging folder
+    they write into is removed (io.atomic.OutputSet.on_abort)."""
+    for b in list(_LIVE):
+        b.stop()
+
+
 def _quietly(fn, args, nice: int = 0) -> None:
-    """The child's run: a failure only sets the exit code; the parent redoes the work and reports."""
+    """The child's run: a failure only sets the exit code; the parent redoes the work and reports.
+    The child ends itself within :data:`ORPHAN_POLL_S` once its parent is gone (killed, even by
+    SIGKILL): its work is the parent's, which nobody will collect."""
+    threading.Thread(target=_exit_with_parent, args=(os.getppid(),), name="shaftfem-orphan-watch",
+                     daemon=True).start()
     try:
         if nice:
             os.nice(nice)
         fn(*args)
     except BaseException:  # noqa: BLE001 - the parent reruns fn, where the error is raised and shown
         os._exit(1)
+
+
+ORPHAN_POLL_S = 0.2
+
+
+def _exit_with_parent(ppid: int) -> None:
+    while os.getppid() == ppid:
+        time.sleep(ORPHAN_POLL_S)
+    os._exit(1)

@@ -8,6 +8,7 @@ from pathlib import Path
 from matplotlib.backends.backend_pdf import PdfPages
 
 import shaftfem.reporting.figures as plots
+from shaftfem.io.atomic import OutputSet
 from shaftfem.io.fmt import f2, f_fos, f_life
 from shaftfem.io.version import __version__
 from shaftfem.reporting.layout import MARGIN, PAGE_H, PAGE_W, Col, Doc, FigItem, Header
@@ -115,14 +116,16 @@ def _wrap(s: str, width: int = 100) -> list[str]:
     return textwrap.wrap(s, width)
 
 
-def write_outputs(cmp: dict, out: Path) -> dict:
-    """compare.json, compare.pdf (table, answer, chart, moment diagrams) and compare.png."""
-    out = Path(out)
-    out.mkdir(parents=True, exist_ok=True)
-    files = {"json": out / "compare.json", "pdf": out / "compare.pdf", "png": out / "compare.png",
-             "moments_png": out / "compare_moments.png"}
-    cmp = dict(cmp, files={k: str(v) for k, v in files.items()})
-    files["json"].write_text(json.dumps(cmp, indent=1) + "\n")
+COMPARE_FILES = ("compare.pdf", "compare.png", "compare_moments.png")   # beside compare.json (io.atomic's legacy)
+
+
+def write_outputs(cmp: dict, outputs: OutputSet) -> dict:
+    """compare.pdf (table, answer, chart, moment diagrams), compare.png and compare_moments.png
+    staged in ``outputs`` and published with compare.json, the set's record (it lists them and
+    the run's id under ``run``), last (io.atomic). Returns the comparison as compare.json holds it."""
+    final = {"json": "compare.json", "pdf": "compare.pdf", "png": "compare.png", "moments_png": "compare_moments.png"}
+    files = {k: outputs.path(v) for k, v in final.items() if k != "json"}
+    cmp = dict(cmp, files={k: str(outputs.final(v)) for k, v in final.items()})
     with plots.style():
         bars = plots.fig_compare_bars(cmp)
         bars.savefig(files["png"], dpi=300)
@@ -158,9 +161,12 @@ def write_outputs(cmp: dict, out: Path) -> dict:
                    color="0.35", ha="right", va="top")
             p.text(MARGIN / PAGE_W, 0.42 / PAGE_H, f"shaftfem {_version()} compare", fontsize=7, color="0.35",
                    va="top")
-        with PdfPages(files["pdf"], metadata={"Title": "shaftfem design comparison", "Creator": "shaftfem"}) as pdf:
+        with PdfPages(files["pdf"], metadata={"Title": "shaftfem design comparison", "Creator": "shaftfem",
+                                              "Subject": f"run {outputs.run_id}"}) as pdf:
             for p in doc.pages:
                 pdf.savefig(p)
+    cmp["run"] = {"id": outputs.run_id, "files": outputs.manifest()}
+    outputs.commit(json.dumps(cmp, indent=1) + "\n")
     return cmp
 
 

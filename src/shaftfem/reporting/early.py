@@ -42,11 +42,17 @@ class EarlyFigures:
         The Result at the pipeline's "fe" stage (or any later one).
     png : bool
         Also the 300 dpi PNGs (as the report's ``png``).
+    folder : path-like, optional
+        Where the child draws (made; removed by :meth:`collect`); default a new temporary folder.
     """
 
-    def __init__(self, result, png: bool = False):
+    def __init__(self, result, png: bool = False, folder=None):
         self.png = png
-        self.folder = Path(tempfile.mkdtemp(prefix="shaftfem-figures-"))
+        if folder is None:
+            self.folder = Path(tempfile.mkdtemp(prefix="shaftfem-figures-"))
+        else:
+            self.folder = Path(folder)
+            self.folder.mkdir(parents=True, exist_ok=True)
         self._remove = weakref.finalize(self, shutil.rmtree, self.folder, True)
         self.job = Background(_draw, result, self.folder, png, nice=NICE)
         # after the fork: a child must not inherit an import in progress

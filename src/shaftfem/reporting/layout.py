@@ -66,13 +66,15 @@ class Col:
 @dataclass(frozen=True)
 class Header:
     """What the running header and footer of every page show: the document's title, the
-    verdict, the shaftfem version, the input file and its sha256 (None: not known)."""
+    verdict, the shaftfem version, the input file and its sha256 (None: not known), and the id
+    of the run whose output set the document belongs to (io.atomic; None: not part of one)."""
 
     title: str
     verdict: str = "-"
     version: str = ""
     input_file: str = "-"
     sha256: str | None = None
+    run_id: str | None = None
 
     @classmethod
     def of_dict(cls, d: dict) -> "Header":
@@ -105,7 +107,7 @@ class Doc:
     # pages
     def decorate(self, date: str) -> None:
         """The running header (version, title; verdict, date) and footer (input file and its
-        sha256; page i of n) on every page."""
+        sha256, the run id; page i of n) on every page."""
         h, n = self.header, len(self.pages)
         sha = (h.sha256 or "")[:12]
         for i, fig in enumerate(self.pages, 1):
@@ -115,8 +117,8 @@ class Doc:
                      fontsize=7, color="0.35", ha="right", va="bottom")
             fig.add_artist(hline(PAGE_H - 0.5, lw=0.4, color="0.5"))
             fig.add_artist(hline(0.5, lw=0.4, color="0.5"))
-            fig.text(MARGIN / PAGE_W, 0.42 / PAGE_H, f"input {h.input_file}" + (f" · sha256 {sha}…" if sha else ""),
-                     fontsize=6.5, color="0.35", va="top")
+            fig.text(MARGIN / PAGE_W, 0.42 / PAGE_H, f"input {h.input_file}" + (f" · sha256 {sha}…" if sha else "")
+                     + (f" · run {h.run_id}" if h.run_id else ""), fontsize=6.5, color="0.35", va="top")
             fig.text(1 - MARGIN / PAGE_W, 0.42 / PAGE_H, f"page {i} of {n}", fontsize=7, color="0.35", ha="right",
                      va="top")
 

@@ -41,6 +41,7 @@ from shaftfem.io.results import (
     support_json,
 )
 from shaftfem.io.version import __version__
+from shaftfem.model.hooks import checkpoint
 from shaftfem.reporting.background import Background, forking
 from shaftfem.reporting.layout import (
     BOTTOM,
@@ -79,7 +80,7 @@ def _mm(v):
 def _header(result: Result) -> Header:
     src = Path(result.source or result.model.source)
     return Header(title=result.model.name, verdict=result.verdict, version=__version__, input_file=str(src),
-                  sha256=file_sha256(src) if src.is_file() else None)
+                  sha256=file_sha256(src) if src.is_file() else None, run_id=(result.run or {}).get("id"))
 
 
 def _case_extremes(result: Result, cname: str):
@@ -968,6 +969,7 @@ def _merge_figures(text_pdf: Path, placements, folder: Path, path: Path, meta: d
         cs.set_data(b"q\n" + cs.get_data() + b"\nQ\n" + b"".join(extra))   # the page's own state closed first
     writer.add_metadata({f"/{k}": v for k, v in meta.items()})
     with open(path, "wb") as fh:
+        checkpoint("report:writing")     # tests: killed with the report's file open and empty
         writer.write(fh)
 
 
@@ -1018,7 +1020,7 @@ def write_report(result: Result, out_dir, *, plot_files: bool = True, png: bool 
             early.collect(folder, taken)
         path = out / "report.pdf"
         meta = {"Title": f"Shaft report: {hd.title}", "Author": "shaftfem", "Subject": f"input {hd.input_file}",
-                "Creator": f"shaftfem {hd.version}"}
+                "Creator": f"shaftfem {hd.version}", **({"ShaftfemRun": hd.run_id} if hd.run_id else {})}
         _merge_figures(text_pdf, pages.placements, folder, path, meta)
     result.files["report"] = path
     return path

@@ -18,6 +18,7 @@ from __future__ import annotations
 import math
 import os
 import time
+from contextlib import suppress
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -27,7 +28,8 @@ import shaftfem.assess.pipeline as pipeline
 from shaftfem.io.loadcase import parse_model
 from shaftfem.io.results import Result, significant, write
 from shaftfem.io.sweepdoc import design_hash, designs, read_cached, write_cached
-from shaftfem.model import InputError
+from shaftfem.model import InputError, interrupts
+from shaftfem.model.hooks import checkpoint
 
 FE_WORKER_GB = 4.0     # one FE check at the default mesh, with margin (CVT axle: 2.45 GB peak, benchmarks/README.md)
 CF_WORKER_GB = 0.5     # a closed-form check
@@ -129,6 +131,7 @@ def sweep(path: Path, varies: list, fe: bool = False, mesh: str = "default", wor
     def done(i, row, k):
         rows[i] = row
         write_cached(cache, row["hash"], row)
+        checkpoint("sweep:row")
         mark = "error" if row["error"] else row["verdict"]
         say(f"[{k}/{len(todo)}] {', '.join(f'{p}={v:g}' for p, v in row['values'].items())}: {mark}")
 
@@ -142,8 +145,11 @@ def sweep(path: Path, varies: list, fe: bool = False, mesh: str = "default", wor
         from dask.distributed import Client, LocalCluster, as_completed
 
         n = workers or default_workers(fe)
-        cluster = None if scheduler else LocalCluster(n_workers=n, threads_per_worker=1, processes=True,
-                                                      dashboard_address=None)
+        # the worker processes ignore Ctrl-C (a terminal sends it to them too): the command stops
+        # them itself, with one message (model.interrupts, cli.commands)
+        with interrupts.children_ignore_sigint():
+            cluster = None if scheduler else LocalCluster(n_workers=n, threads_per_worker=1, processes=True,
+                                                          dashboard_address=None)
         client = Client(scheduler) if scheduler else Client(cluster)
         res.workers = f"scheduler {scheduler}" if scheduler else f"LocalCluster, {n} workers"
         try:
@@ -158,9 +164,11 @@ def sweep(path: Path, varies: list, fe: bool = False, mesh: str = "default", wor
                     row = {**_empty_row(values, h), "error": f"worker: {type(e).__name__}: {e}"}
                 done(i, row, k)
         finally:
-            client.close()
+            with suppress(Exception):    # after an interrupt the workers are already gone
+                client.close()
             if cluster is not None:
-                cluster.close()
+                with suppress(Exception):
+                    cluster.close()
     res.computed = len(todo)
     return res
 
