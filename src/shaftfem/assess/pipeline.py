@@ -124,7 +124,8 @@ def _racing_life(model: Model, fatigue) -> RacingLife | None:
 
 
 CROSS_CHECK_WARN = 0.01   # FE against the closed form at a plain station: the target is 0.5 %
-WARN_WORDS = ("do not apply", "not apply", "extrapolat", "outside", "not converged", "clamped")  # noqa: E501
+WARN_WORDS = ("do not apply", "not apply", "extrapolat", "outside", "not converged", "clamped",
+              "instead of the direct solver")  # noqa: E501
 
 
 def _warnings(a: Assessment) -> list[str]:

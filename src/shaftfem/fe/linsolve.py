@@ -194,10 +194,13 @@ def start_analysis(data, indptr, indices) -> Analysis | None:
 
 
 def _memory_limit() -> float:
-    """Bytes PARDISO's factor may take: PARDISO_MEMORY_SHARE of the memory free now."""
+    """Bytes PARDISO's factor may take: PARDISO_MEMORY_SHARE of the memory this process may
+    still take (fe.memory.ceiling: free memory, a container's limit, SHAFTFEM_MAX_MEMORY_GB)."""
     import psutil
 
-    return PARDISO_MEMORY_SHARE * psutil.virtual_memory().available
+    from shaftfem.fe.memory import ceiling
+
+    return PARDISO_MEMORY_SHARE * max(ceiling().bytes - psutil.Process().memory_info().rss, 0.0)
 
 
 def blocks_of(Ku: sp.bsr_matrix) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -381,24 +384,34 @@ def _factor(Kp: sp.bsr_matrix, R: np.ndarray, solver: str, analysis: Analysis | 
     if analysis is not None:
         try:
             S = analysis.result()
-        except PardisoTooLarge:
-            return _AMG(full_from_upper(Kp), R)
+        except PardisoTooLarge as e:
+            return _amg_instead(Kp, R, e)
         S.factor()
         return S
     if solver == "auto" and pardiso_available():
         try:
             return _Pardiso(blocks_of(Kp), memory_limit=_memory_limit())
-        except PardisoTooLarge:
-            pass          # the factor would not fit: AMG-CG instead
+        except PardisoTooLarge as e:
+            return _amg_instead(Kp, R, e)          # the factor would not fit: AMG-CG instead
     elif solver == "pardiso":
         return _Pardiso(blocks_of(Kp))
     return _AMG(full_from_upper(Kp), R)
+
+
+def _amg_instead(Kp, R, why: PardisoTooLarge) -> "_AMG":
+    """AMG-CG where PARDISO's factor would not fit, with the reason kept for the results (say so)."""
+    S = _AMG(full_from_upper(Kp), R)
+    S.fallback = (f"{why}: solved by pyamg smoothed aggregation + CG instead of the direct solver "
+                  f"(much slower; a coarser --mesh needs less memory)")
+    return S
 
 
 def _solver_info(S) -> dict:
     info = {"solver": S.name}
     if isinstance(S, _AMG):
         info["cg_iterations"] = S.iterations
+        if getattr(S, "fallback", None):
+            info["fallback"] = S.fallback
     else:
         info["factor_memory_GB"] = round(S.memory_bytes / 1e9, 3)
         info["analysis_s"] = round(S.analysis_s, 3)

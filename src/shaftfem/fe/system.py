@@ -230,7 +230,9 @@ def solve_system(system: FESystem, solver: str = "auto", progress=None, keep_loa
                                           "peak_tolerance")})
     if "cg_iterations" in sol.info:
         info["cg_iterations"] = sol.info["cg_iterations"]
-    info["warnings"] = mesh_warnings(model, sm)
+    info["warnings"] = mesh_warnings(model, sm) + ([sol.info["fallback"]] if "fallback" in sol.info else [])
+    if "fallback" in sol.info:
+        say(sol.info["fallback"])
     return FEField(nodes=fm.nodes.copy(), surface=surface,
                    unit_stress={k: St[i] for i, k in enumerate(keys)},
                    unit_displacement={k: Ut[i] for i, k in enumerate(keys)},

@@ -12,11 +12,13 @@ folder inside the output folder (``.shaftfem-staging-<run id>/``, the final layo
 SHA-256 and the run id (``run`` in the record; the report prints the id too). :meth:`OutputSet.commit`
 then, with signals held (model.interrupts.critical):
 
-1. removes the old record, so that no record is ever beside files it does not list;
+1. moves the old record aside (``.shaftfem-previous-<record>``, hidden: a run killed inside
+   the commit leaves the next run its list of files), so that no record is ever beside files
+   it does not list;
 2. renames every staged file onto its place (one rename each, microseconds);
 3. removes the files the previous record listed that this run did not write (a report from
    an earlier run beside a ``--no-report`` results.json would disagree with it);
-4. renames the new record onto its place, last.
+4. renames the new record onto its place, last, and removes the old one.
 
 A run killed before the commit (SIGKILL: the out-of-memory killer, a closed laptop) leaves the
 previous complete set untouched, plus a hidden staging folder that the next run removes; one
@@ -60,6 +62,7 @@ from shaftfem.model.interrupts import critical
 TMP_MARK = ".shaftfem-tmp-"
 STAGING = ".shaftfem-staging-"
 LOCK = ".shaftfem.lock"
+PREVIOUS = ".shaftfem-previous-"
 
 
 def new_run_id() -> str:
@@ -292,8 +295,9 @@ class OutputSet:
             if self.state != "open":
                 raise RuntimeError(f"output set of {self.folder} is {self.state}, not open")
             previous = self.previous_files()
-            rec = self.final(self.record)
-            rec.unlink(missing_ok=True)
+            rec, aside = self.final(self.record), self.final(PREVIOUS + self.record)
+            if rec.exists():
+                os.replace(rec, aside)
             checkpoint("commit:record-removed")
             for rel in new:
                 dest = self.final(rel)
@@ -303,31 +307,37 @@ class OutputSet:
                 self._remove_old(rel)
             checkpoint("commit:before-record")
             os.replace(self.staging / self.record, rec)
+            aside.unlink(missing_ok=True)
             self.state = "committed"
         shutil.rmtree(self.staging, ignore_errors=True)
         self._release()
         return [self.final(rel) for rel in new] + [rec]
 
     def previous_files(self) -> list[str]:
-        """The files the folder's current record lists (``run.files``), or for a record without
-        that block the ``legacy`` patterns' matches; only paths inside the folder."""
-        rec = self.final(self.record)
-        listed = None
-        try:
-            data = json.loads(rec.read_text())
-            files = data.get("run", {}).get("files") if isinstance(data, dict) else None
-            listed = list(files) if isinstance(files, dict) else None
-        except (OSError, ValueError, AttributeError):
-            pass
-        if listed is None:
-            listed = [p.relative_to(self.folder).as_posix() for pat in self.legacy for p in self.folder.glob(pat)
-                      if p.is_file()] if rec.exists() else []
-        return [rel for rel in listed if self._inside(rel)]
+        """The files the folder's record lists (``run.files``), with those of a record a killed
+        commit moved aside; for a record without that block the ``legacy`` patterns' matches;
+        only paths inside the folder."""
+        listed: list[str] = []
+        for rec in (self.final(self.record), self.final(PREVIOUS + self.record)):
+            if not rec.exists():
+                continue
+            files = None
+            try:
+                data = json.loads(rec.read_text())
+                files = data.get("run", {}).get("files") if isinstance(data, dict) else None
+            except (OSError, ValueError, AttributeError):
+                pass
+            if isinstance(files, dict):
+                listed += list(files)
+            else:
+                listed += [p.relative_to(self.folder).as_posix() for pat in self.legacy
+                           for p in self.folder.glob(pat) if p.is_file()]
+        return [rel for rel in dict.fromkeys(listed) if self._inside(rel)]
 
     def _inside(self, rel: str) -> bool:
         """A path of the folder's own (not the record, the lock or a staging folder; no '..')."""
         parts = Path(rel).parts
-        if not parts or Path(rel).is_absolute() or ".." in parts or rel in (self.record, LOCK):
+        if not parts or Path(rel).is_absolute() or ".." in parts or rel in (self.record, LOCK, PREVIOUS + self.record):
             return False
         return not parts[0].startswith(STAGING)
 

@@ -6,6 +6,7 @@ import numpy as np
 
 from shaftfem.fe.field import FEField, principal_closed_form, von_mises
 from shaftfem.model import Model
+from shaftfem.model.hooks import checkpoint
 
 
 def write_vtu(path, model: Model, field: FEField, extra_point_data: dict | None = None) -> None:
@@ -24,6 +25,7 @@ def write_vtu(path, model: Model, field: FEField, extra_point_data: dict | None 
     # float32 halves the file; 7 digits are more than the stresses have
     data = {k: v.astype(np.float32) if v.dtype.kind == "f" else v for k, v in data.items()}
     meshio.write(str(path), meshio.Mesh(field.nodes, [("tetra10", field.cells)], point_data=data))
+    checkpoint("vtu:written")   # tests: killed with the VTU complete in the staging folder only
 
 
 def read_vtu(path):

@@ -3,7 +3,8 @@
 ``SHAFTFEM_TEST_PAUSE=name[@k][,name2[@k2]...]`` and ``SHAFTFEM_TEST_PAUSE_FILE=PATH``: the k-th
 time (default the first) the process passes :func:`checkpoint` ``name``, it appends the line
 ``name pid`` to PATH and sleeps until a signal stops it (its handlers run: SIGINT and SIGTERM
-behave as anywhere else). The tests of interrupted and killed runs use it (tests/test_reliability.py);
+behave as anywhere else). ``name!`` only appends the line and goes on (a test that signals the
+process a moment later, inside the long call that follows). The tests of interrupted and killed runs use it (tests/test_reliability.py);
 without the variable (always, outside those tests) a checkpoint is one environment lookup.
 
 >>> checkpoint("anything")   # SHAFTFEM_TEST_PAUSE unset: returns at once
@@ -23,7 +24,8 @@ def checkpoint(name: str) -> None:
         return
     for item in spec.split(","):
         point, _, nth = item.strip().partition("@")
-        if point != name:
+        hold = not point.endswith("!")
+        if point.rstrip("!") != name:
             continue
         _passed[name] = _passed.get(name, 0) + 1
         if _passed[name] != int(nth or 1):
@@ -32,5 +34,5 @@ def checkpoint(name: str) -> None:
         if path:
             with open(path, "a") as fh:
                 fh.write(f"{name} {os.getpid()}\n")
-        while True:
+        while hold:
             time.sleep(0.05)

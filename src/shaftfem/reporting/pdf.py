@@ -917,6 +917,7 @@ def draw_figures(result: Result, folder: Path, png: bool = False, select=None) -
 
 
 def _run_jobs(jobs) -> None:
+    checkpoint("report:jobs")     # tests: the report's worker child (and this process) hold here
     for job in jobs:
         job()
 
