@@ -15,9 +15,9 @@ def run() -> int:
     The heap is frozen before the interpreter exits, so that its last garbage collection does
     not walk the check's objects again (0.4 s of the CVT axle's check, benchmarks/README.md).
 
-    A command a signal stopped (exit 130, 143 or 129) ends at once with ``os._exit`` once its
-    message is out: a call into gmsh or MKL that the signal left running in a helper thread
-    (model.interrupts.blocking) must not meet the interpreter's finalisation.
+    A command a signal stopped inside a call into gmsh or MKL (left running in a helper thread,
+    model.interrupts.blocking) ends at once with ``os._exit`` once its message is out: that call
+    must not meet the interpreter's finalisation.
 
     Returns
     -------
@@ -25,7 +25,7 @@ def run() -> int:
         The exit code (0 pass, 1 fail, 2 bad input, 3 cannot run here; cli.common), for ``sys.exit``.
     """
     rc = main()
-    if interrupts.fired() is not None:
+    if interrupts.abandoned():
         sys.stdout.flush()
         sys.stderr.flush()
         os._exit(rc)

@@ -93,13 +93,20 @@ def main(argv=None) -> int:
 def _stop_children() -> None:
     """Kill this process's children (the report's and STL's forks, a sweep's Dask workers) the
     moment a signal stops the run: they only write into its staging folder or cache, which
-    the unwinding removes or keeps, and must not outlive it. Dask's shutdown warnings are muted."""
+    the unwinding removes or keeps, and must not outlive it. Not multiprocessing's resource
+    tracker: it cleans up after this process and ends with it. Dask's shutdown warnings are muted."""
     import logging
 
     import psutil
 
     logging.getLogger("distributed").setLevel(logging.CRITICAL)
-    procs = psutil.Process().children(recursive=True)
+    procs = []
+    for p in psutil.Process().children(recursive=True):
+        try:
+            if not any("resource_tracker" in a or "semaphore_tracker" in a for a in p.cmdline()):
+                procs.append(p)
+        except psutil.Error:
+            pass
     for p in procs:
         try:
             p.kill()
