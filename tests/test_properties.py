@@ -1,11 +1,13 @@
-"""Property tests: equilibrium on random valid shafts, no traceback on random malformed input."""
+"""Property tests: equilibrium on random valid shafts, no traceback on random malformed input of any kind."""
 import copy
 import os
 import math
 from pathlib import Path
 
+import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
+import numpy as np
 
 from shaftfem.assess import pipeline
 from shaftfem.model.errors import InputError
@@ -108,3 +110,217 @@ def test_non_mapping_top_level(data):
     except InputError:
         return
     raise AssertionError("a non-mapping file was accepted")
+
+
+# ------------------------------------------------------------------------------ issue 27: every input kind
+# The generators are tests/fuzz.py's (shared with the seeded 10 000-document corpus of
+# tests/test_fuzz_corpus.py); Hypothesis drives them through st.randoms(), so a failure shrinks
+# to few, small draws. Each property: a valid result, or InputError naming a key path.
+import random  # noqa: E402
+import tempfile  # noqa: E402
+
+from threadpoolctl import threadpool_limits  # noqa: E402
+
+import fuzz  # noqa: E402
+from shaftfem.io.sweepdoc import designs, parse_vary, set_path  # noqa: E402
+from shaftfem.io.units import DIMENSIONS, UnitProblem, to_si  # noqa: E402
+from shaftfem.io.yamlfile import read_yaml  # noqa: E402
+
+N = int(os.environ.get("SHAFTFEM_FUZZ_KIND", 60))
+KIND = settings(max_examples=N, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+RANDOMS = st.randoms(use_true_random=False, note_method_calls=False)
+
+
+def _through_load(rnd, seeds, text=False):
+    with tempfile.TemporaryDirectory(prefix="shaftfem-fuzz-") as d, threadpool_limits(1):
+        doc, files = fuzz.document(rnd, seeds=seeds)
+        mutation = (lambda t: fuzz.yaml_text_mutation(t, rnd)) if text else None
+        return fuzz.outcome(fuzz.write(Path(d), doc, files, mutation))
+
+
+@KIND
+@given(RANDOMS)
+def test_fuzzed_load_cases_give_a_result_or_a_key_path(rnd):
+    """Load-case files (tubes, a stepped solid shaft with a DIN key, a keyed tube), mutated: leaves of
+    every kind (NaN, inf, integers of 400 digits, unit strings, unicode names), keys missing or
+    unknown, blocks replaced by generated ones, shared objects (YAML aliases), deep nesting."""
+    _through_load(rnd, ("tiny", "base", "stepped"))
+
+
+@KIND
+@given(RANDOMS)
+def test_fuzzed_shaft_files_give_a_result_or_a_key_path(rnd):
+    """A separate geometry file (``shaft: geom.yaml``), itself mutated: its problems name it."""
+    _through_load(rnd, ("geometry file",))
+
+
+@KIND
+@given(RANDOMS)
+def test_fuzzed_vehicle_sections_give_a_result_or_a_key_path(rnd):
+    """Loads generated from the jackshaft's vehicle and drivetrain sections, values changed."""
+    _through_load(rnd, ("vehicle",))
+
+
+@KIND
+@given(RANDOMS)
+def test_fuzzed_duty_blocks_and_series_give_a_result_or_a_key_path(rnd):
+    """Duty events, and duty CSV series with broken headers, rows, NaN, text and time going back."""
+    _through_load(rnd, ("duty", "series"))
+
+
+@KIND
+@given(RANDOMS)
+def test_fuzzed_yaml_text_gives_a_result_or_a_file_level_problem(rnd):
+    """YAML broken as text: a billion-laughs bomb, a Python tag, a recursive alias, a duplicate
+    key, the text cut anywhere, a tab, a second document, a BOM, nesting past the limit, an
+    integer of 5000 digits."""
+    _through_load(rnd, tuple(fuzz.SEEDS), text=True)
+
+
+@settings(max_examples=300, deadline=None)
+@given(RANDOMS, st.sampled_from(sorted(DIMENSIONS)))
+def test_unit_strings_convert_or_say_why(rnd, dim):
+    """Any unit string in any dimension: a finite SI number, or UnitProblem (its one-line message)."""
+    text = fuzz.unit_string(rnd)
+    try:
+        v = to_si(text, dim)
+    except UnitProblem as e:
+        assert str(e) and "\n" not in str(e)
+        return
+    assert math.isfinite(v)
+
+
+@settings(max_examples=200, deadline=None)
+@given(RANDOMS)
+def test_vary_specs_give_designs_or_a_message(rnd):
+    """``--vary`` specifications (a key path of the file or not; ranges, lists, NaN, text, a
+    billion steps): designs, or ValueError / KeyError with a message that names the spec or path."""
+    spec = fuzz.vary_spec(rnd, fuzz.SEEDS["base"]())
+    try:
+        path, values = parse_vary(spec)
+    except ValueError as e:
+        assert str(e).startswith("--vary")
+        return
+    assert values and len(values) <= 1000 and all(math.isfinite(v) for v in values)
+    with tempfile.TemporaryDirectory() as d:
+        f = Path(d) / "case.yaml"
+        f.write_text(fuzz.dump(fuzz.SEEDS["base"]()))
+        try:
+            docs = designs(f, [(path, values[:2])])
+        except (KeyError, ValueError) as e:
+            assert path in str(e.args[0]) or str(e.args[0]).startswith("--vary")
+            return
+        for _, doc in docs:
+            try:
+                parse_model(doc, f)
+            except InputError as e:
+                assert all(p.path for p in e.problems)
+
+
+@settings(max_examples=200, deadline=None)
+@given(RANDOMS)
+def test_fuzzed_material_blocks_give_a_result_or_a_key_path(rnd):
+    """Inline materials (strengths out of order, zero, with units, S-N tables misordered) and
+    library names (other case, typos, unknown)."""
+    d = fuzz.SEEDS["tiny"]()
+    d["material"] = fuzz.material_block(rnd)
+    try:
+        m = parse_model(d, FAKE)
+    except InputError as e:
+        assert all(p.path.startswith("material") for p in e.problems), e
+        return
+    assert m.material.Sy <= m.material.Sut and m.material.E > 0
+
+
+def test_the_yaml_limits_answer_quickly(tmp_path):
+    """The alias bomb (10^9 strings in 400 bytes), a file over the size limit and a recursive alias
+    are refused in one line naming the file, each in well under a second of parsing."""
+    import time
+
+    from shaftfem.io.yamlfile import MAX_BYTES
+
+    cases = {"bomb.yaml": fuzz.BOMB, "self.yaml": "a: &a [1, *a]\n", "deep.yaml": "a: " + "[" * 200 + "]" * 200,
+             "tag.yaml": "a: !!python/object/apply:os.system ['true']\n", "int.yaml": "a: " + "9" * 5000 + "\n"}
+    for name, text in cases.items():
+        (tmp_path / name).write_text(text)
+    with open(tmp_path / "big.yaml", "wb") as fh:
+        fh.write(b"# " + b"x" * (MAX_BYTES + 10) + b"\n")
+    for p in sorted(tmp_path.iterdir()):
+        t = time.perf_counter()
+        with pytest.raises(InputError) as e:
+            read_yaml(p, p.name)
+        assert time.perf_counter() - t < 1.0, p.name
+        (problem,) = e.value.problems
+        assert problem.file == p.name and "\n" not in str(problem)
+
+
+def test_a_huge_integer_or_a_nan_never_reaches_a_solver():
+    """Regression (found by the fuzz suite): an integer beyond float range and NaN/inf at a
+    number's key are input errors at that key."""
+    for v in (10**400, math.nan, math.inf, -math.inf):
+        d = fuzz.SEEDS["tiny"]()
+        d["shaft"]["segments"][0]["od"] = v
+        with pytest.raises(InputError) as e:
+            parse_model(d, FAKE)
+        assert [p.path for p in e.value.problems] == ["shaft.segments[0].od"]
+
+
+def test_a_blank_key_and_a_line_break_in_a_name_keep_a_problem_on_one_named_line():
+    """Regression (fuzz): an unknown key "" at the top level had no key path; a key with a line
+    break printed two lines."""
+    d = fuzz.SEEDS["tiny"]()
+    d[""] = 1
+    d["shaft"]["new\nline"] = 2
+    with pytest.raises(InputError) as e:
+        parse_model(d, FAKE)
+    lines = [str(p) for p in e.value.problems]
+    assert all(p.path for p in e.value.problems) and all("\n" not in ln for ln in lines)
+    assert any("shaft.new\\nline: unknown key" in ln for ln in lines)
+
+
+def test_a_one_sided_bound_is_stated():
+    """Regression (fuzz): a bound with no lower limit (the vehicle's tyre_mu, hi 3) crashed its message."""
+    from shaftfem.io.reader import Reader
+
+    r = Reader("f.yaml")
+    assert r.num({"mu": 7}, "mu", "dimensionless", "vehicle", hi=3.0) is None
+    assert r.problems[0].message == "must be at most 3, got 7"
+
+
+def test_a_unit_string_cannot_make_pint_compute_forever():
+    """Regression (fuzz): pint evaluates what it parses: '9**9**9 mm' took minutes and gigabytes;
+    exponents of numbers are refused. An empty string or a unit alone is not a number."""
+    import time
+
+    for text in ("9**9**9 mm", "2**10000 mm", "5 m**(9**9)", "", "mm", "in"):
+        t = time.perf_counter()
+        with pytest.raises(UnitProblem):
+            to_si(text, "length")
+        assert time.perf_counter() - t < 0.5
+    assert to_si("3/32 in", "length") == pytest.approx(3 / 32 * 0.0254, rel=1e-12)
+
+
+@settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(valid_models(), st.lists(st.floats(0, 1), min_size=1, max_size=8), st.sampled_from([-1, 1]))
+def test_section_loads_at_one_station_are_the_array_ones_bit_for_bit(data, fractions, side):
+    """The single-station sum in Python floats (beam.statics) gives the array path's numbers
+    exactly: the same additions in the same order (at load points too, where side decides)."""
+    from shaftfem.beam.statics import section_loads
+
+    m = parse_model(data, FAKE)
+    cs = solve_statics(m).cases["c"]
+    xs = [f * m.shaft.length for f in fractions] + [f.x for f in cs.forces]
+    arr = section_loads(cs.forces, np.array(xs), side)
+    for i, x in enumerate(xs):
+        one = section_loads(cs.forces, x, side)
+        assert one == arr.row(i)
+
+
+def test_a_jackshaft_vehicle_without_a_wheel_radius_still_checks():
+    """Regression (fuzz corpus, document 635 of seed 272026): a CVT jackshaft's vehicle section
+    without wheel_radius (its loads do not need it) crashed the start-up note with a TypeError."""
+    d = fuzz.SEEDS["vehicle"]()
+    del d["vehicle"]["wheel_radius"]
+    m = parse_model(d, FAKE)
+    assert not any("start-up CVT ratio" in n for n in m.notes)
+    pipeline.run(m, fe=False)

@@ -124,8 +124,13 @@ class Statics:
 def section_loads(forces: list, x, side: int = +1) -> SectionLoads:
     """Sum the point forces left of x (including those at x when side = +1).
 
-    ``x`` (m) may be an array: the fields of the result are then arrays of its shape.
+    ``x`` (m) may be an array: the fields of the result are then arrays of its shape. A single
+    x is summed in Python floats (the closed form asks for hundreds of single stations; numpy's
+    per-call cost was 0.2 ms each): the same double-precision sums in the same order, so the
+    same numbers bit for bit (tests/test_statics.py).
     """
+    if isinstance(x, (int, float)) and not isinstance(x, bool):
+        return _section_loads_at(forces, float(x), side)
     xa = np.asarray(x, dtype=float)
     acc = np.zeros((6,) + xa.shape)  # Vy, Vz, Mz, My, T, N
     for f in forces:
@@ -137,6 +142,20 @@ def section_loads(forces: list, x, side: int = +1) -> SectionLoads:
     if xa.ndim == 0:
         return SectionLoads(float(xa), *(float(v) for v in acc))
     return SectionLoads(xa, *acc)
+
+
+def _section_loads_at(forces: list, x: float, side: int) -> SectionLoads:
+    vy = vz = mz = my = t = n = 0.0
+    for f in forces:
+        if f.x < x - TOL or (side > 0 and abs(f.x - x) <= TOL):
+            a = x - f.x
+            vy += f.Fy
+            vz += f.Fz
+            t += -f.T
+            n += -f.Fx
+            mz += f.Fy * a
+            my -= f.Fz * a
+    return SectionLoads(x, vy, vz, mz, my, t, n)
 
 
 # ---------------------------------------------------------------- beam model

@@ -100,10 +100,15 @@ def tets_estimate(fillet_elements: float, area: float, h_plain: float) -> float:
 
 
 def unit_loads(model: Model) -> int:
-    """Unit loads of the FE solve: four components per load name, and a second torque sense for
-    a keyed hub (an upper bound: five per name)."""
+    """Unit loads of the FE solve: four components per load name, and the second torque sense of
+    a hub keyed by a key group (fe.system; the CVT axle: 4 · 4 + 2 = 18).
+
+    >>> from shaftfem import load
+    >>> unit_loads(load("loadcases/cvt_rear_axle.yaml"))
+    18
+    """
     names = {ld.name for c in model.cases.values() for ld in c.loads}
-    return 5 * len(names)
+    return 4 * len(names) + min(len(model.keys), len(names))
 
 
 # ------------------------------------------------------------------------ the memory there is

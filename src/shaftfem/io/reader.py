@@ -13,9 +13,18 @@ PLAUSIBLE = {"length": 100.0, "roughness": 1e-3, "force": 1e8, "torque": 1e8, "s
 
 
 def join(path: str, key) -> str:
-    if isinstance(key, int):
+    """The key path of ``key`` under ``path``; a key of only blanks (or none) is quoted, so that
+    the path still names it.
+
+    >>> join("cases", "braking"), join("", "shaft"), join("supports", 1), join("", "")
+    ('cases.braking', 'shaft', 'supports[1]', "''")
+    """
+    if isinstance(key, int) and not isinstance(key, bool):
         return f"{path}[{key}]"
-    return f"{path}.{key}" if path else str(key)
+    key = str(key)
+    if not key.strip():
+        key = repr(key)
+    return f"{path}.{key}" if path else key
 
 
 def fmt_mm(x: float) -> str:
@@ -76,7 +85,9 @@ class Reader:
             self.bad(p, f"must not be negative, got {shown}")
             return None
         if lo is not None and v < lo or hi is not None and v > hi:
-            self.bad(p, f"must lie between {lo:g} and {hi:g}, got {shown}")
+            rng = (f"lie between {lo:g} and {hi:g}" if lo is not None and hi is not None
+                   else f"be at least {lo:g}" if lo is not None else f"be at most {hi:g}")
+            self.bad(p, f"must {rng}, got {shown}")
             return None
         return v
 

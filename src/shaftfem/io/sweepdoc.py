@@ -14,6 +14,7 @@ import csv
 import hashlib
 import itertools
 import json
+import math
 import re
 from pathlib import Path
 
@@ -21,6 +22,9 @@ from shaftfem.io.atomic import OutputSet, atomic_write
 from shaftfem.io.version import __version__
 from shaftfem.io.yamlfile import read_yaml
 from shaftfem.model import InputError, Problem
+
+MAX_VALUES = 1000      # values of one --vary (a sweep of more is a typo in STEP)
+MAX_DESIGNS = 10_000   # designs of one sweep, all --vary combined
 
 _STEP = re.compile(r"^\s*([-+0-9.eE]+)\s*:\s*([-+0-9.eE]+)\s*:\s*([-+0-9.eE]+)\s*$")
 _TOKEN = re.compile(r"([^.\[\]]+)|\[(\d+)\]")
@@ -44,16 +48,24 @@ def parse_vary(spec: str) -> tuple[str, list[float]]:
     try:
         if m:
             a, b, h = (float(g) for g in m.groups())
-            if h <= 0 or b < a:
+            if not all(math.isfinite(v) for v in (a, b, h)) or h <= 0 or b < a:
                 raise ValueError
-            n = int((b - a) / h + 1e-9)
-            vals = [a + i * h for i in range(n + 1)]
+            steps = (b - a) / h
+            if not math.isfinite(steps) or steps + 1 > MAX_VALUES:
+                raise ValueError(f"--vary {spec!r}: {steps + 1:.3g} values; at most {MAX_VALUES} per path")
+            vals = [a + i * h for i in range(int(steps + 1e-9) + 1)]
         else:
             vals = [float(v) for v in rhs.split(",") if v.strip()]
-    except ValueError:
+    except ValueError as e:
+        if str(e).startswith("--vary"):
+            raise
         raise ValueError(f"--vary {spec!r}: values must be numbers, START <= STOP and STEP > 0") from None
     if not vals:
         raise ValueError(f"--vary {spec!r}: no values")
+    if not all(math.isfinite(v) for v in vals):
+        raise ValueError(f"--vary {spec!r}: values must be finite numbers")
+    if len(vals) > MAX_VALUES:
+        raise ValueError(f"--vary {spec!r}: {len(vals)} values; at most {MAX_VALUES} per path")
     return path, [round(v, 12) for v in vals]
 
 
@@ -107,7 +119,11 @@ def resolved(path: Path) -> dict:
 
 def designs(path: Path, varies: list[tuple[str, list[float]]]) -> list[tuple[dict, dict]]:
     """Every combination of the varied values: (values {PATH: value}, document). KeyError for a path
-    the file does not have (checked once, on the first design)."""
+    the file does not have (checked once, on the first design); ValueError for more than
+    MAX_DESIGNS combinations."""
+    total = math.prod(len(v) for _, v in varies)
+    if total > MAX_DESIGNS:
+        raise ValueError(f"--vary: {total} combinations; a sweep runs at most {MAX_DESIGNS} designs")
     base = resolved(path)
     out = []
     for combo in itertools.product(*[v for _, v in varies]):

@@ -59,8 +59,8 @@ def _children(node) -> list:
     if isinstance(node, yaml.MappingNode):
         return [n for kv in node.value for n in kv]
     if isinstance(node, yaml.SequenceNode):
-        return list(node.value)
-    return []
+        return node.value
+    return ()
 
 
 def node_problem(root) -> str | None:
@@ -73,32 +73,32 @@ def node_problem(root) -> str | None:
     >>> node_problem(yaml.compose(bomb))
     'line 6: its aliases expand to more than 1000000 values (an alias bomb?)'
     """
-    size: dict[int, int] = {}       # id(node) -> values it stands for, aliases expanded
-    state: dict[int, int] = {}      # 1 on the current path, 2 done
-    stack = [(root, 0, False)]
+    size: dict[int, int] = {}       # id(node) -> values it stands for, aliases expanded (done)
+    open_: set[int] = set()         # on the current path
+    stack = [(root, 0, None)]
     while stack:
-        node, depth, leaving = stack.pop()
+        node, depth, kids = stack.pop()
         key = id(node)
-        if leaving:
-            size[key] = 1 + sum(size[id(c)] for c in _children(node))
-            state[key] = 2
-            if size[key] > MAX_NODES:
+        if kids is not None:        # leaving: its children are done
+            n = 1 + sum(size[id(c)] for c in kids)
+            if n > MAX_NODES:
                 return (f"line {node.start_mark.line + 1}: its aliases expand to more than {MAX_NODES} values "
                         f"(an alias bomb?)")
+            size[key] = n
+            open_.discard(key)
             continue
-        if state.get(key) == 2:
+        if key in size:
             continue
-        if state.get(key) == 1:
-            return f"line {node.start_mark.line + 1}: an alias refers to a structure that contains it (recursive)"
         if depth > MAX_DEPTH:
             return f"line {node.start_mark.line + 1}: nested deeper than {MAX_DEPTH} levels"
-        state[key] = 1
-        stack.append((node, depth, True))
-        for c in _children(node):
-            if state.get(id(c)) == 1:
+        kids = _children(node)
+        open_.add(key)
+        stack.append((node, depth, kids))
+        for c in kids:
+            if id(c) in open_:
                 return f"line {c.start_mark.line + 1}: an alias refers to a structure that contains it (recursive)"
-            if state.get(id(c)) != 2:
-                stack.append((c, depth + 1, False))
+            if id(c) not in size:
+                stack.append((c, depth + 1, None))
     return None
 
 

@@ -400,7 +400,8 @@ def _notes(v: Vehicle, d: Drivetrain, cases: dict, vp: str) -> list:
             mdr = v.mass * v.brake_deceleration * v.wheel_radius
             if v.brake_torque is not None:
                 n.append(f"{vp}: brake torque {_fmt(v.brake_torque)} N·m given (m·d·rg = {_fmt(mdr)} N·m)")
-    if d.type == "cvt" and v.mass and v.tyre_mu and d.engine.max_torque and d.sprocket_ratio and v.rear_weight_fraction:
+    if d.type == "cvt" and v.mass and v.tyre_mu and d.engine.max_torque and d.sprocket_ratio and v.rear_weight_fraction \
+            and v.wheel_radius:
         n.append(f"drivetrain: start-up CVT ratio needed m·g·wr·rg·μ/(Te·Pr·Sr) = {_fmt(startup_cvt_ratio(v, d), 4)} "
                  f"(friction torque {_fmt(v.mass * g * v.rear_weight_fraction * v.wheel_radius * v.tyre_mu)} N·m; "
                  f"the CVT gives {_fmt(d.cvt_max, 4) if d.cvt_max else '?'})")

@@ -4,15 +4,29 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 
+def one_line(text: str) -> str:
+    r"""``text`` with every character that is not printable (line breaks, tabs, NUL, bidi
+    overrides) written as its escape: a name from the file never breaks a problem's line or
+    reorders it on a terminal.
+
+    >>> print(one_line("new\nline \u202eRTL"))
+    new\nline \u202eRTL
+    """
+    return "".join(c if c.isprintable() else repr(c)[1:-1] for c in text)
+
+
 @dataclass(frozen=True)
 class Problem:
+    """One input problem: the file, the key path in it ("" for the whole file), the message.
+    ``str()`` is the one line the command line prints."""
+
     file: str
     path: str
     message: str
 
     def __str__(self) -> str:
         where = f"{self.file}: " if self.file else ""
-        return f"{where}{self.path}: {self.message}" if self.path else f"{where}{self.message}"
+        return one_line(f"{where}{self.path}: {self.message}" if self.path else f"{where}{self.message}")
 
 
 class InputError(Exception):

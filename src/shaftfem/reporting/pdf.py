@@ -792,14 +792,15 @@ def _warnings(doc: Doc, result: Result, extra: list) -> None:
 
 
 def _figures(result: Result, surf) -> list[FigItem]:
+    slugs = case_slugs(result.model.cases)      # the file-name part of each case's figures
     items = [FigItem("shaft", SHAFT_CAPTION, _shaft_h(result),
                       lambda fig: plots.fig_shaft(result, fig))]
     fe = plots.fe_ran(result)
     for cname in result.model.cases:
-        items.append(FigItem(f"diagrams_{_slug(cname)}", f"Shear force, bending moment (both planes and resultant), "
+        items.append(FigItem(f"diagrams_{slugs[cname]}", f"Shear force, bending moment (both planes and resultant), "
                               f"torque and deflection, case '{cname}'; dashed lines: critical sections.", 6.2,
                               lambda fig, c=cname: plots.fig_diagrams(result, c, fig)))
-        items.append(FigItem(f"stress_{_slug(cname)}", f"Closed-form stresses along the shaft, case '{cname}'"
+        items.append(FigItem(f"stress_{slugs[cname]}", f"Closed-form stresses along the shaft, case '{cname}'"
                               + ("; markers: FE surface maxima." if fe else f" ({_fe_note(result)})."),
                               3.3, lambda fig, c=cname: plots.fig_stress(result, c, fig)))
     fe_case = _peak_case(result)
@@ -807,12 +808,12 @@ def _figures(result: Result, surf) -> list[FigItem]:
         items.append(FigItem("fe_surface", "FE von Mises contour: the FE field has no surface to draw.",
                               0.9, lambda fig: plots.fig_fe_3d(result, None, fe_case, fig)))
     elif fe_case is not None:
-        items.append(FigItem(f"fe_surface_{_slug(fe_case)}", f"FE von Mises stress on the shaft surface, case "
+        items.append(FigItem(f"fe_surface_{slugs[fe_case]}", f"FE von Mises stress on the shaft surface, case "
                               f"'{fe_case}' (the case of the largest FE stress).", 5.2,
                               lambda fig: plots.fig_fe_3d(result, surf, fe_case, fig)))
         nk = len(result.model.shaft.keyseats)
         if nk:
-            items.append(FigItem(f"fe_keyseats_{_slug(fe_case)}", f"FE von Mises around each keyseat, unrolled, case "
+            items.append(FigItem(f"fe_keyseats_{slugs[fe_case]}", f"FE von Mises around each keyseat, unrolled, case "
                                   f"'{fe_case}'.", plots.unrolled_height(nk),
                                   lambda fig: plots.fig_fe_unrolled(result, surf, fe_case, None, fig)))
         if nk and plots.FOS_FIELD in surf.data and result.fatigue is not None and result.fatigue.fe is not None:
@@ -862,8 +863,33 @@ def _shaft_h(result: Result) -> float:
     return min(4.2, max(2.4, plots.WIDTH * 7.2 * u / (L + 2 * u)))
 
 
-def _slug(s: str) -> str:
-    return "".join(ch if ch.isalnum() else "-" for ch in s).strip("-")
+SLUG_MAX = 40   # characters of a case name in a figure's file name (file systems allow 255 bytes)
+
+
+def case_slugs(names) -> dict:
+    """The file-name part of each case's figures: its name with every character but letters and
+    digits made "-", unless that is empty, longer than SLUG_MAX or the same as another case's
+    ("a/b" and "a b"): then cut and followed by 8 hex digits of the name's SHA-1, so that every
+    case has figures of its own.
+
+    >>> case_slugs(["top-speed", "a/b", "a b", "", "x" * 50])["top-speed"]
+    'top-speed'
+    >>> len(set(case_slugs(["a/b", "a b", ""]).values()))
+    3
+    """
+    import hashlib
+
+    names = [str(n) for n in names]
+    base = {n: "".join(ch if ch.isalnum() else "-" for ch in n).strip("-") for n in names}
+    count: dict = {}
+    for b in base.values():
+        count[b] = count.get(b, 0) + 1
+    out = {}
+    for n, b in base.items():
+        if not b or len(b) > SLUG_MAX or count[b] > 1:
+            b = (b[:SLUG_MAX] + "-" if b else "") + hashlib.sha1(n.encode("utf-8", "surrogatepass")).hexdigest()[:8]
+        out[n] = b
+    return out
 
 
 def build_pages(result: Result, surf=None, date: str | None = None, figures: list | None = None,
