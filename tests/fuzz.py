@@ -291,14 +291,32 @@ SEEDS = {"tiny": _tiny, "base": _base, "stepped": _stepped, "duty": _with_duty, 
 
 
 # ------------------------------------------------------------------------------ mutations
-def _paths(node, prefix=()):
+def _paths(node, prefix=(), above=frozenset()):
+    """Every key path of ``node``; a structure shared into itself is not entered again."""
     yield prefix
+    if id(node) in above or len(prefix) > 100:
+        return
+    inside = above | {id(node)}
     if isinstance(node, dict):
         for k, v in list(node.items()):
-            yield from _paths(v, prefix + (k,))
+            yield from _paths(v, prefix + (k,), inside)
     elif isinstance(node, list):
         for i, v in enumerate(node):
-            yield from _paths(v, prefix + (i,))
+            yield from _paths(v, prefix + (i,), inside)
+
+
+def _contains(node, target) -> bool:
+    """Whether ``target`` (by identity) is ``node`` or inside it."""
+    stack, seen = [node], set()
+    while stack:
+        n = stack.pop()
+        if n is target:
+            return True
+        if id(n) in seen:
+            continue
+        seen.add(id(n))
+        stack.extend(n.values() if isinstance(n, dict) else n if isinstance(n, list) else ())
+    return False
 
 
 def _at(doc, path):
@@ -338,8 +356,9 @@ def mutate_once(doc: dict, r) -> None:
             _at(doc, q[:-1])[q[-1]] = math.inf
     elif op == 5:                                      # one object in two places: a YAML anchor and alias
         q = r.choice(paths)
-        if q[: len(p)] != p and p[: len(q)] != q:
-            parent[p[-1]] = _at(doc, q)
+        target = _at(doc, q)
+        if q[: len(p)] != p and p[: len(q)] != q and not _contains(target, parent):
+            parent[p[-1]] = target
     elif op == 6:                                      # nested deep
         parent[p[-1]] = deep(r, r.randrange(1, 80)) if r.random() < 0.5 else [parent[p[-1]]]
     elif op == 7:                                      # a whole block generated

@@ -324,3 +324,62 @@ def test_a_jackshaft_vehicle_without_a_wheel_radius_still_checks():
     m = parse_model(d, FAKE)
     assert not any("start-up CVT ratio" in n for n in m.notes)
     pipeline.run(m, fe=False)
+
+
+def test_geometry_a_solver_cannot_take_is_an_input_error():
+    """Regressions (fuzz corpus, seed 272026, documents 8971 and 9407): a segment of od 2.5e-8 mm
+    beside 32 mm made the critical-speed quotient negative (a math domain error in the dynamics
+    stage), and a geometry file name with a NUL byte raised ValueError in pathlib; both are input
+    errors at their key now, as is a fillet below 0.01 mm."""
+    d = fuzz.SEEDS["stepped"]()
+    d["shaft"]["segments"][2]["od"] = 2.5e-8
+    with pytest.raises(InputError) as e:
+        parse_model(d, FAKE)
+    assert e.value.problems[0].path == "shaft.segments[2].od" and "1/50" in e.value.problems[0].message
+    d = fuzz.SEEDS["stepped"]()
+    d["shaft"]["keyseats"][0]["fillet"] = 1e-6
+    with pytest.raises(InputError) as e:
+        parse_model(d, FAKE)
+    assert e.value.problems[0].path == "shaft.keyseats[0].fillet"
+    for name in ("nul\x00byte.yaml", "x" * 5000, ""):
+        d = fuzz.SEEDS["tiny"]()
+        d["shaft"] = name
+        with pytest.raises(InputError) as e:
+            parse_model(d, FAKE)
+        assert [p.path for p in e.value.problems] == ["shaft"]
+
+
+def test_fatigue_sn_material_without_a_table_is_an_input_error():
+    """Regression (fuzz corpus, document 6353): ``fatigue.sn: material`` with a library material
+    that has no S-N table raised ValueError in the fatigue stage; it is an input error at fatigue.sn."""
+    d = fuzz.SEEDS["tiny"]()
+    d["fatigue"] = {"sn": "material"}
+    with pytest.raises(InputError) as e:
+        parse_model(d, FAKE)
+    assert [p.path for p in e.value.problems] == ["fatigue.sn"]
+
+
+def test_an_engine_idling_above_its_maximum_speed_is_an_input_error():
+    """Regression (fuzz corpus, document 5085): idle_speed 1.6e12 rpm above max_speed passed and
+    sent the CVT model's integrals astray (scipy IntegrationWarning); the speeds must be ordered."""
+    d = fuzz.SEEDS["vehicle"]()
+    d["drivetrain"]["engine"]["idle_speed"] = 1.625e12
+    with pytest.raises(InputError) as e:
+        parse_model(d, FAKE)
+    assert [p.path for p in e.value.problems] == ["drivetrain.engine.idle_speed"]
+
+
+def test_a_top_speed_the_engine_cannot_reach_gives_no_racing_life_and_no_warning():
+    """Regression (fuzz corpus, document 4112): with a 666 mm wheel the CVT jackshaft's engine
+    cannot overcome the rolling resistance before the top speed; the acceleration model integrated
+    1/a through a ≤ 0 (IntegrationWarning, a meaningless time). It now stops before integrating,
+    and the life in hours of racing is left out."""
+    import warnings
+
+    d = fuzz.SEEDS["vehicle"]()
+    d["vehicle"]["wheel_radius"] = 666.0
+    m = parse_model(d, FAKE)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        a = pipeline.run(m, fe=False)
+    assert a.racing_life is None

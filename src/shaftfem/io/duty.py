@@ -13,7 +13,8 @@ import csv
 import math
 from pathlib import Path
 
-from shaftfem.io.reader import Reader, describe, join
+from shaftfem.io.reader import Reader, describe, join, named_file
+from shaftfem.io.units import shown
 from shaftfem.model import Case, Duty, DutyEvent, Load
 from shaftfem.strength.sn import MINER_RULES
 
@@ -138,7 +139,12 @@ def read_duty(node, r: Reader, cases: dict | None, base: Path) -> Duty | None:
         if not isinstance(m["series"], str):
             r.bad("duty.series", f"expected a file name, got {describe(m['series'])}")
             return None
-        got = _read_series((base / m["series"]).resolve(), r, "duty.series", cases)
+        found = named_file(base, m["series"])
+        got = None
+        if found is None:
+            r.bad("duty.series", f"file not found: {shown(m['series'])} (in {base.resolve()})")
+        else:
+            got = _read_series(found, r, "duty.series", cases)
         if got is not None:
             events, states = got
             source = f"time series {m['series']}"

@@ -15,8 +15,8 @@ import shaftfem.loads.vehicle as vehicle_loads
 from shaftfem.beam.dynamics import BEARING_SLOPE_LIMITS
 from shaftfem.io.duty import read_duty
 from shaftfem.io.presets import preset, preset_names
-from shaftfem.io.reader import PLAUSIBLE, Reader, describe, fmt_mm, join
-from shaftfem.io.units import UnitProblem, to_si
+from shaftfem.io.reader import PLAUSIBLE, Reader, describe, fmt_mm, join, named_file
+from shaftfem.io.units import UnitProblem, shown, to_si
 from shaftfem.io.vehicle import read_sections
 from shaftfem.io.yamlfile import read_yaml
 from shaftfem.model import (
@@ -75,6 +75,11 @@ STANDARDS = ("shigley", "din743")
 FINISH_SPEC_KEYS = {"finish", "Rz"}
 
 DEFAULT_SUPPORT_WIDTH = 0.020  # m
+# a shaft's segments: the smallest od at least 1/50 of the largest (beyond, the beam's stiffness
+# matrix loses every digit: od 0.05 mm beside 32 mm made the critical-speed quotient negative,
+# found by the fuzz corpus); a fillet, where there is one, at least 0.01 mm (below, no mesh)
+MAX_OD_RATIO = 50.0
+MIN_RADIUS = 1e-5  # m
 # Magnitudes (SI) beyond which a value is a typo, not a shaft: keeps overflow out of the solvers.
 DEFAULT_LOAD_WIDTH = 0.030  # m
 
@@ -109,6 +114,17 @@ def read_shaft(node, r: Reader, path: str, source: str) -> Shaft | None:
         x0 += L
     if not ok:
         return None
+    big = max(s.od for s in segments)
+    for i, b in enumerate(segments):
+        if b.od < big / MAX_OD_RATIO:
+            r.bad(join(join(join(path, "segments"), i), "od"),
+                  f"od {fmt_mm(b.od)} is less than 1/{MAX_OD_RATIO:g} of the largest ({fmt_mm(big)}): not a step of "
+                  f"one shaft (check the units)")
+            return None
+        if 0 < b.fillet < MIN_RADIUS:
+            r.bad(join(join(join(path, "segments"), i), "fillet"),
+                  f"fillet {fmt_mm(b.fillet)} is below {fmt_mm(MIN_RADIUS)}: give 0 for a sharp corner (check the units)")
+            return None
     for i, b in enumerate(segments):
         step = abs(segments[i - 1].od - b.od) / 2 if i else 0.0
         fp = join(join(join(path, "segments"), i), "fillet")
@@ -169,6 +185,10 @@ def _read_keyseats(m: dict, r: Reader, path: str, shaft: Shaft) -> list[Keyseat]
 
 def _check_keyseat(ks: Keyseat, r: Reader, p: str, shaft: Shaft) -> bool:
     L = shaft.length
+    if 0 < ks.fillet < MIN_RADIUS:
+        r.bad(join(p, "fillet"), f"fillet {fmt_mm(ks.fillet)} is below {fmt_mm(MIN_RADIUS)}: give 0 for a sharp "
+                                 f"corner (check the units)")
+        return False
     if ks.x0 < -1e-12 or ks.x1 > L + 1e-12:
         r.bad(join(p, "x"), f"keyseat spans {fmt_mm(ks.x0)} to {fmt_mm(ks.x1)}, outside the shaft (0-{L * 1e3:g} mm)")
         return False
@@ -705,11 +725,11 @@ def read_required_fos(node, r: Reader) -> RequiredFos | None:
 def _load_shaft(node, base: Path, label: str, r: Reader):
     """Inline mapping, or a path relative to the load-case file. Returns (Shaft|None, problems)."""
     if isinstance(node, str):
-        gpath = (base / node).resolve() if not Path(node).is_absolute() else Path(node)
-        glabel = _label(gpath)
-        if not gpath.is_file():
-            r.bad("shaft", f"geometry file '{node}' not found (looked for {gpath})")
+        gpath = named_file(base, node)
+        if gpath is None:
+            r.bad("shaft", f"geometry file {shown(node)} not found (looked in {base.resolve()})")
             return None
+        glabel = _label(gpath)
         try:
             data = read_yaml(gpath, glabel)
         except InputError as e:
@@ -771,6 +791,9 @@ def parse_model(data, path: Path, label: str | None = None) -> Model:
     fatigue = read_fatigue(m["fatigue"], r, case_names) if "fatigue" in m else None
     fos = read_required_fos(m["required_fos"], r) if "required_fos" in m else RequiredFos()
     duty = read_duty(m["duty"], r, cases, base) if "duty" in m else None
+    if fatigue is not None and fatigue.sn == "material" and material is not None and material.sn_curve is None:
+        r.bad("fatigue.sn", f"'material' takes the material's S-N table, and {material.name} has none "
+                            f"(give material.sn_curve, or sn: {', '.join(c for c in _sn_choices() if c != 'material')})")
     surface, finish = read_surface(m, r)
     reliability = r.num(m, "reliability", "dimensionless", "", default=0.99, lo=0.5, hi=0.999999)
     standards = read_standards(m.get("fatigue"), r)

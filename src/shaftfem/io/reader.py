@@ -3,6 +3,7 @@ from __future__ import annotations
 
 import difflib
 import math
+from pathlib import Path
 
 from shaftfem.io.units import UnitProblem, file_unit, to_si
 from shaftfem.model import Problem
@@ -25,6 +26,23 @@ def join(path: str, key) -> str:
     if not key.strip():
         key = repr(key)
     return f"{path}.{key}" if path else key
+
+
+def named_file(base, name) -> Path | None:
+    """The existing file a key's text names (relative to ``base`` unless absolute), or None:
+    not a file, or text that cannot be a path (empty, a NUL byte, too long). Never raises.
+
+    >>> named_file(".", "nul\\x00byte") is None, named_file(".", "") is None
+    (True, True)
+    """
+    if not isinstance(name, str) or not name.strip() or "\x00" in name or len(name) > 4096:
+        return None
+    try:
+        p = Path(name)
+        p = (p if p.is_absolute() else Path(base) / p).resolve()
+        return p if p.is_file() else None
+    except (OSError, ValueError, RuntimeError):
+        return None
 
 
 def fmt_mm(x: float) -> str:

@@ -19,6 +19,7 @@ import re
 from pathlib import Path
 
 from shaftfem.io.atomic import OutputSet, atomic_write
+from shaftfem.io.reader import named_file
 from shaftfem.io.version import __version__
 from shaftfem.io.yamlfile import read_yaml
 from shaftfem.model import InputError, Problem
@@ -112,8 +113,8 @@ def resolved(path: Path) -> dict:
     if not isinstance(doc, dict):
         raise InputError([Problem(path.name, "", "expected a mapping at the top level")])
     if isinstance(doc.get("shaft"), str):
-        g = (path.parent / doc["shaft"]).resolve()
-        doc["shaft"] = read_yaml(g, g.name) if g.is_file() else doc["shaft"]
+        g = named_file(path.parent, doc["shaft"])
+        doc["shaft"] = read_yaml(g, g.name) if g is not None else doc["shaft"]
     return doc
 
 

@@ -6,11 +6,12 @@ a YAML file, relative to the load-case file.
 """
 from __future__ import annotations
 
+import math
 from pathlib import Path
 
 from shaftfem.beam.dynamics import BEARING_SLOPE_LIMITS
-from shaftfem.io.reader import Reader, describe, fmt_mm
-from shaftfem.io.units import UnitProblem, to_si
+from shaftfem.io.reader import Reader, describe, fmt_mm, named_file
+from shaftfem.io.units import UnitProblem, shown, to_si
 from shaftfem.io.yamlfile import read_yaml
 from shaftfem.model import InputError
 from shaftfem.model.vehicle import (
@@ -59,17 +60,27 @@ def _include(node, base_dir, path: str, r: Reader):
     """A section given as a path (relative to the load-case file) is read from that YAML file."""
     if not isinstance(node, str):
         return node
-    p = Path(node)
-    if not p.is_absolute() and base_dir is not None:
-        p = Path(base_dir) / p
-    if not p.is_file():
-        r.bad(path, f"cannot read '{node}' (no such file: {p})")
+    p = named_file(base_dir if base_dir is not None else ".", node)
+    if p is None:
+        r.bad(path, f"cannot read {shown(node)} (no such file in {Path(base_dir or '.').resolve()})")
         return None
     try:
         return read_yaml(p, str(p))
     except InputError as e:
         r.bad(path, f"'{node}': " + "; ".join(q.message for q in e.problems))
         return None
+
+
+def _check_engine_speeds(e: Engine, r: Reader, ep: str) -> None:
+    """idle <= peak torque <= peak power <= maximum speed, where given (regression, fuzz corpus:
+    an idle speed of 1.6e12 rpm above the maximum sent the acceleration model's integrals astray)."""
+    order = [(k, v) for k, v in (("idle_speed", e.idle_speed), ("max_torque_speed", e.max_torque_speed),
+                                 ("max_power_speed", e.max_power_speed), ("max_speed", e.max_speed)) if v is not None]
+    for (ka, a), (kb, b) in zip(order, order[1:]):
+        if a > b:
+            r.bad(f"{ep}.{ka}", f"{a * 30 / math.pi:g} rpm exceeds {kb} ({b * 30 / math.pi:g} rpm): the engine's "
+                                f"speeds go idle <= max_torque_speed <= max_power_speed <= max_speed")
+            return
 
 
 def read_vehicle(node, r: Reader, path: str = "vehicle") -> Vehicle | None:
@@ -214,6 +225,7 @@ def read_drivetrain(node, r: Reader, path: str = "drivetrain") -> Drivetrain | N
             max_speed=r.num(em, "max_speed", "angular_speed", ep, positive=True),
             idle_speed=r.num(em, "idle_speed", "angular_speed", ep, positive=True),
             power_curve=curve, name=str(em.get("name", "")))
+        _check_engine_speeds(kw["engine"], r, ep)
     kw["primary_reduction"] = r.num(m, "primary_reduction", "dimensionless", path, 1.0, positive=True)
     kw["gears"] = r.numlist(m, "gears", "dimensionless", path) or ()
     if "cvt_ratio" in m:

@@ -223,6 +223,11 @@ def _cvt_phase(name, kind, v0, v1, t0, accel, ratio, ratio_end, n=200) -> Phase:
     from scipy.integrate import quad   # here: 0.2 s of imports that a check without a CVT run skips
 
     v = np.linspace(v0, v1, n)
+    a_v = [accel(s) for s in v]
+    if not all(a > 0 and math.isfinite(a) for a in a_v):
+        # the speed is not reached (1/a would not be integrable): before quad, which only warns
+        vs = next(s for s, a in zip(v, a_v) if not (a > 0 and math.isfinite(a)))
+        raise ValueError(f"{name}: the engine power cannot overcome the rolling resistance at {vs * 3.6:.4g} km/h")
     dt = [quad(lambda s: 1.0 / accel(s), a, b)[0] for a, b in zip(v[:-1], v[1:])]
     if any(x <= 0 or not math.isfinite(x) for x in dt):
         raise ValueError(f"{name}: the engine power cannot overcome the rolling resistance")
