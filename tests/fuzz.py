@@ -100,14 +100,59 @@ def material_block(r):
                          "amplitude": r.choice([[300, 150], [150, 300], ["300 MPa", "150 MPa"], [0, 0]])}
     if r.random() < 0.2:
         m["group"] = r.choice(["steel", "cast iron", "aluminium", "wood"])
+    if r.random() < 0.3:
+        m["cyclic"] = cyclic_block(r)
+    if r.random() < 0.3:
+        m["din743"] = din743_material_block(r)
     return m
+
+
+def cyclic_block(r):
+    """material.cyclic (issue 23): the stable cyclic curve and strain-life constants, some out of range."""
+    c = {"K_prime": r.choice([772, "772 MPa", 0, -5]), "n_prime": r.choice([0.18, 0, 1, 1.5]),
+         "sigma_f": r.choice([896, "130 ksi", 0]), "b": r.choice([-0.12, 0, -1.5, 0.1]),
+         "eps_f": r.choice([0.41, 0, 20, "0.4"]), "c": r.choice([-0.51, 0, -2.5])}
+    for k in r.sample(list(c), r.randrange(0, 2)):
+        del c[k]
+    return c
+
+
+def din743_material_block(r):
+    """material.din743 (issue 24): DIN 743-3 class and strengths at the reference diameter."""
+    d = {"class": r.choice(["structural", "quenched and tempered", "case hardening", "nitriding", "annealed"]),
+         "sigma_B": r.choice([700, "100 ksi", 0, 200]), "sigma_S": r.choice([490, 800, "-1 MPa"]),
+         "d_B": r.choice([16, 0, 600, "0.63 in"])}
+    for k in r.sample(list(d), r.randrange(0, 2)):
+        del d[k]
+    return d
+
+
+def din743_block(r, d):
+    """din743: {case, d_eff, K_V, hard_surface, press_fits} (issue 24)."""
+    hubs = [ld.get("name") for c in (d.get("cases") or {}).values() if isinstance(c, dict)
+            for ld in (c.get("loads") or []) if isinstance(ld, dict)] or ["hub"]
+    out = {}
+    for k, vals in (("case", [1, 2, 3, "2", True]), ("d_eff", [30, 0, 600, "1.2 in"]), ("K_V", [1.0, 0.5, 3.5]),
+                    ("hard_surface", [False, True, "no"]), ("press_fits", [hubs[:1], ["nope"], "hub", []])):
+        if r.random() < 0.5:
+            out[k] = r.choice(vals)
+    return out
+
+
+def finish_spec(r):
+    """A finish name, or {finish, Rz} (Rz µm, issue 24)."""
+    if r.random() < 0.6:
+        return r.choice(["ground", "machined", "cold-drawn", "hot-rolled", "as-forged", "polished", "mirror"])
+    spec = {"finish": r.choice(["ground", "machined", "hot-rolled", "glass"])}
+    if r.random() < 0.8:
+        spec["Rz"] = r.choice([1.0, 6.3, 0, -1, 2000, "6.3 um", "0.001 mm", "1 m"])
+    return spec
 
 
 def surface_block(r):
     if r.random() < 0.5:
-        return r.choice(["ground", "machined", "cold-drawn", "hot-rolled", "as-forged", "polished"])
-    return {k: r.choice(["ground", "machined", "hot-rolled", "mirror"]) for k in
-            r.sample(["outer", "bore", "keyseat", "flank"], r.randrange(1, 4))}
+        return finish_spec(r)
+    return {k: finish_spec(r) for k in r.sample(["outer", "bore", "keyseat", "flank"], r.randrange(1, 4))}
 
 
 def fatigue_block(r, cases):
@@ -117,7 +162,12 @@ def fatigue_block(r, cases):
     for k, vals in (("design_life", [1e6, 0, -1, 1e13, "1e6"]), ("kd", [1.0, 0.0, 2.0]), ("kf", [1.0, 0.5, 1.5]),
                     ("temperature", [20, -300, 700, "20 degC"]), ("sn", ["shigley", "material", "ansys-structural-steel",
                                                                          "nope"]),
-                    ("notch", ["gradient", "neuber", "full", "sharp"])):
+                    ("notch", ["gradient", "neuber", "full", "sharp"]),
+                    # issue 23 (local strain) and 24 (DIN 743)
+                    ("life", ["auto", "stress-life", "local-strain", "forever"]),
+                    ("damage_parameter", ["swt", "morrow", "smith"]),
+                    ("notch_rule", ["neuber", "glinka", "extended-neuber", "kuhn"]),
+                    ("standards", [["shigley", "din743"], ["din743"], ["shigley", "shigley"], "din743", [], ["fkm"]])):
         if r.random() < 0.3:
             f[k] = r.choice(vals)
     return f
@@ -209,6 +259,7 @@ BLOCKS = {
     "keys": lambda r, d: keys_block(r, _seats(d)),
     "required_fos": lambda r, d: required_fos_block(r),
     "notes": lambda r, d: r.choice([["a note"], "text", [1, None]]),
+    "din743": din743_block,
 }
 
 
@@ -276,6 +327,25 @@ def _with_geometry_file() -> dict:
     return d
 
 
+def _din743() -> dict:
+    """DIN 743 beside Shigley on a library steel with DIN 743-3 data, the local-strain life on."""
+    d = _stepped()
+    d["material"] = "C45"
+    d["fatigue"] = {"standards": ["shigley", "din743"], "life": "auto"}
+    d["din743"] = {"case": 2}
+    d["surface"] = {"outer": {"finish": "ground", "Rz": 1.0}, "keyseat": "machined"}
+    return d
+
+
+def _local_strain() -> dict:
+    """The local-strain life forced, on an inline material with its cyclic constants."""
+    d = _base()
+    d["material"] = {"name": "1020 HR", "E": 203000, "nu": 0.29, "Sut": 441, "Sy": 262, "density": 7850,
+                     "cyclic": {"K_prime": 772, "n_prime": 0.18, "sigma_f": 896, "b": -0.12, "eps_f": 0.41, "c": -0.51}}
+    d["fatigue"].update(life="local-strain", damage_parameter="swt", notch_rule="neuber")
+    return d
+
+
 def _vehicle() -> dict:
     d = copy.deepcopy(VEHICLE_SEED)
     d["vehicle"]["cases"] = {"acceleration": d["vehicle"]["cases"]["acceleration"]}
@@ -287,7 +357,8 @@ VEHICLE_SEED = yaml.safe_load((LOADCASES / "jackshaft_vehicle.yaml").read_text()
 VEHICLE_SEED["shaft"] = str(GEOMETRY / "jackshaft.yaml")
 GEOM_TEXT = {"segments": [{"length": 400, "od": 30, "id": 20}]}
 SEEDS = {"tiny": _tiny, "base": _base, "stepped": _stepped, "duty": _with_duty, "series": _with_series,
-         "geometry file": _with_geometry_file, "vehicle": _vehicle}
+         "geometry file": _with_geometry_file, "vehicle": _vehicle, "din743": _din743,
+         "local strain": _local_strain}
 
 
 # ------------------------------------------------------------------------------ mutations

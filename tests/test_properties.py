@@ -170,6 +170,15 @@ def test_fuzzed_duty_blocks_and_series_give_a_result_or_a_key_path(rnd):
 
 @KIND
 @given(RANDOMS)
+def test_fuzzed_din743_and_local_strain_blocks_give_a_result_or_a_key_path(rnd):
+    """DIN 743 beside Shigley (fatigue.standards, din743: {case, d_eff, K_V, hard_surface,
+    press_fits}, material.din743), the local-strain life (fatigue.life, damage_parameter,
+    notch_rule, material.cyclic) and surfaces as {finish, Rz}: the blocks of issues 23 and 24."""
+    _through_load(rnd, ("din743", "local strain"))
+
+
+@KIND
+@given(RANDOMS)
 def test_fuzzed_yaml_text_gives_a_result_or_a_file_level_problem(rnd):
     """YAML broken as text: a billion-laughs bomb, a Python tag, a recursive alias, a duplicate
     key, the text cut anywhere, a tab, a second document, a BOM, nesting past the limit, an
