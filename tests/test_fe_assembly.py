@@ -207,6 +207,7 @@ def test_a_factor_that_would_not_fit_goes_to_amg(monkeypatch):
     monkeypatch.setattr(L, "PARDISO_MEMORY_SHARE", 1e-12)
     amg = solve_constrained(Ku, F, None, fm.nodes)
     assert "pyamg" in amg.info["solver"]
+    assert "PARDISO's factor needs" in amg.info["fallback"] and "instead of the direct solver" in amg.info["fallback"]
     assert np.abs(amg.U - direct.U).max() <= 1e-5 * np.abs(direct.U).max()
 
 

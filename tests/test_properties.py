@@ -116,13 +116,12 @@ def test_non_mapping_top_level(data):
 # The generators are tests/fuzz.py's (shared with the seeded 10 000-document corpus of
 # tests/test_fuzz_corpus.py); Hypothesis drives them through st.randoms(), so a failure shrinks
 # to few, small draws. Each property: a valid result, or InputError naming a key path.
-import random  # noqa: E402
 import tempfile  # noqa: E402
 
 from threadpoolctl import threadpool_limits  # noqa: E402
 
 import fuzz  # noqa: E402
-from shaftfem.io.sweepdoc import designs, parse_vary, set_path  # noqa: E402
+from shaftfem.io.sweepdoc import designs, parse_vary  # noqa: E402
 from shaftfem.io.units import DIMENSIONS, UnitProblem, to_si  # noqa: E402
 from shaftfem.io.yamlfile import read_yaml  # noqa: E402
 

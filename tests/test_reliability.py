@@ -172,6 +172,14 @@ def test_a_failing_report_leaves_the_previous_set(set_a, tmp_path, monkeypatch):
     assert visible(out) == before and not list(out.glob(f"{STAGING}*"))
 
 
+def test_an_out_that_is_a_file_is_a_usage_error(tmp_path, capsys):
+    """--out naming a file (or a folder this user cannot write): exit 2, one line, nothing written."""
+    f = tmp_path / "report.txt"
+    f.write_text("mine")
+    assert run_cli(["check", JACK, "--no-fe", "--quiet", "--out", f]) == 2
+    assert "cannot write the output folder" in one_line(capsys.readouterr().err) and f.read_text() == "mine"
+
+
 def test_atomic_write_leaves_the_old_file_when_the_writer_fails(tmp_path):
     p = tmp_path / "r.json"
     atomic_write(p, "old")
@@ -405,11 +413,12 @@ def fe_set_a(tmp_path_factory):
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("point", ["fe:meshing", "vtu:written", "report:writing", "commit:before-record"])
+@pytest.mark.parametrize("point", ["fe:meshing", "vtu:written"])
 def test_a_killed_fe_check_leaves_the_previous_set(point, fe_set_a, tmp_path):
     """As the closed-form test, with the 3D stage, its VTU (written in the report's worker child)
-    and its STL (in a child forked before the FE): killed while meshing, with the new VTU complete
-    in the staging folder only, while the report is written, and inside the commit."""
+    and its STL (in a child forked before the FE): killed while meshing (the STL's child may be
+    writing), and with the new VTU complete in the staging folder only. (The report and the
+    commit are the closed-form tests' and the commit script's: the same code.)"""
     out, before = fresh(fe_set_a, tmp_path)
     assert {"stress.vtu", "shaft.stl"} <= set(before)
     proc = start(["check", case_file(tmp_path, "variant B"), "--mesh", "coarse", "--quiet", "--out", out], tmp_path,
@@ -417,11 +426,7 @@ def test_a_killed_fe_check_leaves_the_previous_set(point, fe_set_a, tmp_path):
     wait_for(proc, tmp_path, point)
     os.killpg(proc.pid, signal.SIGKILL)
     proc.wait()
-    assert verify(out) == []
-    if point == "commit:before-record":
-        assert not (out / "results.json").exists()
-    else:
-        assert visible(out) == before
+    assert verify(out) == [] and visible(out) == before
 
 
 @pytest.mark.slow

@@ -7,6 +7,7 @@
 from shaftfem.api import check, load, report, start_figures
 from shaftfem.io.results import Result
 from shaftfem.io.version import __version__
-from shaftfem.model import InputError, Model
+from shaftfem.model import InputError, InsufficientMemory, Model, OutputError, OutputLocked
 
-__all__ = ["InputError", "Model", "Result", "__version__", "check", "load", "report", "start_figures"]
+__all__ = ["InputError", "InsufficientMemory", "Model", "OutputError", "OutputLocked", "Result", "__version__", "check",
+           "load", "report", "start_figures"]

@@ -25,7 +25,7 @@ from shaftfem.io.materials import from_library, library_names
 from shaftfem.io.results import write
 from shaftfem.io.stl import write_stl
 from shaftfem.io.version import __version__
-from shaftfem.model import InsufficientMemory, OutputLocked, interrupts
+from shaftfem.model import InsufficientMemory, OutputError, OutputLocked, interrupts
 import shaftfem.reporting.background as background
 from shaftfem.reporting.background import Background
 from shaftfem.reporting.early import Warmup
@@ -85,6 +85,9 @@ def main(argv=None) -> int:
     except (OutputLocked, InsufficientMemory) as e:
         print(f"shaftfem {args.command}: {e}", file=sys.stderr)
         return EXIT_CANNOT
+    except OutputError as e:           # --out names a file, or a folder this user cannot write
+        print(f"shaftfem {args.command}: {e}", file=sys.stderr)
+        return EXIT_INPUT
     finally:
         if installed:
             interrupts.restore()

@@ -55,7 +55,7 @@ import time
 from contextlib import contextmanager
 from pathlib import Path
 
-from shaftfem.model.errors import OutputLocked
+from shaftfem.model.errors import OutputError, OutputLocked
 from shaftfem.model.hooks import checkpoint
 from shaftfem.model.interrupts import critical
 
@@ -200,8 +200,13 @@ class OutputSet:
 
     # -- life cycle
     def open(self) -> "OutputSet":
-        self.folder.mkdir(parents=True, exist_ok=True)
-        self._lock = _Lock(self.folder / LOCK, self.command)
+        """Make and lock the folder, remove a killed run's leftovers, make the staging folder.
+        Raises OutputLocked (another run holds it) or OutputError (it cannot be written)."""
+        try:
+            self.folder.mkdir(parents=True, exist_ok=True)
+            self._lock = _Lock(self.folder / LOCK, self.command)
+        except OSError as e:
+            raise OutputError(f"{self.folder}: cannot write the output folder ({e.strerror or e})") from None
         try:
             self._remove_stale()
             self.staging.mkdir()

@@ -22,8 +22,8 @@ from shaftfem.model.core import (
                                  SNCurve,
                                  Support,
 )
-from shaftfem.model.errors import InputError, InsufficientMemory, OutputLocked, Problem
+from shaftfem.model.errors import InputError, InsufficientMemory, OutputError, OutputLocked, Problem
 
 __all__ = ["Case", "CyclicProperties", "Din743Material", "Din743Settings", "FatigueSettings", "Finish", "InputError",
-           "InsufficientMemory", "Key", "Keyseat", "Load", "Material", "Model", "OutputLocked", "Problem",
+           "InsufficientMemory", "Key", "Keyseat", "Load", "Material", "Model", "OutputError", "OutputLocked", "Problem",
            "Duty", "DutyEvent", "RequiredFos", "SNCurve", "Segment", "Shaft", "Support"]

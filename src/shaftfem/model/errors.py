@@ -37,7 +37,12 @@ class InputError(Exception):
         super().__init__("\n".join(str(p) for p in self.problems))
 
 
-class OutputLocked(RuntimeError):
+class OutputError(RuntimeError):
+    """The output folder cannot be written (a file of that name, no permission; io.atomic):
+    nothing was written. ``str()`` is one line naming the folder."""
+
+
+class OutputLocked(OutputError):
     """Another shaftfem run holds the output folder (io.atomic): nothing was written.
     ``str()`` is one line naming the folder and that run."""
 

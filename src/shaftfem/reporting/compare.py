@@ -3,7 +3,6 @@ from __future__ import annotations
 
 import json
 import textwrap
-from pathlib import Path
 
 from matplotlib.backends.backend_pdf import PdfPages
 
