@@ -7,7 +7,7 @@ reproduced from its seed and index alone, whatever the order or the workers. The
 every document (fuzz.outcome): a valid result (a verdict, results that are valid JSON), or
 InputError whose every problem is one line naming the file and a key path (or a file-level
 problem); no other exception. The seed and the counts (valid, and rejected by the key path of
-their first problem) are printed (pytest -s).
+their first problem) are printed on the terminal (past pytest's capture).
 """
 from __future__ import annotations
 
@@ -55,7 +55,7 @@ def _run_chunk(indices) -> tuple[collections.Counter, list]:
 
 
 @pytest.mark.slow
-def test_a_seeded_corpus_of_10000_documents_gives_results_or_key_paths():
+def test_a_seeded_corpus_of_10000_documents_gives_results_or_key_paths(capsys):
     """Two processes (the host's cores), each its share of the indices; 0 unexpected exceptions."""
     chunks = [range(k, N_DOCS, 2) for k in range(2)]
     with multiprocessing.get_context("fork").Pool(2) as pool:
@@ -64,11 +64,14 @@ def test_a_seeded_corpus_of_10000_documents_gives_results_or_key_paths():
     failures = [f for _, fs in parts for f in fs]
     valid = sum(v for (k, _), v in tally.items() if k == "valid")
     rejected = collections.Counter({key: v for (k, key), v in tally.items() if k == "rejected"})
-    print(f"\nfuzz corpus: seed {SEED}, {N_DOCS} documents: {valid} valid "
-          f"({', '.join(f'{v} {k}' for (kk, k), v in sorted(tally.items()) if kk == 'valid')}), "
-          f"{sum(rejected.values())} rejected, {len(failures)} unexpected exceptions")
-    for key, v in rejected.most_common():
-        print(f"  rejected at {key}: {v}")
+    with capsys.disabled():
+        print(f"\nfuzz corpus: seed {SEED}, {N_DOCS} documents: {valid} valid "
+              f"({', '.join(f'{v} {k}' for (kk, k), v in sorted(tally.items()) if kk == 'valid')}), "
+              f"{sum(rejected.values())} rejected, {len(failures)} unexpected exceptions; rejected by key path:")
+        top = rejected.most_common(30)
+        rest = sum(rejected.values()) - sum(v for _, v in top)
+        print("  " + ", ".join(f"{key} {v}" for key, v in top)
+              + (f", and {rest} at {len(rejected) - len(top)} other key paths" if rest else ""))
     assert sum(tally.values()) + len(failures) == N_DOCS
     assert not failures, "\n".join(f"document {i} (seed {SEED}): {msg}\n{tb}" for i, msg, tb in failures[:5])
     assert valid > 0.03 * N_DOCS and len(rejected) > 20     # the corpus reaches both outcomes, widely
@@ -100,5 +103,6 @@ def test_300_corpus_documents_through_the_command_line(tmp_path, capsys):
         else:
             res = json.loads((out / "results.json").read_text())
             assert res["verdict"] == ("pass" if rc == 0 else "fail") and "run" in res
-    print(f"\nfuzz corpus through the CLI: seed {SEED}, {N_CLI} documents: exit codes {dict(sorted(codes.items()))}")
+    with capsys.disabled():
+        print(f"\nfuzz corpus through the CLI: seed {SEED}, {N_CLI} documents: exit codes {dict(sorted(codes.items()))}")
     assert codes[2] and (codes[0] + codes[1])

@@ -350,8 +350,9 @@ def test_ctrl_c_to_the_process_group_stops_the_children_too(set_a, tmp_path):
     assert visible(out) == before and gone([p for _, p in lines])
 
 
-@pytest.mark.parametrize("command, sig, code", [("compare", signal.SIGINT, 130), ("size", signal.SIGTERM, 143)])
+@pytest.mark.parametrize("command, sig, code", [("compare", signal.SIGINT, 130), ("size", signal.SIGHUP, 129)])
 def test_compare_and_size_end_on_a_signal(command, sig, code, tmp_path):
+    """compare on Ctrl-C, size on SIGHUP (a terminal closed): 130 / 129, one line, nothing written."""
     args = {"compare": ["compare", JACK, LOADCASES / "manual_rear_axle.yaml", "--out", tmp_path / "cmp"],
             "size": ["size", JACK, "--no-fe", "--json", tmp_path / "size.json"]}[command]
     proc = start(args, tmp_path, pause="loaded")
@@ -445,18 +446,23 @@ def test_a_check_killed_while_its_vtu_is_half_written_keeps_the_old_one(fe_set_a
 
 
 @pytest.mark.slow
-def test_ctrl_c_inside_the_mesher_stops_within_two_seconds(tmp_path):
-    """SIGINT half a second into gmsh's volume mesh of the fine jackshaft (several seconds in C,
-    run in a helper thread, model.interrupts.blocking): exit 130 within two seconds, one line."""
+@pytest.mark.parametrize("point, sig", [("fe:meshing", signal.SIGINT), ("fe:factor", signal.SIGTERM)])
+def test_a_signal_inside_the_mesher_or_the_factorisation_stops_within_two_seconds(point, sig, tmp_path):
+    """SIGINT a moment into gmsh's volume mesh, SIGTERM into PARDISO's factorisation, of the fine
+    jackshaft (seconds in C, run in a helper thread, model.interrupts.blocking): exit 130 / 143
+    within two seconds, one line. Regressions: restoring OpenMP's thread count under the mesher
+    left running segfaulted it (exit -11 in 4 runs of 6, fe.geometry.gmsh_session); the unwinding
+    freed the arrays the factorisation was reading (-11); gmsh's initialisation had reset SIGTERM to
+    its default, so a SIGTERM after meshing killed the check without a word (-15, interrupts.reassert)."""
     out = tmp_path / "out"
-    proc = start(["check", JACK, "--mesh", "fine", "--quiet", "--out", out], tmp_path, pause="fe:meshing!")
-    wait_for(proc, tmp_path, "fe:meshing")
-    time.sleep(0.5)
+    proc = start(["check", JACK, "--mesh", "fine", "--quiet", "--out", out], tmp_path, pause=point + "!")
+    wait_for(proc, tmp_path, point)
+    time.sleep(0.5 if point == "fe:meshing" else 0.2)
     t0 = time.time()
-    proc.send_signal(signal.SIGINT)
+    proc.send_signal(sig)
     rc, _, err = finish(proc)
     assert time.time() - t0 < 2.0, time.time() - t0
-    assert rc == 130 and "stopped by SIGINT" in one_line(err) and visible(out) == {}
+    assert rc == 128 + sig and f"stopped by {signal.Signals(sig).name}" in one_line(err) and visible(out) == {}
 
 
 # ------------------------------------------------------------------------------ memory guard

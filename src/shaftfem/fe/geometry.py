@@ -100,6 +100,7 @@ def gmsh_session(name: str = "shaftfem"):
     own = not gmsh.isInitialized()
     if own:
         gmsh.initialize([], readConfigFiles=False, interruptible=False)
+        interrupts.reassert()      # gmsh resets SIGTERM, SIGHUP and the crash signals to their defaults
     # gmsh's HXT sets OpenMP's process-wide thread count to its own (1); MKL, loaded
     # later, then inherits it and PARDISO factors on one core (CVT axle: 14.8 s instead
     # of 8.4 s). The limits context gives the count back on exit.
@@ -111,10 +112,16 @@ def gmsh_session(name: str = "shaftfem"):
         gmsh.model.add(name)
         yield gmsh
     finally:
-        omp.restore_original_limits()
-        if own and not interrupts.abandoned():      # never under a mesher a signal left running
+        if interrupts.abandoned():
+            # a signal left the mesher running in a helper thread (model.interrupts.blocking): it
+            # reads OpenMP's process-wide thread count as it goes (restoring it here segfaulted
+            # it) and its model must stay; the process exits without them
+            pass
+        elif own:
+            omp.restore_original_limits()
             gmsh.finalize()
         else:
+            omp.restore_original_limits()
             try:
                 gmsh.model.remove()
             except Exception:  # noqa: BLE001 - never mask the caller's exception

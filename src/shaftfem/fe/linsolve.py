@@ -14,6 +14,7 @@ import scipy.sparse as sp
 
 from shaftfem.fe.assembly import full_from_upper, rigid_modes
 from shaftfem.model import interrupts
+from shaftfem.model.hooks import checkpoint
 
 # --------------------------------------------------------------------------- linear solvers
 
@@ -129,14 +130,18 @@ class _Pardiso:
         i32 = c.POINTER(c.c_int32)
         err = c.c_int32(0)
         ints = [c.c_int32(v) for v in (1, 1, 2, phase, len(self.perm), nrhs, 0)]
+
+        def call():   # a closure: whatever MKL reads (this solver's arrays, b, x) lives as long as it
+            self._fn(self.pt.ctypes.data_as(c.POINTER(c.c_int64)), c.byref(ints[0]), c.byref(ints[1]),
+                     c.byref(ints[2]), c.byref(ints[3]), c.byref(ints[4]),
+                     self.data.ctypes.data, self.indptr.ctypes.data_as(i32), self.indices.ctypes.data_as(i32),
+                     self.perm.ctypes.data_as(i32), c.byref(ints[5]), self.iparm.ctypes.data_as(i32),
+                     c.byref(ints[6]), b.ctypes.data, x.ctypes.data, c.byref(err))
+
         # the factorisation and the solves take seconds inside MKL: run where a signal still
-        # stops the command (model.interrupts.blocking; a plain call outside the command line)
-        interrupts.blocking(
-            self._fn, self.pt.ctypes.data_as(c.POINTER(c.c_int64)), c.byref(ints[0]), c.byref(ints[1]),
-            c.byref(ints[2]), c.byref(ints[3]), c.byref(ints[4]),
-            self.data.ctypes.data, self.indptr.ctypes.data_as(i32), self.indices.ctypes.data_as(i32),
-            self.perm.ctypes.data_as(i32), c.byref(ints[5]), self.iparm.ctypes.data_as(i32),
-            c.byref(ints[6]), b.ctypes.data, x.ctypes.data, c.byref(err))
+        # stops the command (model.interrupts.blocking, which keeps ``call`` and so the arrays
+        # alive if it leaves it running; a plain call outside the command line)
+        interrupts.blocking(call)
         if err.value != 0:
             raise RuntimeError(f"PARDISO phase {phase} failed: error {err.value} "
                                f"({self.ERRORS.get(err.value, 'see the MKL manual')})")
@@ -386,6 +391,7 @@ def _factor(Kp: sp.bsr_matrix, R: np.ndarray, solver: str, analysis: Analysis | 
             S = analysis.result()
         except PardisoTooLarge as e:
             return _amg_instead(Kp, R, e)
+        checkpoint("fe:factor")
         S.factor()
         return S
     if solver == "auto" and pardiso_available():

@@ -44,6 +44,7 @@ class Terminated(BaseException):
 
 _state = {"installed": {}, "depth": 0, "pending": None, "fired": None, "abandoned": False}
 _stops: list = []
+_left_running: list = []     # (fn, args, kw) of the calls a signal left running (blocking)
 
 
 def on_stop(fn) -> None:
@@ -69,6 +70,21 @@ def restore() -> None:
     for s, old in _state["installed"].items():
         signal.signal(s, old if old is not None else signal.SIG_DFL)
     _state["installed"] = {}
+
+
+def reassert() -> None:
+    """Install the handlers again at the C level after a library reset them behind Python's back
+    (gmsh's initialisation sets SIGTERM, SIGHUP, SIGSEGV, SIGFPE and SIGILL to their defaults:
+    a SIGTERM then ended the check at once, without its message or clean-up; faulthandler's
+    dump on a crash went too). Main thread only; nothing without :func:`install`."""
+    if threading.current_thread() is not threading.main_thread():
+        return
+    for s in _state["installed"]:
+        signal.signal(s, handle)
+    import faulthandler
+
+    if faulthandler.is_enabled():
+        faulthandler.enable(all_threads=True)
 
 
 def installed() -> bool:
@@ -141,7 +157,9 @@ def blocking(fn, *args, **kw):
     """``fn(*args, **kw)``; while :func:`install` ed and in the main thread, in a helper thread
     that this one waits for in 0.1 s steps, so that a signal stops the run while ``fn`` is
     inside a long C call (which Python cannot interrupt). If a signal does, the call is left
-    running and :func:`abandoned` turns True."""
+    running (it and its arguments are kept alive) and :func:`abandoned` turns True; the caller
+    must then free nothing that the call reads by address (a ``fn`` that holds its arrays in a
+    closure keeps them)."""
     if not installed() or threading.current_thread() is not threading.main_thread():
         return fn(*args, **kw)
     box: dict = {}
@@ -159,6 +177,9 @@ def blocking(fn, *args, **kw):
             t.join(0.1)
     except BaseException:
         _state["abandoned"] = True
+        # the call goes on reading what it was given (arrays by address): keep it from being freed
+        # while the stack unwinds, until the process exits
+        _left_running.append((fn, args, kw))
         raise
     if "err" in box:
         raise box["err"]
