@@ -262,30 +262,6 @@ def test_the_yaml_limits_answer_quickly(tmp_path):
         assert problem.file == p.name and "\n" not in str(problem)
 
 
-def test_a_huge_integer_or_a_nan_never_reaches_a_solver():
-    """Regression (found by the fuzz suite): an integer beyond float range and NaN/inf at a
-    number's key are input errors at that key."""
-    for v in (10**400, math.nan, math.inf, -math.inf):
-        d = fuzz.SEEDS["tiny"]()
-        d["shaft"]["segments"][0]["od"] = v
-        with pytest.raises(InputError) as e:
-            parse_model(d, FAKE)
-        assert [p.path for p in e.value.problems] == ["shaft.segments[0].od"]
-
-
-def test_a_blank_key_and_a_line_break_in_a_name_keep_a_problem_on_one_named_line():
-    """Regression (fuzz): an unknown key "" at the top level had no key path; a key with a line
-    break printed two lines."""
-    d = fuzz.SEEDS["tiny"]()
-    d[""] = 1
-    d["shaft"]["new\nline"] = 2
-    with pytest.raises(InputError) as e:
-        parse_model(d, FAKE)
-    lines = [str(p) for p in e.value.problems]
-    assert all(p.path for p in e.value.problems) and all("\n" not in ln for ln in lines)
-    assert any("shaft.new\\nline: unknown key" in ln for ln in lines)
-
-
 def test_a_one_sided_bound_is_stated():
     """Regression (fuzz): a bound with no lower limit (the vehicle's tyre_mu, hi 3) crashed its message."""
     from shaftfem.io.reader import Reader
@@ -332,39 +308,6 @@ def test_a_jackshaft_vehicle_without_a_wheel_radius_still_checks():
     m = parse_model(d, FAKE)
     assert not any("start-up CVT ratio" in n for n in m.notes)
     pipeline.run(m, fe=False)
-
-
-def test_geometry_a_solver_cannot_take_is_an_input_error():
-    """Regressions (fuzz corpus, seed 272026, documents 8971 and 9407): a segment of od 2.5e-8 mm
-    beside 32 mm made the critical-speed quotient negative (a math domain error in the dynamics
-    stage), and a geometry file name with a NUL byte raised ValueError in pathlib; both are input
-    errors at their key now, as is a fillet below 0.01 mm."""
-    d = fuzz.SEEDS["stepped"]()
-    d["shaft"]["segments"][2]["od"] = 2.5e-8
-    with pytest.raises(InputError) as e:
-        parse_model(d, FAKE)
-    assert e.value.problems[0].path == "shaft.segments[2].od" and "1/50" in e.value.problems[0].message
-    d = fuzz.SEEDS["stepped"]()
-    d["shaft"]["keyseats"][0]["fillet"] = 1e-6
-    with pytest.raises(InputError) as e:
-        parse_model(d, FAKE)
-    assert e.value.problems[0].path == "shaft.keyseats[0].fillet"
-    for name in ("nul\x00byte.yaml", "x" * 5000, ""):
-        d = fuzz.SEEDS["tiny"]()
-        d["shaft"] = name
-        with pytest.raises(InputError) as e:
-            parse_model(d, FAKE)
-        assert [p.path for p in e.value.problems] == ["shaft"]
-
-
-def test_fatigue_sn_material_without_a_table_is_an_input_error():
-    """Regression (fuzz corpus, document 6353): ``fatigue.sn: material`` with a library material
-    that has no S-N table raised ValueError in the fatigue stage; it is an input error at fatigue.sn."""
-    d = fuzz.SEEDS["tiny"]()
-    d["fatigue"] = {"sn": "material"}
-    with pytest.raises(InputError) as e:
-        parse_model(d, FAKE)
-    assert [p.path for p in e.value.problems] == ["fatigue.sn"]
 
 
 def test_an_engine_idling_above_its_maximum_speed_is_an_input_error():

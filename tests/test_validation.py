@@ -126,6 +126,23 @@ CASES = {
                          "is not one of shigley, din743"),
     "din743 without DIN data": (lambda d: (d.update(material="SS 304"), d["fatigue"].update(standards=["din743"])),
                                 "material", "has no DIN 743-3 data"),
+    # found by the fuzz suite (issue 27; tests/fuzz.py, tests/test_fuzz_corpus.py): each had raised
+    # another exception (a traceback), or given a problem without a key path or on two lines
+    "integer beyond float range": (_set(["shaft", "segments", 0, "od"], 10**400), "shaft.segments[0].od",
+                                   "expected a finite number, got an integer of 401 digits"),
+    "NaN where a number goes": (_set(["supports", 0, "x"], float("nan")), "supports[0].x", "expected a finite number"),
+    "empty string where a number goes": (_set(["supports", 0, "x"], ""), "supports[0].x", "no number in it"),
+    "a blank key": (_set([""], 1), "''", "unknown key"),
+    "a key with a line break": (_set(["shaft", "new\nline"], 1), "shaft.new\\nline", "unknown key"),
+    "segment od far below the largest": (
+        lambda d: d["shaft"].update(segments=[{"length": 400, "od": 30, "id": 24}, {"length": 200, "od": 0.5}]),
+        "shaft.segments[1].od", "less than 1/50 of the largest"),
+    "fillet below 0.01 mm": (_set(["shaft", "keyseats", 0, "fillet"], 0.001), "shaft.keyseats[0].fillet",
+                             "below 0.01 mm"),
+    "fatigue.sn material without a table": (_set(["fatigue", "sn"], "material"), "fatigue.sn",
+                                            "AISI 1020 as rolled has none"),
+    "geometry file name with a NUL byte": (_set(["shaft"], "geom\x00.yaml"), "shaft", "not found"),
+    "geometry file name too long": (_set(["shaft"], "g" * 5000), "shaft", "not found"),
 }
 
 

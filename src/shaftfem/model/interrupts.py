@@ -84,7 +84,10 @@ def reassert() -> None:
     import faulthandler
 
     if faulthandler.is_enabled():
-        faulthandler.enable(all_threads=True)
+        try:
+            faulthandler.enable(all_threads=True)
+        except (AttributeError, OSError, ValueError):   # stderr is not a file (a test's capture)
+            pass
 
 
 def installed() -> bool:
