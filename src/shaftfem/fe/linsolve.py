@@ -13,6 +13,8 @@ import numpy as np
 import scipy.sparse as sp
 
 from shaftfem.fe.assembly import full_from_upper, rigid_modes
+from shaftfem.model import interrupts
+from shaftfem.model.hooks import checkpoint
 
 # --------------------------------------------------------------------------- linear solvers
 
@@ -127,11 +129,19 @@ class _Pardiso:
         c = self._c
         i32 = c.POINTER(c.c_int32)
         err = c.c_int32(0)
-        self._fn(self.pt.ctypes.data_as(c.POINTER(c.c_int64)), c.byref(c.c_int32(1)), c.byref(c.c_int32(1)),
-                 c.byref(c.c_int32(2)), c.byref(c.c_int32(phase)), c.byref(c.c_int32(len(self.perm))),
-                 self.data.ctypes.data, self.indptr.ctypes.data_as(i32), self.indices.ctypes.data_as(i32),
-                 self.perm.ctypes.data_as(i32), c.byref(c.c_int32(nrhs)), self.iparm.ctypes.data_as(i32),
-                 c.byref(c.c_int32(0)), b.ctypes.data, x.ctypes.data, c.byref(err))
+        ints = [c.c_int32(v) for v in (1, 1, 2, phase, len(self.perm), nrhs, 0)]
+
+        def call():   # a closure: whatever MKL reads (this solver's arrays, b, x) lives as long as it
+            self._fn(self.pt.ctypes.data_as(c.POINTER(c.c_int64)), c.byref(ints[0]), c.byref(ints[1]),
+                     c.byref(ints[2]), c.byref(ints[3]), c.byref(ints[4]),
+                     self.data.ctypes.data, self.indptr.ctypes.data_as(i32), self.indices.ctypes.data_as(i32),
+                     self.perm.ctypes.data_as(i32), c.byref(ints[5]), self.iparm.ctypes.data_as(i32),
+                     c.byref(ints[6]), b.ctypes.data, x.ctypes.data, c.byref(err))
+
+        # the factorisation and the solves take seconds inside MKL: run where a signal still
+        # stops the command (model.interrupts.blocking, which keeps ``call`` and so the arrays
+        # alive if it leaves it running; a plain call outside the command line)
+        interrupts.blocking(call)
         if err.value != 0:
             raise RuntimeError(f"PARDISO phase {phase} failed: error {err.value} "
                                f"({self.ERRORS.get(err.value, 'see the MKL manual')})")
@@ -143,8 +153,9 @@ class _Pardiso:
         return X.reshape(B.shape)
 
     def free(self):
-        """Release PARDISO's memory (once: later calls do nothing)."""
-        if self.pt.any():
+        """Release PARDISO's memory (once: later calls do nothing; never under a factorisation
+        that an interrupt left running, model.interrupts.abandoned)."""
+        if self.pt.any() and not interrupts.abandoned():
             self._released = self.memory_bytes
             self._call(-1, np.zeros(1), np.zeros(1), 1)
             self.pt[:] = 0
@@ -188,10 +199,13 @@ def start_analysis(data, indptr, indices) -> Analysis | None:
 
 
 def _memory_limit() -> float:
-    """Bytes PARDISO's factor may take: PARDISO_MEMORY_SHARE of the memory free now."""
+    """Bytes PARDISO's factor may take: PARDISO_MEMORY_SHARE of the memory this process may
+    still take (fe.memory.ceiling: free memory, a container's limit, SHAFTFEM_MAX_MEMORY_GB)."""
     import psutil
 
-    return PARDISO_MEMORY_SHARE * psutil.virtual_memory().available
+    from shaftfem.fe.memory import ceiling
+
+    return PARDISO_MEMORY_SHARE * max(ceiling().bytes - psutil.Process().memory_info().rss, 0.0)
 
 
 def blocks_of(Ku: sp.bsr_matrix) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -375,24 +389,35 @@ def _factor(Kp: sp.bsr_matrix, R: np.ndarray, solver: str, analysis: Analysis | 
     if analysis is not None:
         try:
             S = analysis.result()
-        except PardisoTooLarge:
-            return _AMG(full_from_upper(Kp), R)
+        except PardisoTooLarge as e:
+            return _amg_instead(Kp, R, e)
+        checkpoint("fe:factor")
         S.factor()
         return S
     if solver == "auto" and pardiso_available():
         try:
             return _Pardiso(blocks_of(Kp), memory_limit=_memory_limit())
-        except PardisoTooLarge:
-            pass          # the factor would not fit: AMG-CG instead
+        except PardisoTooLarge as e:
+            return _amg_instead(Kp, R, e)          # the factor would not fit: AMG-CG instead
     elif solver == "pardiso":
         return _Pardiso(blocks_of(Kp))
     return _AMG(full_from_upper(Kp), R)
+
+
+def _amg_instead(Kp, R, why: PardisoTooLarge) -> "_AMG":
+    """AMG-CG where PARDISO's factor would not fit, with the reason kept for the results (say so)."""
+    S = _AMG(full_from_upper(Kp), R)
+    S.fallback = (f"{why}: solved by pyamg smoothed aggregation + CG instead of the direct solver "
+                  f"(much slower; a coarser --mesh needs less memory)")
+    return S
 
 
 def _solver_info(S) -> dict:
     info = {"solver": S.name}
     if isinstance(S, _AMG):
         info["cg_iterations"] = S.iterations
+        if getattr(S, "fallback", None):
+            info["fallback"] = S.fallback
     else:
         info["factor_memory_GB"] = round(S.memory_bytes / 1e9, 3)
         info["analysis_s"] = round(S.analysis_s, 3)

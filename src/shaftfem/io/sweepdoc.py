@@ -14,12 +14,18 @@ import csv
 import hashlib
 import itertools
 import json
+import math
 import re
 from pathlib import Path
 
+from shaftfem.io.atomic import OutputSet, atomic_write
+from shaftfem.io.reader import named_file
 from shaftfem.io.version import __version__
 from shaftfem.io.yamlfile import read_yaml
 from shaftfem.model import InputError, Problem
+
+MAX_VALUES = 1000      # values of one --vary (a sweep of more is a typo in STEP)
+MAX_DESIGNS = 10_000   # designs of one sweep, all --vary combined
 
 _STEP = re.compile(r"^\s*([-+0-9.eE]+)\s*:\s*([-+0-9.eE]+)\s*:\s*([-+0-9.eE]+)\s*$")
 _TOKEN = re.compile(r"([^.\[\]]+)|\[(\d+)\]")
@@ -43,16 +49,24 @@ def parse_vary(spec: str) -> tuple[str, list[float]]:
     try:
         if m:
             a, b, h = (float(g) for g in m.groups())
-            if h <= 0 or b < a:
+            if not all(math.isfinite(v) for v in (a, b, h)) or h <= 0 or b < a:
                 raise ValueError
-            n = int((b - a) / h + 1e-9)
-            vals = [a + i * h for i in range(n + 1)]
+            steps = (b - a) / h
+            if not math.isfinite(steps) or steps + 1 > MAX_VALUES:
+                raise ValueError(f"--vary {spec!r}: {steps + 1:.3g} values; at most {MAX_VALUES} per path")
+            vals = [a + i * h for i in range(int(steps + 1e-9) + 1)]
         else:
             vals = [float(v) for v in rhs.split(",") if v.strip()]
-    except ValueError:
+    except ValueError as e:
+        if str(e).startswith("--vary"):
+            raise
         raise ValueError(f"--vary {spec!r}: values must be numbers, START <= STOP and STEP > 0") from None
     if not vals:
         raise ValueError(f"--vary {spec!r}: no values")
+    if not all(math.isfinite(v) for v in vals):
+        raise ValueError(f"--vary {spec!r}: values must be finite numbers")
+    if len(vals) > MAX_VALUES:
+        raise ValueError(f"--vary {spec!r}: {len(vals)} values; at most {MAX_VALUES} per path")
     return path, [round(v, 12) for v in vals]
 
 
@@ -99,14 +113,18 @@ def resolved(path: Path) -> dict:
     if not isinstance(doc, dict):
         raise InputError([Problem(path.name, "", "expected a mapping at the top level")])
     if isinstance(doc.get("shaft"), str):
-        g = (path.parent / doc["shaft"]).resolve()
-        doc["shaft"] = read_yaml(g, g.name) if g.is_file() else doc["shaft"]
+        g = named_file(path.parent, doc["shaft"])
+        doc["shaft"] = read_yaml(g, g.name) if g is not None else doc["shaft"]
     return doc
 
 
 def designs(path: Path, varies: list[tuple[str, list[float]]]) -> list[tuple[dict, dict]]:
     """Every combination of the varied values: (values {PATH: value}, document). KeyError for a path
-    the file does not have (checked once, on the first design)."""
+    the file does not have (checked once, on the first design); ValueError for more than
+    MAX_DESIGNS combinations."""
+    total = math.prod(len(v) for _, v in varies)
+    if total > MAX_DESIGNS:
+        raise ValueError(f"--vary: {total} combinations; a sweep runs at most {MAX_DESIGNS} designs")
     base = resolved(path)
     out = []
     for combo in itertools.product(*[v for _, v in varies]):
@@ -137,23 +155,23 @@ def read_cached(cache: Path, h: str) -> dict | None:
 
 
 def write_cached(cache: Path, h: str, row: dict) -> None:
-    """Written to a temporary name and renamed, so a killed sweep never leaves half a row."""
-    cache.mkdir(parents=True, exist_ok=True)
-    tmp = cache / f".{h}.tmp"
-    tmp.write_text(json.dumps(row, indent=1))
-    tmp.replace(cache / f"{h}.json")
+    """Written to a temporary name and renamed (io.atomic), so a killed sweep never leaves half a row."""
+    atomic_write(cache / f"{h}.json", json.dumps(row, indent=1))
 
 
-def write_outputs(out: Path, rows: list[dict], meta: dict) -> tuple[Path, Path]:
-    """sweep.json ({"rows": [...]} and the sweep's settings) and sweep.csv (one flat row per design)."""
-    out.mkdir(parents=True, exist_ok=True)
-    js = out / "sweep.json"
-    js.write_text(json.dumps({**meta, "rows": rows}, indent=1))
+SWEEP_FILES = ("sweep.csv", "pareto.pdf", "pareto.png")   # the set beside sweep.json (io.atomic's legacy)
+
+
+def write_outputs(outputs: OutputSet, rows: list[dict], meta: dict) -> tuple[Path, Path]:
+    """Stage sweep.csv (one flat row per design) in ``outputs`` and publish it with sweep.json
+    ({"rows": [...]}, the sweep's settings and ``run``: the set's id and files, io.atomic), the
+    record, last; whatever else was staged (the Pareto plot) is published with them. Returns
+    the final (sweep.json, sweep.csv)."""
     paths = list(dict.fromkeys(p for r in rows for p in r["values"]))
     cols = paths + ["verdict", "fos_static", "fos_fatigue", "fos_key", "din743_S_D", "din743_S_F",
                     "governing_ratio", "life_cycles", "life_method", "mass_kg", "max_deflection_mm", "governed_by",
                     "error", "hash"]
-    with (out / "sweep.csv").open("w", newline="") as fh:
+    with outputs.path("sweep.csv").open("w", newline="") as fh:
         w = csv.writer(fh)
         w.writerow(cols)
         for r in rows:
@@ -164,4 +182,6 @@ def write_outputs(out: Path, rows: list[dict], meta: dict) -> tuple[Path, Path]:
                 r.get("governing_ratio"), r.get("life_cycles"), r.get("life_method"), r.get("mass_kg"),
                 r.get("max_deflection_mm"), r.get("governed_by"),
                 r.get("error"), r.get("hash")])
-    return js, out / "sweep.csv"
+    record = {**meta, "rows": rows, "run": {"id": outputs.run_id, "files": outputs.manifest()}}
+    outputs.commit(json.dumps(record, indent=1))
+    return outputs.final("sweep.json"), outputs.final("sweep.csv")

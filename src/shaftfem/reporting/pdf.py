@@ -41,6 +41,7 @@ from shaftfem.io.results import (
     support_json,
 )
 from shaftfem.io.version import __version__
+from shaftfem.model.hooks import checkpoint
 from shaftfem.reporting.background import Background, forking
 from shaftfem.reporting.layout import (
     BOTTOM,
@@ -79,7 +80,7 @@ def _mm(v):
 def _header(result: Result) -> Header:
     src = Path(result.source or result.model.source)
     return Header(title=result.model.name, verdict=result.verdict, version=__version__, input_file=str(src),
-                  sha256=file_sha256(src) if src.is_file() else None)
+                  sha256=file_sha256(src) if src.is_file() else None, run_id=(result.run or {}).get("id"))
 
 
 def _case_extremes(result: Result, cname: str):
@@ -803,14 +804,15 @@ def _warnings(doc: Doc, result: Result, extra: list) -> None:
 
 
 def _figures(result: Result, surf) -> list[FigItem]:
+    slugs = case_slugs(result.model.cases)      # the file-name part of each case's figures
     items = [FigItem("shaft", SHAFT_CAPTION, _shaft_h(result),
                       lambda fig: plots.fig_shaft(result, fig))]
     fe = plots.fe_ran(result)
     for cname in result.model.cases:
-        items.append(FigItem(f"diagrams_{_slug(cname)}", f"Shear force, bending moment (both planes and resultant), "
+        items.append(FigItem(f"diagrams_{slugs[cname]}", f"Shear force, bending moment (both planes and resultant), "
                               f"torque and deflection, case '{cname}'; dashed lines: critical sections.", 6.2,
                               lambda fig, c=cname: plots.fig_diagrams(result, c, fig)))
-        items.append(FigItem(f"stress_{_slug(cname)}", f"Closed-form stresses along the shaft, case '{cname}'"
+        items.append(FigItem(f"stress_{slugs[cname]}", f"Closed-form stresses along the shaft, case '{cname}'"
                               + ("; markers: FE surface maxima." if fe else f" ({_fe_note(result)})."),
                               3.3, lambda fig, c=cname: plots.fig_stress(result, c, fig)))
     fe_case = _peak_case(result)
@@ -818,12 +820,12 @@ def _figures(result: Result, surf) -> list[FigItem]:
         items.append(FigItem("fe_surface", "FE von Mises contour: the FE field has no surface to draw.",
                               0.9, lambda fig: plots.fig_fe_3d(result, None, fe_case, fig)))
     elif fe_case is not None:
-        items.append(FigItem(f"fe_surface_{_slug(fe_case)}", f"FE von Mises stress on the shaft surface, case "
+        items.append(FigItem(f"fe_surface_{slugs[fe_case]}", f"FE von Mises stress on the shaft surface, case "
                               f"'{fe_case}' (the case of the largest FE stress).", 5.2,
                               lambda fig: plots.fig_fe_3d(result, surf, fe_case, fig)))
         nk = len(result.model.shaft.keyseats)
         if nk:
-            items.append(FigItem(f"fe_keyseats_{_slug(fe_case)}", f"FE von Mises around each keyseat, unrolled, case "
+            items.append(FigItem(f"fe_keyseats_{slugs[fe_case]}", f"FE von Mises around each keyseat, unrolled, case "
                                   f"'{fe_case}'.", plots.unrolled_height(nk),
                                   lambda fig: plots.fig_fe_unrolled(result, surf, fe_case, None, fig)))
         if nk and plots.FOS_FIELD in surf.data and result.fatigue is not None and result.fatigue.fe is not None:
@@ -879,8 +881,33 @@ def _shaft_h(result: Result) -> float:
     return min(4.2, max(2.4, plots.WIDTH * 7.2 * u / (L + 2 * u)))
 
 
-def _slug(s: str) -> str:
-    return "".join(ch if ch.isalnum() else "-" for ch in s).strip("-")
+SLUG_MAX = 40   # characters of a case name in a figure's file name (file systems allow 255 bytes)
+
+
+def case_slugs(names) -> dict:
+    """The file-name part of each case's figures: its name with every character but letters and
+    digits made "-", unless that is empty, longer than SLUG_MAX or the same as another case's
+    ("a/b" and "a b"): then cut and followed by 8 hex digits of the name's SHA-1, so that every
+    case has figures of its own.
+
+    >>> case_slugs(["top-speed", "a/b", "a b", "", "x" * 50])["top-speed"]
+    'top-speed'
+    >>> len(set(case_slugs(["a/b", "a b", ""]).values()))
+    3
+    """
+    import hashlib
+
+    names = [str(n) for n in names]
+    base = {n: "".join(ch if ch.isalnum() else "-" for ch in n).strip("-") for n in names}
+    count: dict = {}
+    for b in base.values():
+        count[b] = count.get(b, 0) + 1
+    out = {}
+    for n, b in base.items():
+        if not b or len(b) > SLUG_MAX or count[b] > 1:
+            b = (b[:SLUG_MAX] + "-" if b else "") + hashlib.sha1(n.encode("utf-8", "surrogatepass")).hexdigest()[:8]
+        out[n] = b
+    return out
 
 
 def build_pages(result: Result, surf=None, date: str | None = None, figures: list | None = None,
@@ -934,6 +961,7 @@ def draw_figures(result: Result, folder: Path, png: bool = False, select=None) -
 
 
 def _run_jobs(jobs) -> None:
+    checkpoint("report:jobs")     # tests: the report's worker child (and this process) hold here
     for job in jobs:
         job()
 
@@ -986,6 +1014,7 @@ def _merge_figures(text_pdf: Path, placements, folder: Path, path: Path, meta: d
         cs.set_data(b"q\n" + cs.get_data() + b"\nQ\n" + b"".join(extra))   # the page's own state closed first
     writer.add_metadata({f"/{k}": v for k, v in meta.items()})
     with open(path, "wb") as fh:
+        checkpoint("report:writing")     # tests: killed with the report's file open and empty
         writer.write(fh)
 
 
@@ -1036,7 +1065,7 @@ def write_report(result: Result, out_dir, *, plot_files: bool = True, png: bool 
             early.collect(folder, taken)
         path = out / "report.pdf"
         meta = {"Title": f"Shaft report: {hd.title}", "Author": "shaftfem", "Subject": f"input {hd.input_file}",
-                "Creator": f"shaftfem {hd.version}"}
+                "Creator": f"shaftfem {hd.version}", **({"ShaftfemRun": hd.run_id} if hd.run_id else {})}
         _merge_figures(text_pdf, pages.placements, folder, path, meta)
     result.files["report"] = path
     return path
