@@ -38,13 +38,12 @@ import numpy as np
 import rainflow
 
 import shaftfem.assess.local_strain as ls
-from shaftfem.assess.fatigue import FESurfaceCheck, SectionStrength, major_angle
+from shaftfem.assess.fatigue import FESurfaceCheck, SectionStrength, major_angle, notch_points
 from shaftfem.assess.local_strain import SN_FLOOR
 from shaftfem.beam.statics import solve_statics
 from shaftfem.model import Duty, FatigueSettings
 from shaftfem.strength.criteria import equivalent_reversed
 from shaftfem.strength.hcm import local_path
-from shaftfem.strength.section import section_moduli
 from shaftfem.strength.hcm import unique_rows
 from shaftfem.strength.sn import miner_life
 
@@ -182,20 +181,9 @@ def _section_points(model, st_all, fat, merged, settings) -> _Locations:
         if s.out_of_range and fat.fe is not None:
             continue                     # the FE governs where the charts do not apply
         seg = model.shaft.segment_at(s.x, s.side)
-        cb, ct, A = s.moduli or section_moduli(seg.od, seg.id)
         loads = [st_all.cases[name].at(s.x, s.side) for name, _ in merged]
-        M = np.array([[q.My, q.Mz] for q in loads])
-        u = M[np.argmax(np.hypot(M[:, 0], M[:, 1]))]
-        u = u / np.linalg.norm(u) if np.linalg.norm(u) > 0 else np.array([1.0, 0.0])
-        row = []
-        for q in loads:
-            sax, tau = s.Kf * getattr(q, "Fx", 0.0) / A, s.Kfs * q.T * ct
-            if settings.rotating:
-                sb = s.Kf * cb * math.hypot(q.My, q.Mz)
-                row += [(sax + sb, math.sqrt(3) * tau), (sax - sb, math.sqrt(3) * tau)]
-            else:
-                row.append((sax + s.Kf * cb * float(np.dot([q.My, q.Mz], u)), math.sqrt(3) * tau))
-        pts.append(row)
+        P = notch_points(loads, s.Kf, s.Kfs, seg, s.moduli, settings.rotating)
+        pts.append(P)
         where = "keyseat" if s.feature.startswith("keyseat") else "outer"
         curves.append(strength.at(s.od, where)[0])
         lcurves.append(strength.local_curve(s.od, where))

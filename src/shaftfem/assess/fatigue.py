@@ -153,6 +153,35 @@ def section_cycle(loads, rotating: bool) -> SectionCycle:
                         Fa=float(F.max() - F.min()) / 2, Fm=float(F.max() + F.min()) / 2)
 
 
+def notch_points(loads, Kf, Kfs, seg, moduli=None, rotating=True) -> np.ndarray:
+    """The elastic notch stress (Kf·S, Kfs·S: Topper, Wetzel & Morrow 1969) of the section loads
+    ``loads`` at the section's surface as von Mises coordinates (σ, √3·τ), Pa, shape (k, 2): on a
+    rotating shaft the two ends of each state's bending, on a non-rotating one the fibre of the
+    largest moment. ``moduli`` (1/Z, 1/Zt, A) override the section's (thin-wall estimate).
+
+    Examples
+    --------
+    >>> from types import SimpleNamespace as NS
+    >>> q = NS(My=100.0, Mz=0.0, T=0.0, Fx=0.0)
+    >>> P = notch_points([q], 2.0, 1.0, NS(od=0.02, id=0.0))
+    >>> round(float(P[0, 0]) / 1e6, 2)        # 2 · 32 M / (π d³)
+    254.65
+    """
+    cb, ct, A = moduli or section_moduli(seg.od, seg.id)
+    M = np.array([[q.My, q.Mz] for q in loads])
+    u = M[np.argmax(np.hypot(M[:, 0], M[:, 1]))]
+    u = u / np.linalg.norm(u) if np.linalg.norm(u) > 0 else np.array([1.0, 0.0])
+    out = []
+    for q in loads:
+        sax, tau = Kf * getattr(q, "Fx", 0.0) / A, math.sqrt(3.0) * Kfs * ct * q.T
+        if rotating:
+            sb = Kf * cb * math.hypot(q.My, q.Mz)
+            out += [(sax + sb, tau), (sax - sb, tau)]
+        else:
+            out.append((sax + Kf * cb * float(np.dot([q.My, q.Mz], u)), tau))
+    return np.asarray(out, float)
+
+
 # ---------------------------------------------------------------- strength per section
 
 class SectionStrength:
@@ -304,22 +333,8 @@ class ClosedFormCheck:
                             fos_stress_life=fos_sl)
 
     def points(self, loads, Kf, Kfs, seg, moduli) -> np.ndarray:
-        """The elastic notch stress (Kf·S, Kfs·S: Topper, Wetzel & Morrow 1969) of the cycle's states at
-        the section's surface as von Mises coordinates (σ, √3·τ), (k, 2): on a rotating shaft the two
-        ends of each state's bending, on a non-rotating one the fibre of the largest moment."""
-        cb, ct, A = moduli or section_moduli(seg.od, seg.id)
-        M = np.array([[q.My, q.Mz] for q in loads])
-        u = M[np.argmax(np.hypot(M[:, 0], M[:, 1]))]
-        u = u / np.linalg.norm(u) if np.linalg.norm(u) > 0 else np.array([1.0, 0.0])
-        out = []
-        for q in loads:
-            sax, tau = Kf * getattr(q, "Fx", 0.0) / A, math.sqrt(3.0) * Kfs * ct * q.T
-            if self.st.rotating:
-                sb = Kf * cb * math.hypot(q.My, q.Mz)
-                out += [(sax + sb, tau), (sax - sb, tau)]
-            else:
-                out.append((sax + Kf * cb * float(np.dot([q.My, q.Mz], u)), tau))
-        return np.asarray(out, float)
+        """:func:`notch_points` of the cycle's states on this shaft."""
+        return notch_points(loads, Kf, Kfs, seg, moduli, self.st.rotating)
 
     def plastic_notch_factor(self, at, seg, keyseat, Kf, Kfs, moduli) -> float:
         """FKM-nonlinear's K_p of the section (extended Neuber): per state its plastic limit-load factor
