@@ -105,3 +105,20 @@ def test_net_section_with_the_key_hoop_membrane_bounds_the_fe_membrane(study):
     net = next(c for c in u.static if c.method == "net section, first yield" and c.feature == "keyseat disc-a")
     estimate = model.material.Sy / net.fos
     assert fe_m < estimate < 1.15 * fe_m
+
+
+def test_life_past_yield_on_the_reviews_model_and_the_contact_default(study):
+    # issue 23's band is the review's, and the review loaded the disc keyseat through one key's uniform flank
+    # (Neuber at its fillet, 1020 HR strain-life constants, SWT/Morrow/Glinka): 1.4-4.4e3 braking events and
+    # 160-550 laps; the issue accepts 1e3-2e4 cycles and 100-3000 laps. Measured here: 3.95e3 cycles, 493 laps.
+    _, res = study
+    uni, con = res["uniform"], res["contact"]
+    for r in (uni, con):
+        assert r.fatigue.life_method == "local-strain" and r.duty.life_method == "local-strain"
+        assert r.fatigue.governed_by.startswith("keyseat disc")
+    assert 1.4e3 <= uni.fatigue.life_cycles <= 4.4e3          # inside the review's own band
+    assert 160 <= uni.duty.life_blocks <= 550
+    # the contact key load (the default where the hub is given) lowers the fillet peak (852.9 against 1204.7
+    # MPa, benchmarks/README.md), so the life can only rise, staying within the issue's band (7.18e3, 897 laps)
+    assert uni.fatigue.life_cycles < con.fatigue.life_cycles <= 2e4
+    assert uni.duty.life_blocks < con.duty.life_blocks <= 3000
