@@ -397,3 +397,19 @@ def test_principal_closed_form_is_eigvalsh():
     err = np.abs(principal_closed_form(special) - principal(special))
     assert np.all(err <= 1e-8 * np.maximum(np.abs(special).max(1, keepdims=True), 1.0))
     assert principal_closed_form(s.reshape(-1, 2, 6)).shape == principal(s.reshape(-1, 2, 6)).shape
+
+
+@pytest.mark.skipif(not pardiso_available(), reason="MKL PARDISO not available on this machine")
+def test_single_precision_factor_refined_gives_the_double_factors_solution():
+    """solver "pardiso-single" (issue 25): PARDISO factors in float32 (iparm 28) and the solution is
+    refined with float64 residuals on the blocks' double values until each load's relative residual
+    is 1e-10. Tolerance 1e-6 of max|u|: the error is at most the condition (about 1e5, the box)
+    times that residual, 1e-5, and the double factor's own is 1e-11; measured 3.6e-13. The
+    refinement's residual K = U + Uᵀ − D (diagonal blocks once) taken as U + Uᵀ − diag diverged
+    (measured): a wrong residual fails here. PARDISO's memory for the factor halves."""
+    fm, Ku, R, F = _box_system(seed=3, nrhs=3)
+    double = solve_constrained(Ku, F, None, fm.nodes, solver="pardiso")
+    single = solve_constrained(Ku, F, None, fm.nodes, solver="pardiso-single")
+    assert "single precision" in single.info["solver"] and single.info["refinement_steps"][0] >= 1
+    assert np.abs(single.U - double.U).max() <= 1e-6 * np.abs(double.U).max()
+    assert single.info["factor_memory_GB"] < double.info["factor_memory_GB"]

@@ -80,7 +80,8 @@ class _Pardiso:
               -4: "zero pivot", -7: "diagonal matrix is singular", -8: "32-bit integer overflow",
               -9: "not enough memory for out-of-core", -11: "read/write problem with the OOC data file"}
 
-    def __init__(self, blocks: tuple, memory_limit: float | None = None, factor: bool = True):
+    def __init__(self, blocks: tuple, memory_limit: float | None = None, factor: bool = True,
+                 single: bool = False):
         import ctypes
 
         self._c = ctypes
@@ -97,12 +98,18 @@ class _Pardiso:
         self.iparm = np.zeros(64, dtype=np.int32)
         for k, v in self.IPARM.items():
             self.iparm[k - 1] = v
+        self.single = single
+        if single:     # iparm(28) = 1: the factor and every array PARDISO reads in float32
+            self.iparm[27] = 1
+            self.name = "pardiso (MKL, SPD, upper triangle, 3x3 blocks, single precision + refinement)"
+        self._a = None             # the values PARDISO factors (float32 copy of data when single)
+        self.refinement: list[int] = []   # refinement steps per solve (single)
         self.perm = np.zeros(len(self.indptr) - 1, dtype=np.int32)
         self._released = None      # memory_bytes once freed (the release clears iparm)
         t0 = time.perf_counter()
         # ordering and symbolic analysis: the pattern only (SPD, no scaling or matching: the
         # values are not read, so they may still be being computed)
-        self._call(11, np.zeros(1), np.zeros(1), 1)
+        self._call(11, np.zeros(1, self._dtype), np.zeros(1, self._dtype), 1)
         self.analysis_s = time.perf_counter() - t0
         if memory_limit is not None and self.memory_bytes > memory_limit:
             need = self.memory_bytes
@@ -114,7 +121,12 @@ class _Pardiso:
 
     def factor(self) -> None:
         """Numerical factorisation of the blocks' current values."""
-        self._call(22, np.zeros(1), np.zeros(1), 1)
+        self._a = self.data.astype(np.float32) if self.single else self.data
+        self._call(22, np.zeros(1, self._dtype), np.zeros(1, self._dtype), 1)
+
+    @property
+    def _dtype(self):
+        return np.float32 if self.single else np.float64
 
     @property
     def memory_bytes(self) -> int:
@@ -134,7 +146,7 @@ class _Pardiso:
         def call():   # a closure: whatever MKL reads (this solver's arrays, b, x) lives as long as it
             self._fn(self.pt.ctypes.data_as(c.POINTER(c.c_int64)), c.byref(ints[0]), c.byref(ints[1]),
                      c.byref(ints[2]), c.byref(ints[3]), c.byref(ints[4]),
-                     self.data.ctypes.data, self.indptr.ctypes.data_as(i32), self.indices.ctypes.data_as(i32),
+                     (self.data if self._a is None else self._a).ctypes.data, self.indptr.ctypes.data_as(i32), self.indices.ctypes.data_as(i32),
                      self.perm.ctypes.data_as(i32), c.byref(ints[5]), self.iparm.ctypes.data_as(i32),
                      c.byref(ints[6]), b.ctypes.data, x.ctypes.data, c.byref(err))
 
@@ -147,18 +159,54 @@ class _Pardiso:
                                f"({self.ERRORS.get(err.value, 'see the MKL manual')})")
 
     def solve(self, B):
-        B2 = np.asfortranarray(B.reshape(self.n, -1), dtype=np.float64)
+        if self.single:
+            return self._refined(B.reshape(self.n, -1)).reshape(B.shape)
+        return self._substitute(B.reshape(self.n, -1), np.float64).reshape(B.shape)
+
+    def _substitute(self, B, dtype):
+        B2 = np.asfortranarray(B, dtype=dtype)
         X = np.zeros_like(B2, order="F")
         self._call(33, B2, X, B2.shape[1])
-        return X.reshape(B.shape)
+        return X
+
+    # single precision: refine in double until every column's residual is below this share of its
+    # load (the double factor leaves 6e-11; tests/test_fe_assembly.py). Each step contracts the
+    # residual by about κ·ε₃₂: 0.47 on the CVT axle's 532k DOFs, so 25-40 steps, which is why
+    # solver "auto" keeps the double factor (benchmarks/README.md, "A lighter factor")
+    REFINE_RTOL = 1e-10
+    REFINE_MAX = 60
+
+    def _refined(self, B):
+        """Iterative refinement (Wilkinson; Higham, *Accuracy and Stability*, 2nd ed., §12.1):
+        x ← x + K⁻¹₃₂(b − K x), the residual in float64 on the blocks' double values, until
+        ``REFINE_RTOL``. Raises if it does not get there (the single factor is too poor: κ·ε₃₂ ≥ 1)."""
+        K = sp.bsr_matrix((self.data, self.indices, self.indptr), shape=(self.n, self.n))
+        nn = len(self.indptr) - 1
+        diag = np.repeat(np.arange(nn), np.diff(self.indptr)) == self.indices
+        D = sp.bsr_matrix((self.data[diag], np.arange(nn), np.arange(nn + 1)), shape=K.shape)
+        Kt = K.T                   # K = U + Uᵀ − D (the diagonal blocks are stored whole, once)
+        X = self._substitute(B, np.float32).astype(np.float64, order="F")
+        bn = np.maximum(np.linalg.norm(B, axis=0), 1e-300)
+        for step in range(self.REFINE_MAX + 1):
+            Rm = B - (K @ X + Kt @ X - D @ X)
+            rel = np.linalg.norm(Rm, axis=0) / bn
+            if rel.max() <= self.REFINE_RTOL:
+                self.refinement.append(step)
+                return X
+            if step == self.REFINE_MAX:
+                break
+            X += self._substitute(Rm, np.float32)
+        raise RuntimeError(f"single-precision PARDISO: refinement left a relative residual of "
+                           f"{rel.max():.1e} after {self.REFINE_MAX} steps (use the double factor)")
 
     def free(self):
         """Release PARDISO's memory (once: later calls do nothing; never under a factorisation
         that an interrupt left running, model.interrupts.abandoned)."""
         if self.pt.any() and not interrupts.abandoned():
             self._released = self.memory_bytes
-            self._call(-1, np.zeros(1), np.zeros(1), 1)
+            self._call(-1, np.zeros(1, self._dtype), np.zeros(1, self._dtype), 1)
             self.pt[:] = 0
+            self._a = None
 
 
 class Analysis:
@@ -401,6 +449,8 @@ def _factor(Kp: sp.bsr_matrix, R: np.ndarray, solver: str, analysis: Analysis | 
             return _amg_instead(Kp, R, e)          # the factor would not fit: AMG-CG instead
     elif solver == "pardiso":
         return _Pardiso(blocks_of(Kp))
+    elif solver == "pardiso-single":
+        return _Pardiso(blocks_of(Kp), single=True)
     return _AMG(full_from_upper(Kp), R)
 
 
@@ -421,6 +471,8 @@ def _solver_info(S) -> dict:
     else:
         info["factor_memory_GB"] = round(S.memory_bytes / 1e9, 3)
         info["analysis_s"] = round(S.analysis_s, 3)
+        if S.single:
+            info["refinement_steps"] = S.refinement
     return info
 
 
