@@ -29,7 +29,7 @@ import scipy.sparse as sp
 from shaftfem.fe.assembly import Faces, facet_quad, fe_mesh, full_from_upper, load_vector, stiffness
 from shaftfem.fe.flank import Flank, flank_torque_vector
 from shaftfem.fe.geometry import gmsh_session
-from shaftfem.fe.keycontact import KeySection, contact_pattern
+from shaftfem.fe.keycontact import KeySection, contact_pattern, tri_p2
 from shaftfem.fe.recovery import nodal_stress
 from shaftfem.model import Keyseat
 
@@ -139,19 +139,6 @@ def split(X, tets, body, faces):
         out[body == bd] = new[bd][tets[body == bd]]
     pairs = [(a, b, new[a][f], new[b][f]) for (a, b), f in faces]
     return np.vstack(nodes), out, pairs
-
-
-def tri_p2(xi, eta):
-    l0, l1, l2 = 1 - xi - eta, xi, eta
-    N = np.array([l0 * (2 * l0 - 1), l1 * (2 * l1 - 1), l2 * (2 * l2 - 1), 4 * l0 * l1, 4 * l1 * l2, 4 * l2 * l0])
-    dl = np.array([[-1.0, -1.0], [1.0, 0.0], [0.0, 1.0]])
-    lam = [l0, l1, l2]
-    dN = np.zeros((6, 2, len(xi)))
-    for i in range(3):
-        dN[i] = (4 * lam[i] - 1) * dl[i][:, None]
-    for k, (i, j) in enumerate(((0, 1), (1, 2), (2, 0))):
-        dN[3 + k] = 4 * (lam[i] * dl[j][:, None] + lam[j] * dl[i][:, None])
-    return N, dN
 
 
 def contact_operator(nodes, tets, body, pairs):

@@ -282,18 +282,22 @@ def _shaft_curve(sec: KeySection, pt: np.ndarray) -> str:
 # --------------------------------------------------------------------------- plane-strain P2
 
 
-def _tri_p2(xi: np.ndarray, eta: np.ndarray):
-    """Shape functions (6, nq) and reference gradients (6, 2, nq), gmsh's 6-node order."""
-    l0, l1, l2 = 1 - xi - eta, xi, eta
-    N = np.array([l0 * (2 * l0 - 1), l1 * (2 * l1 - 1), l2 * (2 * l2 - 1), 4 * l0 * l1, 4 * l1 * l2, 4 * l2 * l0])
-    dl = np.array([[-1.0, -1.0], [1.0, 0.0], [0.0, 1.0]])
-    lam = [l0, l1, l2]
-    dN = np.zeros((6, 2, len(xi)))
-    for i in range(3):
-        dN[i] = (4 * lam[i] - 1) * dl[i][:, None]
-    for k, (i, j) in enumerate(((0, 1), (1, 2), (2, 0))):
-        dN[3 + k] = 4 * (lam[i] * dl[j][:, None] + lam[j] * dl[i][:, None])
-    return N, dN
+def tri_p2(xi: np.ndarray, eta: np.ndarray):
+    """Shape functions (6, nq) and reference gradients (6, 2, nq) of the 6-node triangle at the
+    reference points (xi, eta): scikit-fem's ElementTriP2, whose order (vertices, then the edges
+    01, 12, 02) is gmsh's.
+
+    Examples
+    --------
+    >>> N, dN = tri_p2(np.array([1 / 3]), np.array([1 / 3]))
+    >>> round(float(N.sum()), 12), N.shape, dN.shape        # a partition of unity
+    (1.0, (6, 1), (6, 2, 1))
+    """
+    from skfem import ElementTriP2
+
+    X = np.vstack([xi, eta])
+    basis = [ElementTriP2().lbasis(X, i) for i in range(6)]
+    return np.array([phi for phi, _ in basis]), np.array([dphi for _, dphi in basis])
 
 
 def _gauss_tri():
@@ -323,7 +327,7 @@ def _materials(m: Section2D):
 
 def _B(m: Section2D, xi, eta):
     """Strain-displacement (nt, nq, 3, 12) and Jacobian determinants (nt, nq) at reference points."""
-    N, dN = _tri_p2(xi, eta)
+    N, dN = tri_p2(xi, eta)
     Xe = m.nodes[m.tris]                                    # (nt, 6, 2)
     J = np.einsum("tia,idq->tqad", Xe, dN)                  # dx_a/dξ_d
     det = J[..., 0, 0] * J[..., 1, 1] - J[..., 0, 1] * J[..., 1, 0]
