@@ -118,16 +118,22 @@ def test_life_past_yield_on_the_paper_axles(checked):
     # strain approach counts the governing pair's life where the stress-life line gave "1 cycle". The review's
     # band for the CVT axle (Neuber at the disc keyseat fillet, 1020 HR strain-life constants, SWT/Morrow/
     # Glinka): 1.4-4.4e3 braking events, duty 160-550 laps; the issue accepts 1e3-2e4 cycles and 100-3000 laps.
+    # With the keys' torque by contact (the files' default since issue 28) the manual axle's shortest life is
+    # 1.9e4 cycles at a node whose root stays elastic, so stress-life counts it there (fatigue.life: auto).
     _, res, _ = checked
     f = res["fatigue"]
     lsj = f["local_strain"]
-    assert f["life_method"] == "local-strain" and lsj["from"] == "fe"
+    assert lsj["from"] == "fe" and f["fe"]["local_strain_nodes"] > 0   # some fillet roots yield on every axle
     assert lsj["elastic_notch_max_MPa"] > lsj["cyclic"]["cyclic_yield_MPa"]
     assert lsj["sigma_max_MPa"] < lsj["elastic_notch_max_MPa"]          # the root yielded
     assert f["life_cycles"] >= 1e3                    # never a stress-life line below 1e3 cycles
-    assert f["fe"]["local_strain_nodes"] > 0
+    assert f["life_method"] == f["fe"]["life_method"] or f["method"] != "fe"   # one node's life, one method
+    if f["life_method"] == "stress-life":
+        assert f["life_cycles"] >= 1e4 and lsj["life_cycles"] >= f["life_cycles"]   # auto's switching rule
+    else:
+        assert lsj["life_cycles"] == f["life_cycles"]
     if res["name"].startswith("CVT rear axle"):
-        assert 1e3 <= f["life_cycles"] <= 2e4
+        assert f["life_method"] == "local-strain" and 1e3 <= f["life_cycles"] <= 2e4
         assert lsj["governed_by"].startswith("keyseat disc")
         du = f["duty"]
         assert du["life_method"] == "local-strain" and 100 <= du["life_blocks"] <= 3000

@@ -447,9 +447,13 @@ def fe_fatigue_json(fe) -> dict:
             "sigma_m_MPa": r(fe.sigma_m[i] / MPA, 3), "Sf_MPa": r(fe.Sf[i] / MPA, 3),
             "life_cycles": whole_cycles(float(np.min(fe.life))),
             "fos_yield": r(float(np.min(fe.fos_yield)), 4), "surface_nodes": int(fe.nodes.size),
-            "life_method": "local-strain" if fe.local is not None and fe.local.mask[i] else "stress-life",
+            "life_method": _node_life_method(fe, int(np.argmin(fe.life))),   # of the node whose life is given
             "local_strain_nodes": int(fe.local.mask.sum()) if fe.local is not None else 0,
             **({"support": support_json(fe.support, i)} if fe.support else {})}
+
+
+def _node_life_method(fe, i: int) -> str:
+    return "local-strain" if fe.local is not None and fe.local.mask[i] else "stress-life"
 
 
 def support_json(support: dict, i: int) -> dict:
