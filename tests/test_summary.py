@@ -49,6 +49,18 @@ def _lit(s: str) -> str:
     return re.escape(s)
 
 
+def _linearized(c: dict) -> str:
+    """The linearized checks' suffix: the membrane and membrane + bending, or the shakedown range (MPa, .3g),
+    where along the line and its thickness (mm, .2f)."""
+    if "line" not in c:
+        return ""
+    at = _lit(f" ({c['line']['where']}, t ") + _num(c["line"]["thickness_mm"], ".2f", 0.0) + _lit(" mm)")
+    if "range_MPa" in c:
+        return _lit(": range ") + _num(c["range_MPa"], ".3g") + _lit(" MPa") + at
+    return (_lit(": membrane ") + _num(c["membrane_MPa"], ".3g") + _lit(", membrane + bending ")
+            + _num(c["membrane_bending_MPa"], ".3g") + _lit(" MPa") + at)
+
+
 def expected(res: dict, color: bool = False) -> list[str]:
     """The summary's lines (as regexes) from a results dict, in the format summary.py documents."""
     def mark(text, ok):
@@ -95,7 +107,7 @@ def expected(res: dict, color: bool = False) -> list[str]:
     for c in res["static"]["checks"]:
         where = f"{c['feature']}, " if c["feature"] else ""
         L.append(_lit(f"  {c['method']:26s} ") + _num(c["fos"], ">7.3g")
-                 + _lit(f"  {where}{c['case']} at {c['at_mm']} mm"))
+                 + _lit(f"  {where}{c['case']} at {c['at_mm']} mm") + _linearized(c))
     f = res["fatigue"]
     life = f["life_cycles"] if isinstance(f["life_cycles"], str) else format(f["life_cycles"], ".3g")
     if f["life_method"] == "local-strain":

@@ -141,6 +141,9 @@ CASES = {
                                          "contact needs the hub's geometry"),
     # found by the fuzz suite (issue 27; tests/fuzz.py, tests/test_fuzz_corpus.py): each had raised
     # another exception (a traceback), or given a problem without a key path or on two lines
+    "sigma_f below the endurance limit": (_set(["material"], {**INLINE, "cyclic": {
+        "K_prime": 772, "n_prime": 0.18, "sigma_f": 8.96e-7, "b": -0.12, "eps_f": 0.41, "c": -0.51}}),
+        "material.cyclic.sigma_f", "below the endurance limit S'e"),   # fuzz corpus document 8243 (seed 272026)
     "integer beyond float range": (_set(["shaft", "segments", 0, "od"], 10**400), "shaft.segments[0].od",
                                    "expected a finite number, got an integer of 401 digits"),
     "NaN where a number goes": (_set(["supports", 0, "x"], float("nan")), "supports[0].x", "expected a finite number"),

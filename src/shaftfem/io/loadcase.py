@@ -43,6 +43,7 @@ from shaftfem.strength.criteria import CRITERIA
 from shaftfem.strength.din743 import CASES as DIN743_CASES
 from shaftfem.strength.din743 import CLASSES as DIN743_CLASSES
 from shaftfem.strength.keys import FORMS, din6885_key
+from shaftfem.strength.sn import specimen_endurance_limit
 from shaftfem.strength.strainlife import DAMAGE_PARAMETERS, NOTCH_RULES
 from shaftfem.strength.support import FKM_GROUPS
 
@@ -257,6 +258,12 @@ def read_material(node, r: Reader, path: str) -> Material | None:
         return None
     if Sy > Sut:
         r.bad(join(path, "Sy"), f"yield strength {Sy / 1e6:g} MPa exceeds the ultimate {Sut / 1e6:g} MPa")
+        return None
+    if cyc is not None and cyc.sigma_f < (floor := float(specimen_endurance_limit(Sut))):
+        # the strain-life curve's stress at one reversal below the S-N line's S'e: no curve through the knee
+        r.bad(join(join(path, "cyclic"), "sigma_f"),
+              f"fatigue strength coefficient {cyc.sigma_f / 1e6:.4g} MPa is below the endurance limit S'e "
+              f"{floor / 1e6:.4g} MPa (Shigley eq. 6-8): sigma_f is the fatigue strength at one reversal")
         return None
     group = r.text(m, "group", path, default="steel", choices=tuple(FKM_GROUPS))
     din = read_din743_material(m["din743"], r, join(path, "din743")) if "din743" in m else None

@@ -184,7 +184,7 @@ def _static_json(a: Assessment) -> dict:
            "gross": {"fos": significant(a.closed.static_fos), "case": case, "x_mm": _mm(crit.x),
                      "sigma_von_mises_MPa": _mpa(vm)},
            "sigma_von_mises_MPa": _mpa(vm), "Sy_MPa": _mpa(a.model.material.Sy),
-           "checks": [{"method": c.method, "fos": significant(c.fos), "at_mm": _mm(c.x), "case": c.case,
+           "checks": [{"method": c.method, "fos": significant(c.fos), "at_mm": decimals(c.x * 1e3, 3), "case": c.case,
                        "feature": c.feature, "sigma_MPa": _mpa(c.sigma), "tau_MPa": _mpa(c.tau), "note": c.note,
                        **_line_json(c.line, a.model.material.Sy)}
                       for c in a.static]}
