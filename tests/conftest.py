@@ -31,3 +31,14 @@ from hypothesis import settings  # noqa: E402
 settings.register_profile("ci", derandomize=True)
 if os.environ.get("CI"):
     settings.load_profile("ci")
+
+
+@pytest.fixture(autouse=True)
+def _remedies_off(request, monkeypatch):
+    """`shaftfem check` computes remedies by default (studies.remedy: some 40 closed-form checks of
+    changed designs on a failing model); the CLI tests run without them unless marked
+    ``remedies`` (tests/test_remedy.py)."""
+    if "remedies" not in request.keywords:
+        import shaftfem.cli.commands as commands
+
+        monkeypatch.setattr(commands, "REMEDIES", False)

@@ -44,7 +44,8 @@ def load(path) -> Model:
     return load_model(path)
 
 
-def check(model, fe: bool = True, mesh: str = "default", progress=None, on_stage=None) -> Result:
+def check(model, fe: bool = True, mesh: str = "default", progress=None, on_stage=None,
+          remedies: bool = False) -> Result:
     """Run every check of a model: statics, closed form, keys, (3D FE), fatigue, verdict.
 
     Parameters
@@ -64,6 +65,11 @@ def check(model, fe: bool = True, mesh: str = "default", progress=None, on_stage
         ``on_stage(name, result)``, called with the Result so far when a stage is done:
         "fe" once the FE field and its cross-check are final (before fatigue); e.g. to start
         :func:`start_figures`. It must not modify the result.
+    remedies : bool
+        Also compute, for every failing check, the smallest change that passes it and the lightest
+        change that passes every check (``result.remedies``, :mod:`shaftfem.studies.remedy`; each
+        re-runs the closed-form checks, the all-checks one confirmed with FE on the coarse mesh
+        when ``fe``). ``shaftfem check`` does, unless ``--no-remedy``.
 
     Returns
     -------
@@ -81,7 +87,13 @@ def check(model, fe: bool = True, mesh: str = "default", progress=None, on_stage
     if mesh not in ("coarse", "default", "fine", "converged"):
         raise ValueError(f"mesh: {mesh!r} is not one of coarse, default, fine, converged")
     hook = None if on_stage is None else (lambda name, a: on_stage(name, Result.of(a)))
-    return Result.of(pipeline.run(model, fe=fe, mesh=mesh, progress=progress, on_stage=hook))
+    result = Result.of(pipeline.run(model, fe=fe, mesh=mesh, progress=progress, on_stage=hook))
+    if remedies:
+        import shaftfem.studies.remedy as remedy   # scipy's optimizers only when asked
+
+        result.remedies = remedy.remedies(result, progress=progress)
+        result.remedies_status = "computed" if result.verdict == "fail" else "not needed"
+    return result
 
 
 def start_figures(result: Result, *, png: bool = False, folder=None):

@@ -57,6 +57,8 @@ def _parser() -> argparse.ArgumentParser:
     c.add_argument("--no-report", action="store_true", help="skip the PDF report and plots")
     c.add_argument("--png", action="store_true", help="also write every plot as a 300 dpi PNG")
     c.add_argument("--open", action="store_true", help="print the command that opens the report")
+    c.add_argument("--no-remedy", action="store_true", help="skip the remedies (the smallest change that passes "
+                                                            "each failing check, and every check)")
     sub.add_parser("materials", help="list the material library")
     cli_size.add_parser(sub)
     cli_compare.add_parser(sub)
@@ -121,6 +123,9 @@ def _stop_children() -> None:
 interrupts.on_stop(_stop_children)
 
 
+REMEDIES = True    # `check` computes the remedies unless --no-remedy (the tests' conftest turns it off)
+
+
 def cmd_check(args) -> int:
     model = load_or_report(args.file)
     if model is None:
@@ -144,7 +149,8 @@ def cmd_check(args) -> int:
                 warm.join()
                 early.append(api.start_figures(partial, png=args.png, folder=outs.staging / ".early"))
 
-        result = api.check(model, fe=not args.no_fe, mesh=args.mesh, progress=say, on_stage=on_stage)
+        result = api.check(model, fe=not args.no_fe, mesh=args.mesh, progress=say, on_stage=on_stage,
+                           remedies=REMEDIES and not args.no_remedy)
         result.source = args.file
         if say and not args.no_report:
             say("report: plots and report.pdf")

@@ -20,6 +20,7 @@ from shaftfem.assess.din743 import surface_rz
 from shaftfem.assess.pipeline import Assessment
 from shaftfem.io.atomic import atomic_write
 from shaftfem.io.fmt import shown
+from shaftfem.io.remedies import remedies_json
 from shaftfem.io.version import __version__
 from shaftfem.strength.din743 import K1, K1_equation
 
@@ -229,6 +230,8 @@ class Result(Assessment):
     source: Path | None = None
     files: dict = field(default_factory=dict)  # kind -> path of every output written
     run: dict = field(default_factory=dict)    # {"id", "files"} of the output set written (io.atomic)
+    remedies: list = field(default_factory=list)   # studies.remedy.Remedy: what passes the failing checks
+    remedies_status: str = "skipped"               # computed | not needed | skipped (io.remedies)
 
     @classmethod
     def of(cls, a: Assessment, source=None) -> "Result":
@@ -239,6 +242,7 @@ class Result(Assessment):
     def to_dict(self) -> dict:
         """The results JSON as a dict (contract keys, file units)."""
         res = build(self, self.source)
+        res["remedies"], res["remedies_status"] = remedies_json(self, significant)
         if self.files:
             res["files"] = {k: str(v) for k, v in self.files.items()}
         if self.run:

@@ -24,6 +24,7 @@ from __future__ import annotations
 import math
 
 from shaftfem.io.results import Result
+from shaftfem.reporting.remedies import remedy_lines
 
 MPA = 1.0e6
 
@@ -143,6 +144,7 @@ def summary_text(result: Result, color: bool = False) -> str:
     for c in result.checks:
         mark = _c("pass" if c.passed else "FAIL", c.passed, color)
         L.append(f"  {c.name:30s} {_g(c.fos):>7s}  (required {c.required:g})  {mark}")
+    L += remedy_lines(result)
     if result.warnings:
         L += ["", "Warnings:"] + [f"  - {w}" for w in result.warnings]
     L += ["", "Verdict: " + _c(result.verdict.upper(), result.verdict == "pass", color)
