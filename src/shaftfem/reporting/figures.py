@@ -899,8 +899,14 @@ def fig_haigh(result: Result, fig=None):
                  if fe.local is not None and fe.local.mask[i] else "")
         ax.plot([fe.sigma_m[i] / 1e6], [fe.sigma_a[i] / 1e6], marker="*", ms=10, mfc=COLORS[3], mec=INK, ls="none",
                 zorder=7, label=f"FE surface node ({fe.zone[i]}): n = {_fos_txt(_fos_val(n_sl))}{extra}")
-    ax.set_xlim(0, Sut * 1.02)
-    ax.set_ylim(0, max(Sy, Sf) * 1.08)
+    # the axes hold every point drawn (a notch's FE point can lie far beyond Sy)
+    shown_m = [s.section.sigma_m / 1e6 for s in pts[:6]]
+    shown_a = [s.section.sigma_a / 1e6 for s in pts[:6]]
+    if fe is not None and np.isfinite(fe.sigma_a[fe.imin]):
+        shown_m.append(fe.sigma_m[fe.imin] / 1e6)
+        shown_a.append(fe.sigma_a[fe.imin] / 1e6)
+    ax.set_xlim(0, max([Sut * 1.02] + [v * 1.08 for v in shown_m]))
+    ax.set_ylim(0, max([max(Sy, Sf) * 1.08] + [v * 1.08 for v in shown_a]))
     ax.set_xlabel("mean von Mises stress σ'm (MPa)")
     ax.set_ylabel("alternating von Mises stress σ'a (MPa)")
     ax.set_title(f"Haigh diagram: {crit}, Se = {fmt(Sf, 1)} MPa at the design life, Sut = {fmt(Sut, 1)}, "

@@ -27,6 +27,7 @@ from matplotlib.figure import Figure
 from matplotlib.patches import FancyBboxPatch
 
 import shaftfem.reporting.figures as plots
+import shaftfem.reporting.first_page as first_page
 from shaftfem.io.fmt import f2, f_fos, f_g, f_int, f_life, f_mm, shown
 from shaftfem.io.results import (
     Result,
@@ -49,7 +50,6 @@ from shaftfem.reporting.layout import (
     MARGIN,
     PAGE_H,
     PAGE_W,
-    PASS_C,
     TEXT_W,
     TOP,
     Col,
@@ -150,26 +150,15 @@ def _summary(doc: Doc, result: Result, date: str) -> None:
                                   boxstyle="square,pad=0", transform=fig.transFigure, fc="0.97", ec="0.2", lw=0.9,
                                   zorder=-1))
     doc.y = y0 - box_h - 0.2
-    # verdict
-    ok = result.verdict == "pass"
-    fig.add_artist(FancyBboxPatch(((MARGIN) / PAGE_W, (doc.y - 0.45) / PAGE_H), TEXT_W / PAGE_W, 0.45 / PAGE_H,
-                                  boxstyle="square,pad=0", transform=fig.transFigure,
-                                  fc=PASS_C if ok else FAIL_C, ec="none", alpha=0.15))
-    failing = [c.name for c in result.checks if not c.passed]
-    doc._t(MARGIN + 0.15, doc.y - 0.225, f"Verdict: {result.verdict.upper()}", fontsize=14, fontweight="bold",
-           color=PASS_C if ok else FAIL_C, va="center")
-    doc._t(MARGIN + 2.3, doc.y - 0.225, "every safety factor meets its requirement" if ok else
-           "below the required safety factor: " + ", ".join(failing), fontsize=8.5, va="center")
-    doc.y -= 0.65
+    # verdict, checks with margins, where they sit, remedies (reporting.first_page)
+    first_page.banner(doc, result)
     if result.provisional:
         doc.para("Provisional: " + result.provisional + ".", size=8, color=FAIL_C, weight="bold")
     doc.heading("1  Summary")
-    chk_rows = []
-    for c in result.checks:
-        chk_rows.append([c.name, f_fos(_n(c.fos)), f_g(c.required), "pass" if c.passed else "FAIL"])
-    doc.table([Col("check"), Col("safety factor", "right"), Col("required", "right"), Col("result", "center")],
-              chk_rows, caption="Safety factors against the required values",
-              highlight=lambda i: None if chk_rows[i][3] == "pass" else FAIL_C, size=8)
+    first_page.checks_table(doc, result)
+    if result.verdict == "fail":
+        first_page.sketch(doc, result)
+    first_page.remedy_table(doc, result)
     lines = []
     vm, _ = result.closed.max_von_mises           # the largest von Mises stress of the full section
     gov = result.static_governing                  # the static check of the smallest safety factor
@@ -214,8 +203,10 @@ def _summary(doc: Doc, result: Result, date: str) -> None:
     if not plots.fe_ran(result):
         doc.para(f"{_fe_note(result)}: the keyseat peaks rest on chart stress-concentration factors only; the 3D FE "
                  "section of this report is empty.", size=7.5, color="0.3", style="italic")
+    first_page.remedy_details(doc, result)
     h = _shaft_h(result)
-    if doc.y - BOTTOM >= h + 0.45:                # the shaft drawing fills the rest of page 1
+    # the shaft drawing fills the rest of page 1 (a failing check's page has the sketch instead)
+    if doc.fig is fig and result.verdict == "pass" and doc.y - BOTTOM >= h + 0.45:
         fig.set_layout_engine("constrained")
         fig.get_layout_engine().set(w_pad=0.02, h_pad=0.02, hspace=0.0, wspace=0.0)
         subs = fig.subfigures(4, 1, height_ratios=[PAGE_H - doc.y + 0.1, h, 0.3, doc.y - h - 0.4])

@@ -50,6 +50,8 @@ FE_CONFIRMATIONS = 2      # at most this many FE solves confirm the all-checks r
 XTOL = 2e-5               # m: the continuous searches stop within 0.02 mm (then land on the passing side)
 OD_MAX_FACTOR = 2.0       # the od search stops at twice the checked od (as `size`'s default range)
 KEY_LENGTH_MAX_FACTOR = 4.0
+HUB_OD_RATIO = 1.5        # a grown tube's keyed hubs keep at least this od/d (a choice: a keyed steel hub's
+                          # body is commonly 1.5-2 d; the 3D key contact needs a hub around the shaft)
 
 
 @dataclass
@@ -100,7 +102,15 @@ def apply(model: Model, values: dict) -> Model:
         od0, id0 = uniform_section(out)
         out = with_section(out, values.get("od", od0), values.get("id", id0))
     seats, keys, sups = list(out.shaft.keyseats), list(out.keys), list(out.supports)
+    cases = dict(out.cases)
     for path, v in values.items():
+        hub = re.fullmatch(r"cases\.(.+)\.loads\[(\d+)\]\.hub\.od", path)
+        if hub is not None:
+            c, i = cases[hub.group(1)], int(hub.group(2))
+            loads = list(c.loads)
+            loads[i] = replace(loads[i], hub=replace(loads[i].hub, od=v))
+            cases[hub.group(1)] = replace(c, loads=tuple(loads))
+            continue
         if path == "material":
             out = replace(out, material=from_library(v))
             continue
@@ -114,7 +124,19 @@ def apply(model: Model, values: dict) -> Model:
             keys[i] = replace(keys[i], **{attr: from_library(v) if attr == "material" else v})
         else:
             sups[i] = replace(sups[i], **{attr: v, "slope_limit": None})
-    return replace(out, shaft=replace(out.shaft, keyseats=tuple(seats)), keys=tuple(keys), supports=tuple(sups))
+    return replace(out, shaft=replace(out.shaft, keyseats=tuple(seats)), keys=tuple(keys), supports=tuple(sups),
+                   cases=cases)
+
+
+def hubs_for(model: Model, od: float) -> dict:
+    """The hub ods (key paths) that a tube of outer diameter ``od`` needs: every keyed hub keeps
+    at least HUB_OD_RATIO × od ({} where the hubs are large enough or not given)."""
+    out = {}
+    for cname, case in model.cases.items():
+        for i, ld in enumerate(case.loads):
+            if ld.hub is not None and ld.hub.od < HUB_OD_RATIO * od - 1e-12:
+                out[f"cases.{cname}.loads[{i}].hub.od"] = HUB_OD_RATIO * od
+    return out
 
 
 class _Evaluator:
@@ -205,13 +227,13 @@ class _Remedies:
             return None
         fixed, names = fixed or {}, names or [check]
         K = self.id0 / self.od0
-        od = _root(self.ev, lambda x: fixed | {"od": x, "id": K * x}, names, self.targets,
-                   self.od0, OD_MAX_FACTOR * self.od0, True)
+        od = _root(self.ev, lambda x: fixed | {"od": x, "id": K * x} | hubs_for(self.model, x), names,
+                   self.targets, self.od0, OD_MAX_FACTOR * self.od0, True)
         if od is None:
             return None
-        v = fixed | {"od": od, "id": K * od}
+        v = fixed | {"od": od, "id": K * od} | hubs_for(self.model, od)
         return self.remedy(check, "tube od", f"tube {_mm(od)} × {_mm(K * od)} (od at K = {K:.3g} held; "
-                                             f"was {_mm(self.od0)} × {_mm(self.id0)})", v, names)
+                                             f"was {_mm(self.od0)} × {_mm(self.id0)})" + _hub_text(v), v, names)
 
     def tube_bore(self, check):
         if self.od0 is None or self.id0 <= 0:
@@ -233,8 +255,11 @@ class _Remedies:
         for tube in load_catalogue():
             by_od.setdefault(round(tube["od"], 9), []).append(tube)
 
+        def values(tube):
+            return fixed | {"od": tube["od"], "id": tube["id"]} | hubs_for(self.model, tube["od"])
+
         def passes(tube):
-            return _ratio(self.ev(fixed | {"od": tube["od"], "id": tube["id"]}), names, self.targets) >= 1
+            return _ratio(self.ev(values(tube)), names, self.targets) >= 1
 
         for od in sorted(by_od):
             area = lambda t: t["od"] ** 2 - t["id"] ** 2  # noqa: E731
@@ -249,8 +274,8 @@ class _Remedies:
             best = walls[hi]
         if best is None:
             return None
-        r = self.remedy(check or names[0], "catalogue tube", f"catalogue tube {best['designation']} "
-                                                             f"({best['source']})", fixed | {"od": best["od"], "id": best["id"]}, names)
+        r = self.remedy(check or names[0], "catalogue tube", f"catalogue tube {best['designation']}"
+                        + _hub_text(values(best)), values(best), names)
         self.designation[(round(best["od"], 9), round(best["id"], 9))] = best["designation"]
         return r
 
@@ -423,10 +448,15 @@ class _Remedies:
         if not ok:
             return None
         best = self._pruned(min(ok, key=lambda r: (round(r.mass, 4), len(r.values))), names)
-        best.kind = "combined" if len({k.split("[")[0] if k not in ("od", "id") else "tube" for k in best.values}) > 1 \
-            else best.kind
+        groups = {"tube" if k in ("od", "id") or k.endswith(".hub.od") else k.split("[")[0] for k in best.values}
+        best.kind = "combined" if len(groups) > 1 else best.kind
         best.change = "; ".join(_describe(self, best.values))
         return best
+
+
+def _hub_text(values: dict) -> str:
+    hubs = {v for k, v in values.items() if k.endswith(".hub.od")}
+    return f", keyed hubs {_mm(max(hubs))} od ({HUB_OD_RATIO:g} × d)" if hubs else ""
 
 
 def _describe(rs: _Remedies, values: dict) -> list[str]:
@@ -436,7 +466,7 @@ def _describe(rs: _Remedies, values: dict) -> list[str]:
         od, idd = values.get("od", rs.od0), values.get("id", rs.id0)
         cat = rs.designation.get((round(od, 9), round(idd, 9)))
         out.append((f"catalogue tube {cat}: " if cat else "tube ")
-                   + f"{_mm(od)} × {_mm(idd)} (was {_mm(rs.od0)} × {_mm(rs.id0)})")
+                   + f"{_mm(od)} × {_mm(idd)} (was {_mm(rs.od0)} × {_mm(rs.id0)})" + _hub_text(values))
     if "material" in values:
         out.append(f"shaft material {values['material']} (was {m.material.name})")
     types = {v for k, v in values.items() if k.startswith("supports[")}

@@ -1,0 +1,182 @@
+"""Remedies (issue 29): every proposed design, written back into the load-case file with the
+remedy's ``values`` and checked again by `shaftfem check`, passes the check it remedies (the
+all-checks remedy: every check); the first page of the CVT report keeps its text inside the
+margins and the Haigh diagram holds the points it draws.
+
+The CVT rear axle (paper shaft 3, DIGEST "Shaft 3") fails four checks closed form: static 1.19
+(net section at keyseat disc-a), key disc keys 1.31 (crushing), bearing slope 0.982 and fatigue
+0.608 — the numbers `shaftfem check --no-fe` prints (README). Each remedy's FOS is the re-run
+check's, so the test's pass/fail is `check`'s own decision (FOS >= required), no tolerance.
+"""
+from __future__ import annotations
+
+import contextlib
+import io
+import json
+import math
+
+import pytest
+import yaml
+
+import shaftfem
+import shaftfem.cli.commands as commands
+from shaftfem.io.sweepdoc import resolved
+from shaftfem.reporting.layout import MARGIN, PAGE_H, PAGE_W
+
+from conftest import LOADCASES
+from helpers import run_cli
+
+CVT = LOADCASES / "cvt_rear_axle.yaml"
+pytestmark = pytest.mark.remedies
+
+
+def _run_check(args) -> tuple[int, str]:
+    buf = io.StringIO()
+    with pytest.MonkeyPatch.context() as mp, contextlib.redirect_stdout(buf):
+        mp.setattr(commands, "REMEDIES", True)
+        rc = run_cli(args)
+    return rc, buf.getvalue()
+
+
+@pytest.fixture(scope="module")
+def cvt(tmp_path_factory):
+    """`shaftfem check cvt_rear_axle.yaml --no-fe` with remedies and the report: (rc, stdout, results, out)."""
+    out = tmp_path_factory.mktemp("cvt") / "out"
+    rc, text = _run_check(["check", CVT, "--no-fe", "--quiet", "--out", out])
+    return rc, text, json.loads((out / "results.json").read_text()), out
+
+
+def _set(doc: dict, path: str, value) -> None:
+    """Set a remedy's key path in a resolved load-case document (creating a missing last key)."""
+    if path in ("od", "id"):
+        for seg in doc["shaft"]["segments"]:
+            seg[path] = value
+        return
+    node = doc
+    toks = [int(t) if t.isdigit() else t for t in path.replace("]", "").replace("[", ".").split(".")]
+    for t in toks[:-1]:
+        node = node.setdefault(t, {}) if isinstance(node, dict) else node[t]
+    node[toks[-1]] = value
+
+
+def _recheck(tmp_path, values: dict, name: str) -> dict:
+    doc = resolved(CVT)
+    for path, v in values.items():
+        _set(doc, path, v)
+    f = tmp_path / f"{name}.yaml"
+    f.write_text(yaml.safe_dump(doc, sort_keys=False, allow_unicode=True))
+    js = tmp_path / f"{name}.json"
+    rc = run_cli(["check", f, "--no-fe", "--no-report", "--quiet", "--no-remedy", "--out", tmp_path / name,
+                  "--json", js])
+    assert rc in (0, 1)
+    return json.loads(js.read_text())
+
+
+def test_cvt_lists_a_passing_remedy_per_failing_check_and_an_all_checks_remedy(cvt):
+    rc, text, res, _ = cvt
+    assert rc == 1 and res["remedies_status"] == "computed"
+    failing = [k for k, v in res["checks"].items() if not v["pass"]]
+    assert failing == ["static", "key disc keys", "bearing slope", "fatigue"]
+    rem = res["remedies"]
+    for c in failing:
+        assert any(r["check"] == c and r["passes"] and r["fos"] >= res["checks"][c]["required"] for r in rem), c
+    every = [r for r in rem if r["check"] == "all"]
+    assert len(every) == 1 and every[0]["passes"]
+    assert all(f >= res["checks"][k]["required"] for k, f in every[0]["checks"].items())
+    # the all-checks remedy is the lightest of the remedies that pass every check
+    alls = [r for r in rem if r["checks"] and all(f >= res["checks"][k]["required"] for k, f in r["checks"].items())]
+    assert every[0]["mass_kg"] <= min(r["mass_kg"] for r in alls) + 1e-9
+    # the contract's keys (CONTRACT.md, third round: check, change, values, fos)
+    for r in rem:
+        assert {"check", "change", "values", "fos"} <= set(r) and r["change"]
+    assert "Remedies (" in text and "every check" in text
+
+
+def test_each_proposed_design_passes_its_check_when_checked_again(cvt, tmp_path):
+    _, _, res, _ = cvt
+    passing = [r for r in res["remedies"] if r["passes"]]
+    assert len(passing) >= 5
+    for i, r in enumerate(passing):
+        again = _recheck(tmp_path, r["values"], f"r{i}")
+        if r["check"] == "all":
+            assert again["verdict"] == "pass", (r["change"], again["checks"])
+        else:
+            assert again["checks"][r["check"]]["pass"], (r["change"], again["checks"][r["check"]])
+            # the FOS the remedy reports is the re-run check's (values rounded to 6 digits in the file)
+            assert math.isclose(again["checks"][r["check"]]["fos"], r["fos"], rel_tol=1e-3)
+
+
+def test_the_remedies_that_do_not_pass_say_why(cvt):
+    _, _, res, _ = cvt
+    din = next(r for r in res["remedies"] if r["kind"] == "DIN 6885 key")
+    # DIN 6885-1 for d 32 mm: 10 x 8, t1 5 mm — deeper than the 3.5 mm wall of the 32/25 tube
+    assert din["values"]["shaft.keyseats[2].width"] == 10 and din["values"]["keys[1].t1"] == 5
+    assert not din["passes"] and din["fos"] is None and "does not fit" in din["note"]
+
+
+def test_no_remedy_skips_them(tmp_path):
+    rc, text = _run_check(["check", CVT, "--no-fe", "--no-report", "--quiet", "--no-remedy", "--out", tmp_path / "o"])
+    res = json.loads((tmp_path / "o" / "results.json").read_text())
+    assert rc == 1 and res["remedies"] == [] and res["remedies_status"] == "skipped"
+    assert "Remedies" not in text
+
+
+def test_a_passing_design_needs_none(tmp_path):
+    rc, text = _run_check(["check", LOADCASES / "jackshaft.yaml", "--no-fe", "--no-report", "--quiet",
+                           "--out", tmp_path / "o"])
+    res = json.loads((tmp_path / "o" / "results.json").read_text())
+    assert res["verdict"] == "pass" and res["remedies"] == [] and res["remedies_status"] == "not needed"
+
+
+def test_first_page_text_stays_inside_the_margins(cvt, tmp_path):
+    """pypdfium2's text page: every text rectangle of page 1 lies inside the left and right
+    margins (0.6 in, 43.2 pt; 0.5 pt for the glyph boxes' rounding) and on the page."""
+    pdfium = pytest.importorskip("pypdfium2")
+    _, _, _, out = cvt
+    pdf = pdfium.PdfDocument(str(out / "report.pdf"))
+    page = pdf[0]
+    page.render(scale=1).to_pil().save(tmp_path / "page1.png")        # the page renders
+    tp = page.get_textpage()
+    n = tp.count_rects()
+    assert n > 20
+    lo, hi = MARGIN * 72 - 0.5, (PAGE_W - MARGIN) * 72 + 0.5
+    words = tp.get_text_range()
+    assert "Remedies" in words and "every check" in words and "margin" in words
+    for i in range(n):
+        left, bottom, right, top = tp.get_rect(i)
+        assert lo <= left and right <= hi, (i, tp.get_text_bounded(left, bottom, right, top))
+        assert 0 <= bottom and top <= PAGE_H * 72
+
+
+def test_haigh_axes_hold_every_point(cvt):
+    """The axes of the Haigh diagram contain every operating point it draws (closed form here;
+    the FE node in the slow test below)."""
+    from shaftfem.reporting.figures import fig_haigh
+
+    r = shaftfem.check(CVT, fe=False)
+    fig = fig_haigh(r)
+    ax = fig.axes[0]
+    (x0, x1), (y0, y1) = ax.get_xlim(), ax.get_ylim()
+    pts = [(ln.get_xdata()[0], ln.get_ydata()[0]) for ln in ax.lines if len(ln.get_xdata()) == 1]
+    assert pts
+    for x, y in pts:
+        assert x0 <= x <= x1 and y0 <= y <= y1
+
+
+@pytest.mark.slow
+def test_fe_all_checks_remedy_is_confirmed_and_haigh_holds_the_fe_point(tmp_path):
+    """With FE: the governing FE point (local strain n 0.258 at keyseat disc-a, the README's
+    number) lies inside the Haigh axes; the all-checks remedy is confirmed with the FE stage on
+    the coarse mesh and its FE checks are reported."""
+    from shaftfem.reporting.figures import fig_haigh
+
+    r = shaftfem.check(CVT, fe=True, remedies=True)
+    fe = r.fatigue.fe
+    ax = fig_haigh(r).axes[0]
+    x, y = fe.sigma_m[fe.imin] / 1e6, fe.sigma_a[fe.imin] / 1e6
+    assert ax.get_xlim()[0] <= x <= ax.get_xlim()[1] and ax.get_ylim()[0] <= y <= ax.get_ylim()[1]
+    every = [m for m in r.remedies if m.check == "all"]
+    assert len(every) == 1
+    assert every[0].fe_checks and "FE" in every[0].method
+    assert every[0].fe_passes == all(every[0].fe_checks[c.name] >= c.required for c in r.checks
+                                     if c.name in every[0].fe_checks)
