@@ -33,12 +33,7 @@ if os.environ.get("CI"):
     settings.load_profile("ci")
 
 
-@pytest.fixture(autouse=True)
-def _remedies_off(request, monkeypatch):
-    """`shaftfem check` computes remedies by default (studies.remedy: some 40 closed-form checks of
-    changed designs on a failing model); the CLI tests run without them unless marked
-    ``remedies`` (tests/test_remedy.py)."""
-    if "remedies" not in request.keywords:
-        import shaftfem.cli.commands as commands
-
-        monkeypatch.setattr(commands, "REMEDIES", False)
+# `check` and `compare` compute a failing design's remedies (some 40 closed-form checks of changed
+# designs, and FE confirmations with FE): the suite runs without them, subprocesses included,
+# except where tests/test_remedy.py turns them on
+os.environ["SHAFTFEM_REMEDIES"] = "0"

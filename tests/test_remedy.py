@@ -19,7 +19,7 @@ import pytest
 import yaml
 
 import shaftfem
-import shaftfem.cli.commands as commands
+import shaftfem.studies.remedy as remedy
 from shaftfem.io.sweepdoc import resolved
 from shaftfem.reporting.layout import MARGIN, PAGE_H, PAGE_W
 
@@ -27,22 +27,31 @@ from conftest import LOADCASES
 from helpers import run_cli
 
 CVT = LOADCASES / "cvt_rear_axle.yaml"
-pytestmark = pytest.mark.remedies
 
 
-def _run_check(args) -> tuple[int, str]:
+def _run_check(args, computed=None) -> tuple[int, str]:
+    """`shaftfem check` with remedies on; ``computed``: the remedies it finds (studies.remedy's,
+    computed once for the module) instead of computing them again."""
     buf = io.StringIO()
     with pytest.MonkeyPatch.context() as mp, contextlib.redirect_stdout(buf):
-        mp.setattr(commands, "REMEDIES", True)
+        mp.setenv("SHAFTFEM_REMEDIES", "1")
+        if computed is not None:
+            mp.setattr(remedy, "remedies", lambda a, progress=None: list(computed))
         rc = run_cli(args)
     return rc, buf.getvalue()
 
 
 @pytest.fixture(scope="module")
-def cvt(tmp_path_factory):
+def computed():
+    """The CVT axle checked closed form with its remedies (api.check(remedies=True))."""
+    return shaftfem.check(CVT, fe=False, remedies=True)
+
+
+@pytest.fixture(scope="module")
+def cvt(tmp_path_factory, computed):
     """`shaftfem check cvt_rear_axle.yaml --no-fe` with remedies and the report: (rc, stdout, results, out)."""
     out = tmp_path_factory.mktemp("cvt") / "out"
-    rc, text = _run_check(["check", CVT, "--no-fe", "--quiet", "--out", out])
+    rc, text = _run_check(["check", CVT, "--no-fe", "--quiet", "--out", out], computed.remedies)
     return rc, text, json.loads((out / "results.json").read_text()), out
 
 
@@ -148,13 +157,26 @@ def test_first_page_text_stays_inside_the_margins(cvt, tmp_path):
         assert 0 <= bottom and top <= PAGE_H * 72
 
 
-def test_haigh_axes_hold_every_point(cvt):
+def test_compare_has_a_remedy_row(computed):
+    """`compare`: each design's all-checks remedy in a row of the table and in compare.json."""
+    from shaftfem.reporting.compare import table_rows
+    from shaftfem.studies.compare import summarize
+
+    passing = shaftfem.check(LOADCASES / "jackshaft.yaml", fe=False, remedies=True)
+    recs = [summarize(passing, "jackshaft.yaml"), summarize(computed, "cvt_rear_axle.yaml")]
+    every = next(r for r in computed.remedies if r.check == "all")
+    assert recs[1]["remedy"]["fos"] == pytest.approx(every.fos, rel=1e-5)
+    assert recs[1]["remedies"] and recs[0]["remedies_status"] == "not needed"
+    row = next(r for r in table_rows({"designs": recs}) if r[0] == "remedy, every check")
+    assert row[1] == "none needed" and "kg)" in row[2] and "50 x 3.5" in row[2]
+
+
+def test_haigh_axes_hold_every_point(computed):
     """The axes of the Haigh diagram contain every operating point it draws (closed form here;
     the FE node in the slow test below)."""
     from shaftfem.reporting.figures import fig_haigh
 
-    r = shaftfem.check(CVT, fe=False)
-    fig = fig_haigh(r)
+    fig = fig_haigh(computed)
     ax = fig.axes[0]
     (x0, x1), (y0, y1) = ax.get_xlim(), ax.get_ylim()
     pts = [(ln.get_xdata()[0], ln.get_ydata()[0]) for ln in ax.lines if len(ln.get_xdata()) == 1]

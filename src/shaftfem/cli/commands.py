@@ -8,6 +8,7 @@ import sys
 from pathlib import Path
 
 import shaftfem.api as api
+import shaftfem.cli.common as common
 import shaftfem.cli.compare as cli_compare
 import shaftfem.cli.size as cli_size
 import shaftfem.cli.sweep as cli_sweep
@@ -123,9 +124,6 @@ def _stop_children() -> None:
 interrupts.on_stop(_stop_children)
 
 
-REMEDIES = True    # `check` computes the remedies unless --no-remedy (the tests' conftest turns it off)
-
-
 def cmd_check(args) -> int:
     model = load_or_report(args.file)
     if model is None:
@@ -150,7 +148,7 @@ def cmd_check(args) -> int:
                 early.append(api.start_figures(partial, png=args.png, folder=outs.staging / ".early"))
 
         result = api.check(model, fe=not args.no_fe, mesh=args.mesh, progress=say, on_stage=on_stage,
-                           remedies=REMEDIES and not args.no_remedy)
+                           remedies=common.remedies_wanted(args.no_remedy))
         result.source = args.file
         if say and not args.no_report:
             say("report: plots and report.pdf")

@@ -2,6 +2,7 @@
 and what an interrupted command says about its outputs."""
 from __future__ import annotations
 
+import os
 import re
 import sys
 import time
@@ -17,6 +18,12 @@ from shaftfem.model.hooks import checkpoint
 EXIT_OK, EXIT_FAIL, EXIT_INPUT, EXIT_CANNOT = 0, 1, 2, 3
 
 _notes: list = []   # callables: what an interrupted command leaves (cli.commands prints them)
+
+
+def remedies_wanted(no_remedy: bool) -> bool:
+    """`check` and `compare` compute a failing design's remedies (studies.remedy) unless
+    ``--no-remedy`` or SHAFTFEM_REMEDIES=0 in the environment (the test suite sets it)."""
+    return not no_remedy and os.environ.get("SHAFTFEM_REMEDIES", "1").strip() != "0"
 
 
 def interrupt_note(fn) -> None:

@@ -15,6 +15,7 @@ import json
 import sys
 from pathlib import Path
 
+import shaftfem.cli.common as common
 from shaftfem.cli.common import EXIT_INPUT, EXIT_OK, Progress, load_or_report, outputs_note
 from shaftfem.io.atomic import OutputSet
 from shaftfem.studies.compare import compare
@@ -32,6 +33,7 @@ def add_parser(sub) -> None:
                    help="output folder (default reports/compare/)")
     p.add_argument("--format", choices=("text", "json"), default="text", help="table on stdout")
     p.add_argument("--quiet", action="store_true", help="no progress messages")
+    p.add_argument("--no-remedy", action="store_true", help="skip the remedies of the failing designs")
     p.set_defaults(run=cmd_compare)
 
 
@@ -49,7 +51,8 @@ def cmd_compare(args) -> int:
     with OutputSet(args.out, "compare.json", legacy=COMPARE_FILES,
                    command="shaftfem compare " + " ".join(map(str, args.files))) as outs:
         outputs_note(outs)
-        cmp, _ = compare(args.files, models, fe=args.fe, mesh=args.mesh, progress=say)
+        cmp, _ = compare(args.files, models, fe=args.fe, mesh=args.mesh, progress=say,
+                         remedies=common.remedies_wanted(args.no_remedy))
         cmp = write_outputs(cmp, outs)
     if args.format == "json":
         print(json.dumps(cmp, indent=1))

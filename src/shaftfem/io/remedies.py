@@ -11,7 +11,7 @@ One entry per remedy, in the order computed (every failing check's, then ``check
     passes      the check (for "all": every check) passes after the change
     checks      every check's FOS after the change (closed form)
     mass_kg / mass_change_kg   the shaft's mass after the change, and its change
-    method      "closed form" or "closed form, confirmed with FE (coarse mesh)"
+    method      "closed form" or "closed form, checked with FE (coarse mesh)"
     fe_checks / fe_passes      with the FE confirmation: every check's FOS with the 3D FE stage
     note        what else the change needs (a longer hub, a target raised by the FE ratio), or ""
 

@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import json
+import re
 import textwrap
 
 from matplotlib.backends.backend_pdf import PdfPages
@@ -65,10 +66,23 @@ def table_rows(cmp: dict) -> list[list[str]]:
         rows[2:2] = [["DIN 743 S_D"] + [_f("fos", x.get("S_D")) for x in din],
                      ["DIN 743 S_F"] + [_f("fos", x.get("S_F")) for x in din],
                      ["DIN 743 not valid at"] + [_features(x.get("not_valid")) if x else "-" for x in din]]
+    if any(d.get("remedies_status") == "computed" for d in ds):   # what passes every check (studies.remedy)
+        rows.append(["remedy, every check"] + [_remedy(d) for d in ds])
     if any(d.get("paper") for d in ds):
         rows.append(["paper: static FOS"] + [_f("fos", (d.get("paper") or {}).get("static_fos")) for d in ds])
         rows.append(["paper: fatigue FOS (ANSYS)"] + [_f("fos", (d.get("paper") or {}).get("fatigue_fos")) for d in ds])
     return rows
+
+
+def _remedy(d: dict) -> str:
+    """The all-checks remedy in a cell: its change without the parentheses, and the mass change."""
+    if d.get("remedies_status") == "not needed":
+        return "none needed"
+    r = d.get("remedy")
+    if r is None:
+        return "-" if d.get("remedies_status") != "computed" else "none found"
+    short = re.sub(r"\s*\([^()]*\)", "", r["change"])
+    return f"{short} ({r['mass_change_kg']:+.3f} kg)"
 
 
 def _features(names) -> str:

@@ -21,7 +21,9 @@ from pathlib import Path
 import numpy as np
 
 import shaftfem.assess.pipeline as pipeline
+import shaftfem.studies.remedy as remedy
 from shaftfem.io.fmt import f_fos
+from shaftfem.io.remedies import remedies_json
 from shaftfem.io.results import MPA, Result, decimals, file_sha256, significant, whole_cycles
 
 SCHEMA = "shaftfem-compare/1"
@@ -110,9 +112,20 @@ def summarize(result: Result, source: str) -> dict:
         "sn_kind": None if f is None else ("shigley" if f.curve.kind == "shigley" else "table"),
         "Se_MPa": None if f is None else decimals(f.Se / MPA, 3),
         "paper": paper_values(m.name),
+        **remedy_summary(result),
         "moment_diagrams": {c: {"x_mm": [significant(v * 1e3) for v in cs.x], "M_Nm": [significant(v) for v in cs.M]}
                             for c, cs in ((c, a.statics.cases[c]) for c in m.cases)},
     }
+
+
+def remedy_summary(result: Result) -> dict:
+    """``remedies`` (the results file's remedies[], io.remedies) and ``remedy``: the all-checks
+    remedy's change, FOS, mass and mass change (None where there is none); ``remedies_status``."""
+    rs, status = remedies_json(result, significant)
+    every = next((r for r in rs if r["check"] == "all"), None)
+    return {"remedies_status": status, "remedies": rs,
+            "remedy": None if every is None else {k: every[k] for k in ("change", "fos", "mass_kg", "mass_change_kg",
+                                                                        "method", "fe_passes")}}
 
 
 def din743_summary(a) -> dict | None:
@@ -205,14 +218,20 @@ def _life(v) -> str:
     return v if isinstance(v, str) else f"{v:,.0f}"
 
 
-def compare(paths: list[Path], models: list, fe: bool = False, mesh: str = "default", progress=None):
+def compare(paths: list[Path], models: list, fe: bool = False, mesh: str = "default", progress=None,
+            remedies: bool = False):
     """Run every design (models: validated Model per path) through the pipeline of `shaftfem check`;
-    returns (the comparison record, the designs' :class:`~shaftfem.io.results.Result`)."""
+    returns (the comparison record, the designs' :class:`~shaftfem.io.results.Result`). With
+    ``remedies`` each failing design's remedies too (studies.remedy; ``remedies`` and ``remedy``
+    of its record)."""
     designs, full = [], []
     for p, m in zip(paths, models):
         if progress:
             progress(f"{p}: {'closed form + 3D FE' if fe else 'closed form'}")
         result = Result.of(pipeline.run(m, fe=fe, mesh=mesh, progress=progress), p)
+        if remedies:
+            result.remedies = remedy.remedies(result, progress=progress)
+            result.remedies_status = "computed" if result.verdict == "fail" else "not needed"
         full.append(result)
         designs.append(summarize(result, str(p)))
     return {"schema": SCHEMA, "fe": fe, "mesh": mesh if fe else None, "designs": designs, "answer": answer(designs),

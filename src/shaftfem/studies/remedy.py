@@ -41,7 +41,7 @@ import shaftfem.assess.pipeline as pipeline
 from shaftfem.beam.dynamics import BEARING_SLOPE_LIMITS
 from shaftfem.io.catalogue import load_catalogue
 from shaftfem.io.materials import from_library, library_names
-from shaftfem.model import Model
+from shaftfem.model import InsufficientMemory, Model
 from shaftfem.strength.keys import din6885_key
 from shaftfem.studies.sizing import MIN_LIGAMENT, SizingError, mass, min_ligament_of, uniform_section, with_section
 
@@ -214,7 +214,9 @@ class _Remedies:
         if t is None:
             return None
         names = names or [check]
-        fos = min(t.checks.get(n, math.inf) for n in names)
+        # the FOS of the check of least margin (FOS/required) among those it must pass
+        worst = min(names, key=lambda n: t.checks.get(n, math.inf) / (t.required.get(n) or 1.0))
+        fos = t.checks.get(worst, math.inf)
         ok = all(t.checks.get(n, math.inf) >= t.required.get(n, 0) for n in names)
         if check != "all" and self.scale.get(check, 1.0) > 1:
             note = (note + "; " if note else "") + (f"closed-form target raised ×{self.scale[check]:.3g} "
@@ -518,10 +520,14 @@ def _confirm(rs: _Remedies, best: Remedy, failing, per_check, say) -> Remedy:
     with the targets raised by the closed-form/FE ratios it found (FE_CONFIRMATIONS solves)."""
     for k in range(FE_CONFIRMATIONS):
         say(f"remedies: confirming with the 3D FE stage ({FE_MESH} mesh)")
-        fa = pipeline.run(best.design, fe=True, mesh=FE_MESH)
+        try:
+            fa = pipeline.run(best.design, fe=True, mesh=FE_MESH)
+        except InsufficientMemory as e:      # the check's own result stands; say why it is not confirmed
+            best.note = (best.note + "; " if best.note else "") + f"not confirmed with FE: {e}"
+            return best
         best.fe_checks = {c.name: float(c.fos) for c in fa.checks}
         best.fe_passes = fa.verdict == "pass"
-        best.method = f"closed form, confirmed with FE ({FE_MESH} mesh)"
+        best.method = f"closed form, checked with FE ({FE_MESH} mesh)"
         if best.fe_passes or k == FE_CONFIRMATIONS - 1:
             if not best.fe_passes:
                 best.note = (best.note + "; " if best.note else "") + "fails the FE confirmation: size it with FE"
