@@ -202,3 +202,23 @@ def test_fe_all_checks_remedy_is_confirmed_and_haigh_holds_the_fe_point(tmp_path
     assert every[0].fe_checks and "FE" in every[0].method
     assert every[0].fe_passes == all(every[0].fe_checks[c.name] >= c.required for c in r.checks
                                      if c.name in every[0].fe_checks)
+
+
+def test_a_long_verdict_banner_wraps_inside_the_margins(tmp_path):
+    """Twelve failing checks with long names: the banner's list wraps, no text beyond the margins."""
+    import dataclasses
+
+    pdfium = pytest.importorskip("pypdfium2")
+    from shaftfem.assess.verdict import Check
+    from shaftfem.reporting.pdf import build_pages
+
+    r = shaftfem.check(LOADCASES / "jackshaft.yaml", fe=False)
+    many = tuple(Check(f"key hub group number {i} fatigue (DIN 743)", 0.5, 1.5) for i in range(12))
+    r = dataclasses.replace(r, checks=r.checks + many)
+    page = build_pages(r)[0]
+    page.savefig(tmp_path / "p1.pdf")
+    tp = pdfium.PdfDocument(str(tmp_path / "p1.pdf"))[0].get_textpage()
+    rects = [tp.get_rect(i) for i in range(tp.count_rects())]
+    assert min(x[0] for x in rects) >= MARGIN * 72 - 0.5
+    assert max(x[2] for x in rects) <= (PAGE_W - MARGIN) * 72 + 0.5
+    assert "number 11 fatigue" in tp.get_text_range()

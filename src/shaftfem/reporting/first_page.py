@@ -102,7 +102,8 @@ def governing(result):
 
 
 def sketch(doc, result) -> None:
-    """A small shaft outline with a marker at each failing check's location (governing in red)."""
+    """A small shaft outline with a marker at each failing check's location (the governing one in
+    red); for a passing design, at the check of least margin (green)."""
     fig = doc.fig
     h = SKETCH_H
     ax = fig.add_axes((MARGIN / PAGE_W, (doc.y - h) / PAGE_H, TEXT_W / PAGE_W, h / PAGE_H))
@@ -127,23 +128,26 @@ def sketch(doc, result) -> None:
     where = locations(result)
     gov = governing(result)
     failing = [c for c in result.checks if not c.passed and where.get(c.name, ("", None))[1] is not None]
+    if not failing and gov is not None and where.get(gov.name, ("", None))[1] is not None:
+        failing = [gov]                       # a passing design: where its least margin is
+    mark_c = FAIL_C if result.verdict == "fail" else PASS_C
     level, last = 0, None
     for c in sorted(failing, key=lambda c: where[c.name][1]):   # neighbours' labels stacked
         x = where[c.name][1] * 1e3
         is_gov = gov is not None and c.name == gov.name
         level = level + 1 if last is not None and x - last < 0.12 * L else 0
         last = x
-        ax.plot([x], [R * 1.25], marker="v", ms=8 if is_gov else 6, color=FAIL_C if is_gov else "0.35", zorder=5)
+        ax.plot([x], [R * 1.25], marker="v", ms=8 if is_gov else 6, color=mark_c if is_gov else "0.35", zorder=5)
         ax.annotate(f"{c.name} {f_fos(_n(c.fos))}", (x, R * 1.25), xytext=(0, 5 + 8.5 * level),
                     textcoords="offset points", ha="center", va="bottom", fontsize=6.5,
-                    color=FAIL_C if is_gov else "0.2", fontweight="bold" if is_gov else "normal")
+                    color=mark_c if is_gov else "0.2", fontweight="bold" if is_gov else "normal")
     ax.set_xlim(-0.06 * L, 1.06 * L)
     ax.set_ylim(-2.0 * R, 6.0 * R)
-    if gov is not None and not gov.passed:
+    if gov is not None:
         txt, x = where.get(gov.name, ("", None))
-        doc._t(MARGIN, doc.y - h - 0.02, f"Governing: {gov.name}, FOS {f_fos(_n(gov.fos))} against "
-                                         f"{f_g(gov.required)}" + (f" ({txt})" if txt else ""),
-               fontsize=7.5, color=FAIL_C, style="italic")
+        doc._t(MARGIN, doc.y - h - 0.02, ("Governing" if not gov.passed else "Least margin")
+               + f": {gov.name}, FOS {f_fos(_n(gov.fos))} against {f_g(gov.required)}"
+               + (f" ({txt})" if txt else ""), fontsize=7.5, color=mark_c, style="italic")
         doc.y -= 0.16
     doc.y -= h + 0.12
 

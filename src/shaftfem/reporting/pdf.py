@@ -156,8 +156,7 @@ def _summary(doc: Doc, result: Result, date: str) -> None:
         doc.para("Provisional: " + result.provisional + ".", size=8, color=FAIL_C, weight="bold")
     doc.heading("1  Summary")
     first_page.checks_table(doc, result)
-    if result.verdict == "fail":
-        first_page.sketch(doc, result)
+    first_page.sketch(doc, result)
     first_page.remedy_table(doc, result)
     lines = []
     vm, _ = result.closed.max_von_mises           # the largest von Mises stress of the full section
@@ -205,8 +204,8 @@ def _summary(doc: Doc, result: Result, date: str) -> None:
                  "section of this report is empty.", size=7.5, color="0.3", style="italic")
     first_page.remedy_details(doc, result)
     h = _shaft_h(result)
-    # the shaft drawing fills the rest of page 1 (a failing check's page has the sketch instead)
-    if doc.fig is fig and result.verdict == "pass" and doc.y - BOTTOM >= h + 0.45:
+    # the shaft drawing fills the rest of page 1 where it fits below the sketch
+    if doc.fig is fig and doc.y - BOTTOM >= h + 0.45:
         fig.set_layout_engine("constrained")
         fig.get_layout_engine().set(w_pad=0.02, h_pad=0.02, hspace=0.0, wspace=0.0)
         subs = fig.subfigures(4, 1, height_ratios=[PAGE_H - doc.y + 0.1, h, 0.3, doc.y - h - 0.4])

@@ -2,7 +2,8 @@
 
 One line per remedy: the check, the kind of change, the change, the check's FOS after it
 (``.3g``), the shaft mass after it in kg (``.3f``) and its change, ``pass``/``FAIL`` of the
-remedied check, and the note; the all-checks remedy last, with its FE confirmation.
+remedied check (``FAIL (FE)``: it passes closed form, fails the FE confirmation), and the note;
+the all-checks remedy last, with its FE confirmation.
 """
 from __future__ import annotations
 
@@ -32,7 +33,8 @@ def rows(result) -> list[dict]:
                             or k == "bearing slope"))
         out.append({"check": "every check" if r.check == "all" else r.check, "kind": r.kind, "change": r.change,
                     "fos": _g(r.fos), "mass": f"{r.mass:.3f}", "dmass": f"{r.mass - m0:+.3f}",
-                    "ok": "pass" if r.passes else "FAIL", "note": r.note, "fe": fe, "method": r.method})
+                    "ok": ("FAIL (FE)" if r.fe_passes is False else "pass") if r.passes else "FAIL",
+                    "note": r.note, "fe": fe, "method": r.method})
     return out
 
 
