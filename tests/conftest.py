@@ -31,3 +31,9 @@ from hypothesis import settings  # noqa: E402
 settings.register_profile("ci", derandomize=True)
 if os.environ.get("CI"):
     settings.load_profile("ci")
+
+
+# `check` and `compare` compute a failing design's remedies (some 40 closed-form checks of changed
+# designs, and FE confirmations with FE): the suite runs without them, subprocesses included,
+# except where tests/test_remedy.py turns them on
+os.environ["SHAFTFEM_REMEDIES"] = "0"
