@@ -222,3 +222,24 @@ def test_a_long_verdict_banner_wraps_inside_the_margins(tmp_path):
     assert min(x[0] for x in rects) >= MARGIN * 72 - 0.5
     assert max(x[2] for x in rects) <= (PAGE_W - MARGIN) * 72 + 0.5
     assert "number 11 fatigue" in tp.get_text_range()
+
+
+def test_an_fe_confirmation_that_cannot_mesh_leaves_the_remedy_unconfirmed(monkeypatch):
+    # the coarse mesh of a grown design may keep a folded curved element (seen on the CVT axle's 60 mm
+    # all-checks tube, rounded to the results' digits); the check's own result stands and the remedy says why
+    import shaftfem.studies.remedy as remedy
+    from shaftfem.assess.pipeline import run
+    from shaftfem.fe.mesh import FoldedMesh
+
+    a = run(shaftfem.load(CVT), fe=False)
+    failing = [c.name for c in a.checks if not c.passed]
+    rs = remedy._Remedies(a, False)
+    best = rs.for_all(failing, [])
+
+    def folded(*args, **kw):
+        raise FoldedMesh("mesh has 1 folded elements (min scaled Jacobian -18.1)")
+
+    monkeypatch.setattr(remedy.pipeline, "run", folded)
+    out = remedy._confirm(rs, best, failing, [], lambda msg: None)
+    assert out.fe_checks is None and out.fe_passes is None       # nothing claimed of the FE
+    assert "not confirmed with FE: mesh has 1 folded elements" in out.note

@@ -35,6 +35,10 @@ from shaftfem.model import Model, Shaft, interrupts
 from shaftfem.model.hooks import checkpoint
 
 
+class FoldedMesh(RuntimeError):
+    """The curved mesh keeps folded elements after their mid-edge nodes were straightened."""
+
+
 @dataclass(frozen=True)
 class Preset:
     """A mesh density.
@@ -392,7 +396,7 @@ def generate(model_or_shaft, preset: str | Preset = "default", progress=None, be
             say(f"{straightened} mid-edge nodes of folded curved elements straightened")
         timings["mesh_order2"] = time.perf_counter() - t0
         if q.min() < MIN_SCALED_JACOBIAN:
-            raise RuntimeError(f"mesh has {int((q < MIN_SCALED_JACOBIAN).sum())} folded elements "
+            raise FoldedMesh(f"mesh has {int((q < MIN_SCALED_JACOBIAN).sum())} folded elements "
                                f"(min scaled Jacobian {q.min():.3g})")
         gamma = float(np.min(gmsh.model.mesh.getElementQualities(etags, "gamma")))
         t0 = time.perf_counter()

@@ -38,6 +38,7 @@ from dataclasses import dataclass, field, replace
 from scipy.optimize import brentq
 
 import shaftfem.assess.pipeline as pipeline
+from shaftfem.fe.mesh import FoldedMesh
 from shaftfem.beam.dynamics import BEARING_SLOPE_LIMITS
 from shaftfem.io.catalogue import load_catalogue
 from shaftfem.io.materials import from_library, library_names
@@ -522,7 +523,7 @@ def _confirm(rs: _Remedies, best: Remedy, failing, per_check, say) -> Remedy:
         say(f"remedies: confirming with the 3D FE stage ({FE_MESH} mesh)")
         try:
             fa = pipeline.run(best.design, fe=True, mesh=FE_MESH)
-        except InsufficientMemory as e:      # the check's own result stands; say why it is not confirmed
+        except (InsufficientMemory, FoldedMesh) as e:   # the check's own result stands; say why it is not confirmed
             best.note = (best.note + "; " if best.note else "") + f"not confirmed with FE: {e}"
             return best
         best.fe_checks = {c.name: float(c.fos) for c in fa.checks}
