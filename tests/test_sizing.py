@@ -160,10 +160,17 @@ def test_vary_id_finds_the_largest_bore():
 def test_size_confirmed_by_fe(tmp_path):
     """The 3D FE re-check of the sized CVT axle (coarse mesh) passes, or re-sizes until it does.
 
-    With the hub torque entering through one 4 mm key's flank (issue 11) the FE fatigue check is far
-    below the closed form's at the first optimum (53 mm), so the re-sizing needs a wider od range
-    than the default (od0/2 to 2·od0): up to 120 mm (it lands near 94 mm)."""
+    With the hubs' torque on their seats (``fe_torque: seat``) the FE follows the tube's section and
+    the re-sizing converges. With the files' default, the keys' torque by contact (issue 28), the FE
+    fatigue FOS at a keyseat is governed by the key's flank at the 0.2 mm fillet and hardly grows with
+    the od, so no tube up to 120 mm passes: size says so, with the FE and closed-form FOS that
+    raised the targets (a grown tube's hubs are 1.5 × its od: sizing.with_hubs)."""
     m = load_model(LOADCASES / "cvt_rear_axle.yaml")
-    res = sizing.size(m, target_fos=1.5, vary="od", k=0.8, confirm_fe=True, mesh="coarse", od_range=(0.016, 0.12))
+    seat = replace(m, keys=tuple(replace(k, fe_torque="seat") for k in m.keys))
+    res = sizing.size(seat, target_fos=1.5, vary="od", k=0.8, confirm_fe=True, mesh="coarse", od_range=(0.016, 0.12))
     assert res.confirm["fe"] is True       # the 3D re-check ran (a failure of it raises)
     assert res.confirm["pass"]
+    with pytest.raises(sizing.SizingError, match=r"the 3D FE check failed the closed-form optimum at [\d.]+/[\d.]+ mm "
+                                                 r"fatigue [\d.]+ \(closed form [\d.]+\).*no od up to 120 mm") as e:
+        sizing.size(m, target_fos=1.5, vary="od", k=0.8, confirm_fe=True, mesh="coarse", od_range=(0.016, 0.12))
+    assert str(e.value).count("no od up to") == 1        # said once, however many FE re-checks led there

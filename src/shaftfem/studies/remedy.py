@@ -44,15 +44,13 @@ from shaftfem.io.catalogue import load_catalogue
 from shaftfem.io.materials import from_library, library_names
 from shaftfem.model import InsufficientMemory, Model
 from shaftfem.strength.keys import din6885_key
-from shaftfem.studies.sizing import MIN_LIGAMENT, SizingError, mass, min_ligament_of, uniform_section, with_section
+from shaftfem.studies.sizing import HUB_OD_RATIO, MIN_LIGAMENT, SizingError, mass, min_ligament_of, uniform_section, with_section
 
 FE_MESH = "coarse"        # the FE confirmation's mesh preset
 FE_CONFIRMATIONS = 2      # at most this many FE solves confirm the all-checks remedy
 XTOL = 2e-5               # m: the continuous searches stop within 0.02 mm (then land on the passing side)
 OD_MAX_FACTOR = 2.0       # the od search stops at twice the checked od (as `size`'s default range)
 KEY_LENGTH_MAX_FACTOR = 4.0
-HUB_OD_RATIO = 1.5        # a grown tube's keyed hubs keep at least this od/d (a choice: a keyed steel hub's
-                          # body is commonly 1.5-2 d; the 3D key contact needs a hub around the shaft)
 
 
 @dataclass

@@ -40,7 +40,12 @@ MIN_LIGAMENT = 0.5e-3  # m: shaftfem's default wall under a keyseat floor (a cho
 
 
 class SizingError(ValueError):
-    """No section in the search range meets the targets (or the model cannot be sized)."""
+    """No section in the search range meets the targets (or the model cannot be sized).
+    ``fe_steps``: the FE re-checks that raised the targets before it, as text, first first."""
+
+    def __init__(self, message: str, fe_steps: tuple = (), reason: str = ""):
+        super().__init__(message)
+        self.fe_steps, self.reason = fe_steps, reason or message
 
 
 # ---------------------------------------------------------------- the paper's closed form
@@ -68,6 +73,21 @@ def with_section(model: Model, od: float, id: float) -> Model:
     """The model with every segment given the section od/id (m)."""
     segs = tuple(replace(s, od=od, id=id) for s in model.shaft.segments)
     return replace(model, shaft=replace(model.shaft, segments=segs))
+
+
+HUB_OD_RATIO = 1.5   # a grown tube's keyed hubs keep at least this od/d (a choice: a keyed steel hub's
+                     # body is commonly 1.5-2 d; the 3D key contact needs a hub around the shaft)
+
+
+def with_hubs(model: Model, od: float) -> Model:
+    """The model with every given hub (``loads[].hub``) at least HUB_OD_RATIO × od: a tube grown
+    past its hubs' bore is checked with hubs around it (m)."""
+    cases = {}
+    for name, case in model.cases.items():
+        loads = tuple(replace(ld, hub=replace(ld.hub, od=HUB_OD_RATIO * od))
+                      if ld.hub is not None and ld.hub.od < HUB_OD_RATIO * od else ld for ld in case.loads)
+        cases[name] = replace(case, loads=loads)
+    return replace(model, cases=cases)
 
 
 def mass(model: Model) -> float:
@@ -299,7 +319,11 @@ def size(model: Model, target_fos=None, vary: str = "od", k: float | None = None
     if final.ratio < 1 - 1e-9:  # pragma: no cover - guarded by the root-find
         raise SizingError("internal: the chosen section does not pass")
     if confirm_fe:
-        res.confirm = confirm(with_section(model, res.od, res.id), mesh=mesh)
+        sized = with_section(model, res.od, res.id)
+        res.confirm = confirm(with_hubs(sized, res.od), mesh=mesh)
+        if with_hubs(sized, res.od) != sized:
+            notes.append(f"the FE re-check put the keyed hubs at {HUB_OD_RATIO:g} × od = "
+                         f"{HUB_OD_RATIO * res.od * 1e3:.4g} mm (the load case's are smaller): give them in the file")
         if res.confirm["fe"] and not res.confirm["pass"] and fe_iterations > 0:
             # the 3D check is stricter than the closed form: raise the failing targets by the
             # closed-form/FE ratio it found and size again
@@ -307,8 +331,17 @@ def size(model: Model, target_fos=None, vary: str = "od", k: float | None = None
             for c, fe_fos in _fe_fos_by_check(res.confirm).items():
                 if c in new and fe_fos < new[c] and res.fos.get(c):
                     new[c] = new[c] * res.fos[c] / fe_fos
-            again = size(model, new, vary, k, criterion, checks, od_range, min_ligament, catalogue, check_fn,
-                         xtol, True, mesh, fe_iterations - 1)
+            try:
+                again = size(model, new, vary, k, criterion, checks, od_range, min_ligament, catalogue, check_fn,
+                             xtol, True, mesh, fe_iterations - 1)
+            except SizingError as e:
+                fe_txt = ", ".join(f"{c} {v:.3g} (closed form {res.fos[c]:.3g})"
+                                   for c, v in _fe_fos_by_check(res.confirm).items()
+                                   if c in new and res.fos.get(c) and v < required.get(c, 0))
+                steps = (f"at {res.od * 1e3:.4g}/{res.id * 1e3:.4g} mm {fe_txt}", *e.fe_steps)
+                raise SizingError(f"the 3D FE check failed the closed-form optimum {'; then '.join(steps)}; "
+                                  f"sized again to the targets raised by those ratios: {e.reason}",
+                                  steps, e.reason) from e
             again.required = required
             again.notes.insert(0, f"the 3D FE check failed the closed-form optimum {res.od * 1e3:.4g}/"
                                   f"{res.id * 1e3:.4g} mm; re-sized to closed-form targets "
