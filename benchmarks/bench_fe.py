@@ -16,12 +16,12 @@ import tempfile
 import time
 from pathlib import Path
 
-from shaftfem.fe import crosscheck
 from shaftfem import fe
+from shaftfem.beam.statics import solve_statics
+from shaftfem.fe import crosscheck
+from shaftfem.io.loadcase import load_model
 from shaftfem.io.stl import write_stl
 from shaftfem.io.vtu import write_vtu
-from shaftfem.io.loadcase import load_model
-from shaftfem.beam.statics import solve_statics
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -38,7 +38,7 @@ def main(argv=None) -> int:
     args = ap.parse_args(argv)
     model = load_model(args.loadcase)
     st = solve_statics(model)
-    for rep in range(args.repeat):
+    for _rep in range(args.repeat):
         t0 = time.perf_counter()
         field = fe.run(model, args.mesh)
         t_fe = time.perf_counter() - t0

@@ -27,7 +27,7 @@ import numpy as np
 from shaftfem import fe
 from shaftfem.fe import mesh as M
 from shaftfem.fe.field import principal, von_mises
-from shaftfem.model import Case, Keyseat, Load, Material, Model, Segment, Shaft, Support
+from shaftfem.model import Case, Finish, Keyseat, Load, Material, Model, Segment, Shaft, Support
 
 STEEL = Material("steel", E=205e9, nu=0.29, Sut=400e6, Sy=300e6, density=7850)
 F, ARM, T = 1000.0, 0.040, 100.0
@@ -45,7 +45,7 @@ def keyseat_model(kind: str) -> tuple[Model, float, float]:
     sup = (Support("A", 0.010, 0.010), Support("B", 0.230, 0.010, axial=True))
     cases = {"bending": Case("bending", (Load("P1", 0.010 + ARM, 0.010, Fy=-F), Load("P2", 0.230 - ARM, 0.010, Fy=-F))),
              "torsion": Case("torsion", (Load("T1", 0.025, 0.010, torque=T), Load("T2", 0.215, 0.010, torque=-T)))}
-    return Model(kind, Path(f"{kind}.yaml"), shaft, STEEL, "machined", 0.99, sup, cases), od, idd
+    return Model(kind, Path(f"{kind}.yaml"), shaft, STEEL, Finish.everywhere("machined"), 0.99, sup, cases), od, idd
 
 
 def main(argv=None) -> int:

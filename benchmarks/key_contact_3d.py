@@ -21,7 +21,6 @@ key, and the two peaks. No timings (benchmarks/README.md).
 from __future__ import annotations
 
 import argparse
-import math
 
 import numpy as np
 import scipy.sparse as sp
@@ -92,13 +91,27 @@ def build(gmsh, args):
                     fil.append(abs(s))
     kfaces = [abs(s) for v, bd in owner.items() if bd == KEY for _, s in gmsh.model.getBoundary([(3, v)], oriented=False)]
     f = gmsh.model.mesh.field
-    d1 = f.add("Distance"); f.setNumbers(d1, "SurfacesList", fil); f.setNumber(d1, "Sampling", 60)
-    t1 = f.add("Threshold"); f.setNumber(t1, "InField", d1); f.setNumber(t1, "SizeMin", args.fillet_h * MM)
-    f.setNumber(t1, "SizeMax", args.far_h * MM); f.setNumber(t1, "DistMin", 0.1 * MM); f.setNumber(t1, "DistMax", 6 * MM)
-    d2 = f.add("Distance"); f.setNumbers(d2, "SurfacesList", kfaces); f.setNumber(d2, "Sampling", 30)
-    t2 = f.add("Threshold"); f.setNumber(t2, "InField", d2); f.setNumber(t2, "SizeMin", args.key_h * MM)
-    f.setNumber(t2, "SizeMax", args.far_h * MM); f.setNumber(t2, "DistMin", 0.5 * MM); f.setNumber(t2, "DistMax", 10 * MM)
-    mn = f.add("Min"); f.setNumbers(mn, "FieldsList", [t1, t2]); f.setAsBackgroundMesh(mn)
+    d1 = f.add("Distance")
+    f.setNumbers(d1, "SurfacesList", fil)
+    f.setNumber(d1, "Sampling", 60)
+    t1 = f.add("Threshold")
+    f.setNumber(t1, "InField", d1)
+    f.setNumber(t1, "SizeMin", args.fillet_h * MM)
+    f.setNumber(t1, "SizeMax", args.far_h * MM)
+    f.setNumber(t1, "DistMin", 0.1 * MM)
+    f.setNumber(t1, "DistMax", 6 * MM)
+    d2 = f.add("Distance")
+    f.setNumbers(d2, "SurfacesList", kfaces)
+    f.setNumber(d2, "Sampling", 30)
+    t2 = f.add("Threshold")
+    f.setNumber(t2, "InField", d2)
+    f.setNumber(t2, "SizeMin", args.key_h * MM)
+    f.setNumber(t2, "SizeMax", args.far_h * MM)
+    f.setNumber(t2, "DistMin", 0.5 * MM)
+    f.setNumber(t2, "DistMax", 10 * MM)
+    mn = f.add("Min")
+    f.setNumbers(mn, "FieldsList", [t1, t2])
+    f.setAsBackgroundMesh(mn)
     for k in ("Mesh.MeshSizeExtendFromBoundary", "Mesh.MeshSizeFromPoints", "Mesh.MeshSizeFromCurvature"):
         gmsh.option.setNumber(k, 0)
     gmsh.option.setNumber("Mesh.Algorithm", 5)
@@ -154,7 +167,7 @@ def contact_operator(nodes, tets, body, pairs):
             cen[tuple(sorted(t[list(f)]))] = c
     rows, cols, vals, W, K, XX = [], [], [], [], [], []
     q0 = 0
-    for a, b, fa, fb in pairs:
+    for _a, _b, fa, fb in pairs:
         Xe = nodes[fa]                                           # (nf, 6, 3)
         x = np.einsum("iq,fia->fqa", N, Xe)
         tu = np.einsum("iq,fia->fqa", dN[:, 0], Xe)
@@ -300,7 +313,7 @@ def main() -> None:
     xs2, s12 = fillet_profile(nodes, S2, shaft_nodes)
     mid = lambda xv, sv: sv[np.abs(xv - XH) < 4 * MM].max()                   # noqa: E731
     end = lambda xv, sv: sv[xv > XH + LKS / 2 - B / 2 - 8 * MM].max()         # noqa: E731
-    print(f"\nloaded fillet, largest principal stress (MPa): | 3D contact | contact key load (section, uniform along x) |")
+    print("\nloaded fillet, largest principal stress (MPa): | 3D contact | contact key load (section, uniform along x) |")
     print(f"  peak along the key     | {s1.max() / 1e6:.1f} at x {xs[np.argmax(s1)] / MM:.1f} mm | "
           f"{s12.max() / 1e6:.1f} at x {xs2[np.argmax(s12)] / MM:.1f} mm |")
     print(f"  middle of the key (x 36-44) | {mid(xs, s1) / 1e6:.1f} | {mid(xs2, s12) / 1e6:.1f} |")

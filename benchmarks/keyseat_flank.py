@@ -22,7 +22,7 @@ import numpy as np
 
 from shaftfem import fe
 from shaftfem.fe.field import principal, von_mises
-from shaftfem.model import Case, Key, Keyseat, Load, Material, Model, Segment, Shaft, Support
+from shaftfem.model import Case, Finish, Key, Keyseat, Load, Material, Model, Segment, Shaft, Support
 
 D, T = 0.040, 100.0
 STEEL = Material("steel", E=205e9, nu=0.29, Sut=400e6, Sy=300e6, density=7850)
@@ -35,7 +35,7 @@ def model(through_flank: bool) -> Model:
     x_in = 0.120 if through_flank else 0.025
     loads = (Load("in", x_in, 0.030 if through_flank else 0.010, torque=T), Load("out", 0.215, 0.010, torque=-T))
     keys = (Key("key", ("k",), D / 8 * 1.6, STEEL),) if through_flank else ()
-    return Model("peterson", Path("peterson.yaml"), shaft, STEEL, "machined", 0.99, sup,
+    return Model("peterson", Path("peterson.yaml"), shaft, STEEL, Finish.everywhere("machined"), 0.99, sup,
                  {"torsion": Case("torsion", loads)}, keys=keys)
 
 

@@ -18,8 +18,7 @@ import dataclasses
 import time
 from pathlib import Path
 
-from shaftfem.assess import fatigue
-from shaftfem.assess import pipeline
+from shaftfem.assess import fatigue, pipeline
 from shaftfem.io.loadcase import load_model
 from shaftfem.io.presets import preset
 from shaftfem.io.results import fatigue_json

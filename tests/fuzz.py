@@ -24,11 +24,10 @@ import re
 from pathlib import Path
 
 import yaml
+from conftest import GEOMETRY, LOADCASES
 
 import shaftfem
 from shaftfem.model import InputError
-
-from conftest import GEOMETRY, LOADCASES
 
 # ------------------------------------------------------------------------------ leaves
 UNITS = {"length": ["mm", "in", "m", "ft", "um", "cm"], "force": ["N", "kN", "lbf"], "torque": ["N*m", "lbf*in", "kN*m"],

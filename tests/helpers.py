@@ -5,10 +5,9 @@ import json
 from pathlib import Path
 
 import yaml
+from conftest import GEOMETRY
 
 from shaftfem.cli.commands import main
-
-from conftest import GEOMETRY
 
 
 def run_cli(args: list[str], capsys=None) -> int:

@@ -12,12 +12,11 @@ import math
 import numpy as np
 import pytest
 import yaml
+from conftest import LOADCASES
+from helpers import generate, vehicle_sections
 from scipy.integrate import solve_ivp
 
 from shaftfem.loads import acceleration as A
-
-from conftest import LOADCASES
-from helpers import generate, vehicle_sections
 
 
 def sections(stem):

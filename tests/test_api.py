@@ -3,12 +3,11 @@ Result.verdict and Result.to_dict(), InputError, and its agreement with the comm
 import json
 
 import pytest
+from conftest import LOADCASES
+from helpers import base_case, run_cli, write_case
 
 import shaftfem
 from shaftfem.io.results import Result
-
-from conftest import LOADCASES
-from helpers import base_case, run_cli, write_case
 
 SHIPPED = sorted(LOADCASES.glob("*.yaml"))
 WALL_CLOCK = ("timings_s", "files", "run")  # how long each stage took, where this run wrote its files, its id

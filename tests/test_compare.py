@@ -12,14 +12,13 @@ import subprocess
 import sys
 
 import pytest
+from conftest import LOADCASES
+from helpers import base_case, run_cli, write_case
+from pdftools import pdf_text
 from PIL import Image
 from pypdf import PdfReader
 
 import shaftfem
-
-from conftest import LOADCASES
-from helpers import base_case, run_cli, write_case
-from pdftools import pdf_text
 
 MANUAL, CVT = LOADCASES / "manual_rear_axle.yaml", LOADCASES / "cvt_rear_axle.yaml"
 

@@ -15,18 +15,17 @@ import math
 
 import numpy as np
 import pytest
+from conftest import LOADCASES
+from pdftools import pdf_text
 
-from shaftfem.cli import main
 import shaftfem.fe.mesh as M
+from shaftfem.cli import main
 from shaftfem.fe.assembly import Faces, facet_quad, from_shaft_mesh, load_vector, rigid_modes, stiffness
 from shaftfem.fe.convergence import FS_THREE, richardson
 from shaftfem.fe.field import von_mises
 from shaftfem.fe.linsolve import solve_constrained
 from shaftfem.fe.recovery import nodal_stress
 from shaftfem.model import Segment, Shaft
-
-from conftest import LOADCASES
-from pdftools import pdf_text
 
 R2 = math.sqrt(2.0)
 

@@ -24,20 +24,15 @@ from __future__ import annotations
 import copy
 import json
 import math
-from pathlib import Path
 
 import pytest
 import yaml
+from conftest import LOADCASES
+from helpers import run_cli, write_case
 
 import shaftfem
 import shaftfem.strength.din743 as din
-from shaftfem.assess.din743 import evaluate
-from shaftfem.io.loadcase import parse_model
 from shaftfem.io.materials import from_library
-from shaftfem.model import Din743Material
-
-from conftest import LOADCASES
-from helpers import run_cli, write_case
 
 MPA = 1e6
 lg = math.log10

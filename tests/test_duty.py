@@ -14,15 +14,26 @@ import numpy as np
 import pytest
 import rainflow
 import yaml
+from conftest import LOADCASES
+from helpers import run_cli
 
 from shaftfem.assess import duty as D
 from shaftfem.assess import pipeline
 from shaftfem.io.loadcase import load_model
 from shaftfem.io.results import Result
-from shaftfem.model import Case, Duty, DutyEvent, FatigueSettings, Load, Material, Model, Segment, Shaft, Support
-
-from conftest import LOADCASES
-from helpers import run_cli
+from shaftfem.model import (
+    Case,
+    Duty,
+    DutyEvent,
+    FatigueSettings,
+    Finish,
+    Load,
+    Material,
+    Model,
+    Segment,
+    Shaft,
+    Support,
+)
 
 ASTM = [-2, 1, -3, 5, -1, 3, -4, 4, -2]
 
@@ -82,7 +93,7 @@ def two_level(miner: str, F1=4000.0, F2=1200.0, n1=200, n2=800) -> Model:
     sup = (Support("A", 0.050, 0.020), Support("B", 0.550, 0.020, axial=True))
     cases = {name: Case(name, (Load("hub", 0.300, 0.030, Fy=-F),)) for name, F in (("high", F1), ("low", F2))}
     duty = Duty("block", (DutyEvent("high", n1), DutyEvent("low", n2)), miner=miner, distance=1000.0, duration=60.0)
-    return Model("two-level", Path("two.yaml"), shaft, STEEL, "ground", 0.5, sup, cases,
+    return Model("two-level", Path("two.yaml"), shaft, STEEL, Finish.everywhere("ground"), 0.5, sup, cases,
                  fatigue=FatigueSettings(rotating=True), duty=duty)
 
 
@@ -196,8 +207,9 @@ def test_report_has_the_duty_page_and_figure(tmp_path):
     and the duty figure is written beside the report."""
     import re
 
-    import shaftfem
     from pdftools import pdf_text
+
+    import shaftfem
 
     r = shaftfem.check(LOADCASES / "cvt_rear_axle.yaml", fe=False)
     shaftfem.report(r, tmp_path)

@@ -12,8 +12,8 @@ from hypothesis import strategies as st
 from scipy.optimize import brentq
 
 from shaftfem.assess import fatigue
-from shaftfem.strength import criteria, section, sn
 from shaftfem.model import Material
+from shaftfem.strength import criteria, section, sn
 
 KPSI = sn.KPSI
 IN = 0.0254

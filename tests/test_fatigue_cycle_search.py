@@ -10,13 +10,12 @@ derives the same by evaluating every candidate cycle on its own.
 from dataclasses import replace
 
 import pytest
+from conftest import LOADCASES
 
 from shaftfem.assess import fatigue
 from shaftfem.beam.statics import solve_statics
 from shaftfem.io.loadcase import load_model
 from shaftfem.model import FatigueSettings
-
-from conftest import LOADCASES
 
 
 def _alone(model, st, states):

@@ -19,13 +19,12 @@ import numpy as np
 import pytest
 
 from shaftfem.assess import fatigue
-from shaftfem.strength import notch
-from shaftfem.strength import sn
 from shaftfem.fe.field import FEField
 from shaftfem.io.presets import preset
 from shaftfem.io.results import fatigue_json
-from shaftfem.model import Case, Keyseat, Load, Material, Model, Segment, Shaft, Support
+from shaftfem.model import Case, Finish, Keyseat, Load, Material, Model, Segment, Shaft, Support
 from shaftfem.model import FatigueSettings as Settings
+from shaftfem.strength import notch, sn
 
 
 def FatigueSettings(**kw) -> Settings:  # noqa: N802 - stands in for the model's class
@@ -144,7 +143,7 @@ def make_model(t1=50.0, t2=-150.0, fy2=None, fatigue_settings=None, keyseats=(),
                            Load("disc", 0.68, 0.03, Fy=scale * -200.0, torque=-scale * t)))
     cases = {"s1": case("s1", t1, -900.0), "s2": case("s2", t2, -900.0 if fy2 is None else fy2)}
     shaft = Shaft("tube", (Segment(0.0, L, DO, DI),), tuple(keyseats))
-    return Model(name="t", source=Path("t.yaml"), shaft=shaft, material=MAT, surface="machined",
+    return Model(name="t", source=Path("t.yaml"), shaft=shaft, material=MAT, finish=Finish.everywhere("machined"),
                  reliability=0.99, supports=SUPPORTS, cases=cases, fatigue=fatigue_settings)
 
 

@@ -10,15 +10,14 @@ import dataclasses
 
 import numpy as np
 import pytest
-
-from shaftfem.assess import fatigue
-from shaftfem.io.results import fatigue_json
-from shaftfem import fe
-from shaftfem.model import FatigueSettings
-from shaftfem.beam.statics import solve_statics
-from shaftfem.strength.support import fkm_support_factor
-
 from test_fe_keyseat import peterson_model
+
+from shaftfem import fe
+from shaftfem.assess import fatigue
+from shaftfem.beam.statics import solve_statics
+from shaftfem.io.results import fatigue_json
+from shaftfem.model import FatigueSettings
+from shaftfem.strength.support import fkm_support_factor
 
 
 @pytest.fixture(scope="module")

@@ -21,6 +21,7 @@ transverse force 500 N (bending too).
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -33,9 +34,7 @@ from shaftfem.fe.crosscheck import section_resultants
 from shaftfem.fe.field import von_mises
 from shaftfem.fe.flank import flank_loads, key_shares
 from shaftfem.fe.geometry import seats
-from dataclasses import replace
-
-from shaftfem.model import Case, Hub, Key, Keyseat, Load, Material, Model, Segment, Shaft, Support
+from shaftfem.model import Case, Finish, Hub, Key, Keyseat, Load, Material, Model, Segment, Shaft, Support
 
 OD, ID, TQ = 0.032, 0.025, 60.0
 STEEL = Material("steel", E=205e9, nu=0.29, Sut=400e6, Sy=300e6, density=7850)
@@ -50,7 +49,7 @@ def keyed_model(sharing: int = 1, keyseats=("k",)) -> Model:
     cases = {n: Case(n, (Load("drive", 0.100, 0.030, torque=s * TQ),
                          Load("out", 0.230, 0.030, Fy=-500.0, torque=-s * TQ)))
              for n, s in (("fwd", 1.0), ("rev", -1.0))}
-    return Model("keyed", Path("keyed.yaml"), shaft, STEEL, "machined", 0.99, sup, cases, keys=(key,))
+    return Model("keyed", Path("keyed.yaml"), shaft, STEEL, Finish.everywhere("machined"), 0.99, sup, cases, keys=(key,))
 
 
 def test_key_shares_follow_the_key_checks():

@@ -16,14 +16,13 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from test_fe_plain import ID, OD, plain_model
 
 from shaftfem import fe
 from shaftfem.fe import mesh as M
 from shaftfem.fe.assembly import from_shaft_mesh
 from shaftfem.fe.field import FEField, von_mises_coordinates
 from shaftfem.fe.gradient import normal_gradient
-
-from test_fe_plain import ID, OD, plain_model
 
 
 @pytest.fixture(scope="module")

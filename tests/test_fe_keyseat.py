@@ -28,7 +28,7 @@ from shaftfem.beam.statics import solve_statics
 from shaftfem.fe import crosscheck
 from shaftfem.fe.field import principal, von_mises_coordinates
 from shaftfem.fe.gradient import normal_gradient
-from shaftfem.model import Case, Keyseat, Load, Material, Model, Segment, Shaft, Support
+from shaftfem.model import Case, Finish, Keyseat, Load, Material, Model, Segment, Shaft, Support
 
 D = 0.040
 F, ARM, T = 1000.0, 0.040, 100.0  # N, m (load seat to support), N·m
@@ -44,7 +44,7 @@ def peterson_model() -> Model:
         "bending": Case("bending", (Load("P1", 0.010 + ARM, 0.010, Fy=-F), Load("P2", 0.230 - ARM, 0.010, Fy=-F))),
         "torsion": Case("torsion", (Load("T1", 0.025, 0.010, torque=T), Load("T2", 0.215, 0.010, torque=-T))),
     }
-    return Model("peterson", Path("peterson.yaml"), shaft, STEEL, "machined", 0.99, sup, cases)
+    return Model("peterson", Path("peterson.yaml"), shaft, STEEL, Finish.everywhere("machined"), 0.99, sup, cases)
 
 
 def factors(field, model) -> tuple[float, float]:

@@ -15,7 +15,6 @@ import json
 import meshio
 import pytest
 import trimesh
-
 from conftest import LOADCASES
 from helpers import run_cli
 

@@ -12,11 +12,11 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from shaftfem.fe import crosscheck
 from shaftfem import fe
-from shaftfem.fe import mesh as M
-from shaftfem.model import Case, Load, Material, Model, Segment, Shaft, Support
 from shaftfem.beam.statics import solve_statics
+from shaftfem.fe import crosscheck
+from shaftfem.fe import mesh as M
+from shaftfem.model import Case, Finish, Load, Material, Model, Segment, Shaft, Support
 
 OD, ID, L = 0.035, 0.028, 0.500
 XA, XB, XP, XT = 0.020, 0.200, 0.490, 0.110
@@ -29,7 +29,7 @@ def plain_model() -> Model:
     shaft = Shaft("plain tube", (Segment(0.0, L, OD, ID),))
     sup = (Support("A", XA, 0.020), Support("B", XB, 0.020, axial=True))
     loads = (Load("tip", XP, 0.020, Fy=FY, Fz=FZ, torque=TQ), Load("drive", XT, 0.020, torque=-TQ))
-    return Model("plain", Path("plain.yaml"), shaft, STEEL, "machined", 0.99, sup, {"c": Case("c", loads)})
+    return Model("plain", Path("plain.yaml"), shaft, STEEL, Finish.everywhere("machined"), 0.99, sup, {"c": Case("c", loads)})
 
 
 @pytest.fixture(scope="module")

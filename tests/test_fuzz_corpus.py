@@ -20,9 +20,8 @@ import tempfile
 import traceback
 from pathlib import Path
 
-import pytest
-
 import fuzz
+import pytest
 from helpers import run_cli
 
 SEED = int(os.environ.get("SHAFTFEM_CORPUS_SEED", 27_2026))

@@ -16,7 +16,7 @@ from scipy.integrate import quad
 
 from shaftfem.fe import geometry as G
 from shaftfem.io.stl import write_stl
-from shaftfem.model import Case, Keyseat, Load, Material, Model, Segment, Shaft, Support
+from shaftfem.model import Case, Finish, Keyseat, Load, Material, Model, Segment, Shaft, Support
 
 STEEL = Material("steel", E=205e9, nu=0.29, Sut=400e6, Sy=300e6, density=7850)
 # segments: (x0, length, od, id, shoulder fillet into it)
@@ -33,7 +33,7 @@ def model() -> Model:
     sup = (Support("A", 0.0, 0.016), Support("B", 0.170, 0.020, axial=True))
     loads = (Load("hub", 0.100, 0.050, Fy=-100.0), Load("end", 0.200, 0.030, torque=10.0),
              Load("drive", 0.030, 0.020, torque=-10.0))
-    return Model("t", Path("t.yaml"), shaft(), STEEL, "machined", 0.99, sup, {"c": Case("c", loads)})
+    return Model("t", Path("t.yaml"), shaft(), STEEL, Finish.everywhere("machined"), 0.99, sup, {"c": Case("c", loads)})
 
 
 # ------------------------------------------------------------------ exact volume, derived here

@@ -4,7 +4,7 @@ import math
 import pytest
 
 from shaftfem.assess.keys import check_key
-from shaftfem.model import Case, Key, Keyseat, Load, Material, Model, Segment, Shaft, Support
+from shaftfem.model import Case, Finish, Key, Keyseat, Load, Material, Model, Segment, Shaft, Support
 
 IN, LBF = 0.0254, 4.4482216152605
 
@@ -17,7 +17,7 @@ def model_with_key(d, b, h, L, T, Sy_key, n_keys=1, profile="end-milled", depth=
     smat = Material("shaft", 207e9, 0.3, 600e6, 500e6, 7800)
     case = Case("c", (Load("hub", 0.2, L, torque=T), Load("out", 0.4, 0.02, torque=-T)))
     key = Key("key", tuple(s.name for s in seats), h, kmat, sharing=sharing, form=form)
-    return Model("m", None, shaft, smat, "machined", 0.99, (Support("A", 0.05), Support("B", 0.35)), {"c": case}, (key,))
+    return Model("m", None, shaft, smat, Finish.everywhere("machined"), 0.99, (Support("A", 0.05), Support("B", 0.35)), {"c": case}, (key,))
 
 
 def test_shigley_example_7_6():
@@ -61,6 +61,7 @@ def test_key_fatigue_where_the_torque_alternates(tmp_path):
     # τ swings between 0 and τmax = 2T/(d·b·L): τa = τm = τmax/2 (d 32, b 4, L 45 mm; DIGEST shaft 3).
     from conftest import LOADCASES
     from helpers import check_json
+
     from shaftfem.assess.fatigue import key_fatigue_fos
     from shaftfem.io.materials import from_library
 
@@ -100,8 +101,9 @@ def test_crushing_on_the_hub_side_of_the_cvt_disc_keys():
 
 def test_din6885_standard_fills_the_key_and_checks_the_keyseat(tmp_path):
     """DIN 6885-1: a 30 mm shaft takes an 8 x 7 key, t1 4.0 mm; its keyseat must be 8 wide, 4 deep."""
-    import shaftfem
     from helpers import base_case, write_case
+
+    import shaftfem
 
     d = base_case()   # 600 mm 30/24 tube with a 4 x 2 keyseat
     d["shaft"]["segments"] = [{"length": 600, "od": 30, "id": 0}]
@@ -119,6 +121,7 @@ def test_din6885_standard_fills_the_key_and_checks_the_keyseat(tmp_path):
 
 def test_a_non_standard_key_is_noted():
     from conftest import LOADCASES
+
     import shaftfem
 
     m = shaftfem.load(LOADCASES / "cvt_rear_axle.yaml")

@@ -8,11 +8,10 @@ from __future__ import annotations
 import math
 
 import pytest
+from conftest import LOADCASES
 
 from shaftfem.io.loadcase import load_model
 from shaftfem.loads.lap import kart_lap
-
-from conftest import LOADCASES
 
 FILES = {"cvt_rear_axle": ("acceleration", "top-speed", "braking"),
          "manual_rear_axle": ("acceleration", "fifth-gear", "braking")}

@@ -19,12 +19,11 @@ import math
 
 import numpy as np
 import pytest
+from conftest import LOADCASES
 
 import shaftfem
 from shaftfem.fe.linearize import equivalents, keyseat_lines, line_operator
 from shaftfem.studies.keyload import Variant, key_load_study
-
-from conftest import LOADCASES
 
 pytestmark = pytest.mark.slow
 

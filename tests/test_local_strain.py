@@ -8,6 +8,8 @@ import math
 import numpy as np
 import pytest
 import rainflow
+from conftest import LOADCASES
+from helpers import base_case, check_json, write_case
 from scipy.optimize import elementwise
 
 import shaftfem
@@ -24,9 +26,6 @@ from shaftfem.strength.strainlife import (
     swt_life,
     uniform_material_law,
 )
-
-from conftest import LOADCASES
-from helpers import base_case, check_json, write_case
 
 MPA = 1e6
 

@@ -10,8 +10,8 @@ import math
 
 import pytest
 
-from shaftfem.strength import notch
 from shaftfem.model import Keyseat, Segment, Shaft
+from shaftfem.strength import notch
 
 MM = 1e-3
 PETERSON_BENDING = [(0.0052, 3.98), (0.0094, 3.00), (0.0148, 2.44), (0.0210, 2.15), (0.0320, 1.93), (0.0450, 1.81)]

@@ -5,7 +5,6 @@ inputs). Tolerance 0.5 % (issue 2): the paper's own rounding (e.g. its 48 MPa fo
 reported beside ours, not matched.
 """
 import pytest
-
 from conftest import LOADCASES
 from helpers import check_json
 
@@ -115,7 +114,6 @@ def test_physical_weight_direction_raises_the_moment(tmp_path):
     physical directions (wheels pushed up, weights down) the weights' sagging adds to the overhang
     moment. Derived: at the sprocket (x = 645 mm) the weights add 39.2·0.52·0.11/0.63 + 29.4·0.075·0.11/0.63 N·m."""
     import yaml
-
     from helpers import write_case
 
     data = yaml.safe_load((LOADCASES / "manual_rear_axle.yaml").read_text())

@@ -6,19 +6,17 @@ lines and the S-N curve are derived in the tests from Shigley 9th ed. (eqs. 6-13
 from __future__ import annotations
 
 import dataclasses
-
 import re
 
 import numpy as np
 import pytest
+from conftest import LOADCASES
 from matplotlib.figure import Figure
 from PIL import Image
 
 import shaftfem
 from shaftfem.reporting import figures as plots
 from shaftfem.strength.sn import TableCurve
-
-from conftest import LOADCASES
 
 CASES = ("manual_rear_axle", "jackshaft", "cvt_rear_axle")
 UNIT = re.compile(r"\((mm|N|N·m|MPa|kg|cycles|°|-)\)")

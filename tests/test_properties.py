@@ -1,20 +1,19 @@
 """Property tests: equilibrium on random valid shafts, no traceback on random malformed input of any kind."""
 import copy
-import os
 import math
+import os
 from pathlib import Path
 
+import numpy as np
 import pytest
+from helpers import base_case
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
-import numpy as np
 
 from shaftfem.assess import pipeline
-from shaftfem.model.errors import InputError
-from shaftfem.io.loadcase import parse_model
 from shaftfem.beam.statics import solve_statics
-
-from helpers import base_case
+from shaftfem.io.loadcase import parse_model
+from shaftfem.model.errors import InputError
 
 FAKE = Path("prop.yaml")
 
@@ -118,9 +117,9 @@ def test_non_mapping_top_level(data):
 # to few, small draws. Each property: a valid result, or InputError naming a key path.
 import tempfile  # noqa: E402
 
+import fuzz  # noqa: E402
 from threadpoolctl import threadpool_limits  # noqa: E402
 
-import fuzz  # noqa: E402
 from shaftfem.io.sweepdoc import designs, parse_vary  # noqa: E402
 from shaftfem.io.units import DIMENSIONS, UnitProblem, to_si  # noqa: E402
 from shaftfem.io.yamlfile import read_yaml  # noqa: E402

@@ -23,7 +23,6 @@ from pathlib import Path
 import psutil
 import pytest
 import yaml
-
 from conftest import GEOMETRY, LOADCASES, ROOT
 from helpers import run_cli
 
@@ -188,7 +187,7 @@ def test_atomic_write_leaves_the_old_file_when_the_writer_fails(tmp_path):
     with pytest.raises(ZeroDivisionError):
         with atomic_path(p) as tmp:
             tmp.write_text("half")
-            1 / 0
+            _ = 1 / 0
     assert p.read_text() == "old" and [q.name for q in tmp_path.iterdir()] == ["r.json"]
 
 

@@ -17,6 +17,10 @@ import re
 
 import numpy as np
 import pytest
+from conftest import LOADCASES
+from helpers import run_cli
+from pdftools import pdf_text as _pdf_text
+from pdftools import render_pages
 from PIL import Image
 from pypdf import PdfReader
 
@@ -24,10 +28,6 @@ import shaftfem
 from shaftfem.assess.verdict import Check
 from shaftfem.reporting import pdf as report
 from shaftfem.reporting.layout import Doc, Header
-
-from conftest import LOADCASES
-from helpers import run_cli
-from pdftools import pdf_text as _pdf_text, render_pages
 
 CASES = ("manual_rear_axle", "jackshaft", "cvt_rear_axle")
 

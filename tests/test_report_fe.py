@@ -13,6 +13,8 @@ import re
 
 import numpy as np
 import pytest
+from conftest import LOADCASES
+from pdftools import pdf_text
 
 import shaftfem
 from shaftfem.assess.fatigue import FEFatigue
@@ -21,9 +23,6 @@ from shaftfem.fe.field import COMPONENTS, FEField
 from shaftfem.reporting import figures as plots
 from shaftfem.reporting import pdf as report
 from shaftfem.reporting.early import EarlyFigures, early_figure
-
-from conftest import LOADCASES
-from pdftools import pdf_text
 
 OD, ID, L = 32.0, 25.0, 880.0
 HOT = {"x": 700.0, "deg": 9.0}     # hot spot: disc-a keyseat (angle 0), near its end and floor edge

@@ -2,7 +2,6 @@
 import math
 
 import pytest
-
 from conftest import LOADCASES
 from helpers import check_json, run_cli
 
@@ -49,7 +48,6 @@ def test_critical_consistent_with_formulas(tmp_path):
 def test_verdict_and_exit_code_follow_required_fos(tmp_path):
     # Raising the static requirement above the computed FOS (4.93, manual axle) must fail with exit 1.
     import yaml
-
     from helpers import write_case
 
     data = yaml.safe_load((LOADCASES / "manual_rear_axle.yaml").read_text())

@@ -6,19 +6,18 @@ equation. Tolerance 0.5 % (the issue). The model-level sizing uses the vehicle-d
 the paper's free body (mounted_weights: as-paper), so the section of full bending is the bearing
 section the hand calculation uses.
 """
-from importlib import resources
 import json
 import math
 from dataclasses import replace
+from importlib import resources
 
 import pytest
 import yaml
-
-from shaftfem.studies import sizing
-from shaftfem.io.loadcase import load_model
-
 from conftest import GEOMETRY, LOADCASES
 from helpers import run_cli, write_case
+
+from shaftfem.io.loadcase import load_model
+from shaftfem.studies import sizing
 
 REL = 5e-3
 

@@ -11,12 +11,11 @@ import math
 from types import SimpleNamespace
 
 import pytest
+from conftest import LOADCASES
+from helpers import base_case, check_json, write_case
 
 import shaftfem
 from shaftfem.assess import static as S
-
-from conftest import LOADCASES
-from helpers import base_case, check_json, write_case
 
 
 def test_net_section_of_a_vanishing_keyseat_is_the_tube():

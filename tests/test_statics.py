@@ -5,8 +5,8 @@ import numpy as np
 import pytest
 from scipy.integrate import cumulative_trapezoid
 
-from shaftfem.model import Case, Load, Material, Model, Segment, Shaft, Support
 from shaftfem.beam.statics import solve_statics
+from shaftfem.model import Case, Finish, Load, Material, Model, Segment, Shaft, Support
 
 STEEL = Material("steel", E=207e9, nu=0.3, Sut=400e6, Sy=300e6, density=7800)
 
@@ -19,7 +19,7 @@ def make(segments, supports, loads, name="c"):
     shaft = Shaft("t", tuple(segs))
     sups = tuple(Support(f"S{i}", x) for i, x in enumerate(supports))
     case = Case(name, tuple(Load(f"L{i}", x, 0.02, Fy=fy, Fz=fz, torque=t) for i, (x, fy, fz, t) in enumerate(loads)))
-    return Model("t", None, shaft, STEEL, "machined", 0.99, sups, {name: case})
+    return Model("t", None, shaft, STEEL, Finish.everywhere("machined"), 0.99, sups, {name: case})
 
 
 def test_two_plane_simply_supported():

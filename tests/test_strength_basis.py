@@ -5,12 +5,11 @@ Sources: Shigley 9th ed. Table A-20 ("deterministic ASTM minimum tensile and yie
 294.74 MPa), above that minimum; ASTM A240 304 annealed minimum Sy 205 MPa (the paper's key).
 """
 import pytest
+from conftest import LOADCASES
+from helpers import base_case, check_json, write_case
 
 import shaftfem
 from shaftfem.io.materials import from_library, library_names
-
-from conftest import LOADCASES
-from helpers import base_case, check_json, write_case
 
 
 def test_every_library_material_states_its_basis():

@@ -13,12 +13,11 @@ import math
 import re
 
 import pytest
+from conftest import LOADCASES
+from helpers import run_cli
 
 import shaftfem
 from shaftfem.reporting.summary import summary_text
-
-from conftest import LOADCASES
-from helpers import run_cli
 
 SHIPPED = sorted(LOADCASES.glob("*.yaml"))
 ANSI = re.compile(r"\033\[\d+m")

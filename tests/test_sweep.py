@@ -10,12 +10,11 @@ import time
 
 import pytest
 import yaml
+from conftest import LOADCASES
+from helpers import run_cli
 
 from shaftfem.io.sweepdoc import design_hash, designs, parse_vary, resolved, set_path
 from shaftfem.studies.sweep import sweep
-
-from conftest import LOADCASES
-from helpers import run_cli
 
 CVT = LOADCASES / "cvt_rear_axle.yaml"
 

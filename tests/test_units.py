@@ -2,11 +2,10 @@
 import math
 
 import pytest
+from helpers import base_case, write_case
 
 from shaftfem.io.loadcase import load_model
 from shaftfem.io.units import UnitProblem, to_si
-
-from helpers import base_case, write_case
 
 LBF, IN = 4.4482216152605, 0.0254  # exact definitions (NIST SP 811)
 

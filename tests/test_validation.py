@@ -2,9 +2,7 @@
 import copy
 
 import pytest
-
 from helpers import base_case, run_cli, write_case
-
 
 INLINE = {"name": "inline steel", "E": 207000, "nu": 0.29, "Sut": 700, "Sy": 490, "density": 7850}
 DIN = {"class": "quenched and tempered", "sigma_B": 700, "sigma_S": 490, "d_B": 16}

@@ -11,14 +11,14 @@ import math
 import numpy as np
 import pytest
 import yaml
-
-from shaftfem.loads import vehicle as V
-from shaftfem.model.errors import InputError
-from shaftfem.io.loadcase import load_model
-from shaftfem.beam.statics import solve_statics
-
 from conftest import GEOMETRY, LOADCASES
 from helpers import generate, generate_cases, write_case
+
+from shaftfem.beam.statics import solve_statics
+from shaftfem.io.loadcase import load_model
+from shaftfem.loads import vehicle as V
+from shaftfem.model.errors import InputError
+
 
 def raw(stem: str) -> dict:
     return yaml.safe_load((LOADCASES / f"{stem}_vehicle.yaml").read_text())

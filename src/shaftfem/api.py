@@ -127,7 +127,7 @@ def start_figures(result: Result, *, png: bool = False, folder=None):
     >>> (files["report"].parent / "plots" / "shaft.pdf").is_file()
     True
     """
-    from shaftfem.reporting.early import EarlyFigures   # not matplotlib: the job imports it
+    from shaftfem.reporting.early import EarlyFigures  # not matplotlib: the job imports it
 
     return EarlyFigures(result, png=png, folder=folder)
 
@@ -194,11 +194,10 @@ def report(result: Result, out_dir, *, pdf: bool = True, plots: bool = True, fie
     ['results']
     """
     # the writers (matplotlib, meshio, trimesh: 0.8 s of imports) only when files are written
+    import shaftfem.reporting.background as background
     from shaftfem.io.stl import write_stl
     from shaftfem.io.vtu import write_vtu
     from shaftfem.reporting.pdf import write_report
-
-    import shaftfem.reporting.background as background
 
     out = Path(out_dir)
     outs = outputs if outputs is not None else output_set(out).open()

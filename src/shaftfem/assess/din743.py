@@ -37,7 +37,7 @@ import shaftfem.strength.din743 as din
 from shaftfem.assess.fatigue import candidate_cycles, cycle_states, section_cycle
 from shaftfem.assess.static import net_section
 from shaftfem.assess.verdict import Check
-from shaftfem.model import Din743Settings, FatigueSettings
+from shaftfem.model import Din743Material, Din743Settings, FatigueSettings
 from shaftfem.strength.notch import SHARP_SHOULDER_R_OVER_D
 from shaftfem.strength.section import section_moduli
 
@@ -78,7 +78,7 @@ class Din743Result:
     """The DIN 743 stage's output (io.results.din743_json is its results block)."""
 
     settings: Din743Settings
-    material: object                     # model.Din743Material
+    material: Din743Material
     d_eff: float
     sections: list
     governs: bool                        # the first of fatigue.standards: it governs the verdict
@@ -106,10 +106,8 @@ class Din743Result:
 def surface_rz(model, where: str = "outer") -> float:
     """The Rz (m) of a kind of surface (outer, bore, keyseat): as given (``{finish, Rz}``), else the
     finish's stated default (strength.din743.DEFAULT_RZ)."""
-    fin = model.finish
-    given = fin.rz(where) if fin is not None else None
-    name = model.surface if fin is None else fin.of(where)
-    return given if given is not None else din.DEFAULT_RZ[name]
+    given = model.finish.rz(where)
+    return given if given is not None else din.DEFAULT_RZ[model.finish.of(where)]
 
 
 def _keys_at(shaft, ks) -> int:

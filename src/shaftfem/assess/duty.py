@@ -43,9 +43,9 @@ from shaftfem.assess.local_strain import SN_FLOOR
 from shaftfem.beam.statics import solve_statics
 from shaftfem.model import Duty, FatigueSettings
 from shaftfem.strength.criteria import equivalent_reversed
-from shaftfem.strength.hcm import local_path
-from shaftfem.strength.hcm import unique_rows
+from shaftfem.strength.hcm import local_path, unique_rows
 from shaftfem.strength.sn import miner_life
+from shaftfem.strength.strainlife import CyclicCurve
 
 
 @dataclass
@@ -93,7 +93,7 @@ class LocalPath:
     eps: np.ndarray
     parent: tuple
     loops: tuple           # the closed loops (i, j), i the point the loop's branch starts from
-    curve: object          # strength.strainlife.CyclicCurve
+    curve: CyclicCurve
     notch_rule: str
     owner: tuple           # per point, the index of its merged event
     Kp: float | None = None  # extended Neuber: the plastic notch factor

@@ -62,9 +62,9 @@ from dataclasses import dataclass, field
 import numpy as np
 
 import shaftfem.assess.local_strain as ls
-from shaftfem.assess.static import net_section
-from shaftfem.fe.geometry import FILLET, FILLET_END, KEYSEAT
+from shaftfem.assess.static import NetSection, net_section
 from shaftfem.fe.field import von_mises_coordinates
+from shaftfem.fe.geometry import FILLET, FILLET_END, KEYSEAT
 from shaftfem.fe.gradient import normal_gradient
 from shaftfem.fe.threads import run_all, workers
 from shaftfem.model import FatigueSettings
@@ -82,15 +82,17 @@ from shaftfem.strength.notch import (
     shoulder_notch,
 )
 from shaftfem.strength.section import de_max_stress, de_stresses, section_moduli
-from shaftfem.strength.strainlife import component_curve
-from shaftfem.strength.support import fkm_support_factor
 from shaftfem.strength.sn import (
     MPA,
+    Marin,
     ShigleyCurve,
+    TableCurve,
     fatigue_strength_fraction,
     marin_factors,
     sn_spec,
 )
+from shaftfem.strength.strainlife import component_curve
+from shaftfem.strength.support import fkm_support_factor
 
 FIELD_FOS_CAP = 100.0      # node field: safety factors above this are written as this
 LIFE_LOG10_INFINITE = 20.0  # node field: log10(life) written for "infinite" life
@@ -195,8 +197,7 @@ class SectionStrength:
 
     def finish(self, where: str = "outer") -> str:
         """The finish of a kind of surface (outer, bore, keyseat)."""
-        fin = self.model.finish
-        return self.model.surface if fin is None else fin.of(where)
+        return self.model.finish.of(where)
 
     def at(self, od: float, where: str = "outer"):
         """(curve, Marin factors, Sf at the design life) of a section of outer diameter od, on that surface."""
@@ -610,7 +611,7 @@ class _Zone:
     id: float
     points: tuple = ()   # feature sections inside the zone (keyseat ends and centre, step)
     surfaces: tuple = ()  # FE groups of the notch's own surface (keyseat floor, flanks, fillets)
-    net: object = None    # assess.static.NetSection: the nominal is the net section's (keyseats)
+    net: NetSection | None = None  # the nominal is the net section's (keyseats)
     angle: float | None = None  # a keyseat's angle about x (rad): its bore and sides are the nearer half
 
 
@@ -668,7 +669,7 @@ class FESurfaceCheck:
         for ks in shaft.keyseats:
             nf = keyseat_notch(ks, shaft)
             seg = shaft.segment_at(ks.x)
-            m = max(ks.width, 2 * ks.depth)
+            m = ks.zone_margin
             q, qs = (1.0, 1.0) if full else (neuber_q(Sut, nf.r, "bending"), neuber_q(Sut, nf.r, "torsion"))
             out.append(_Zone(f"keyseat {ks.name}", ks.x0 - m, ks.x1 + m, q, qs, seg.od, seg.id,
                              (ks.x0, ks.x, ks.x1), (KEYSEAT + ks.name, FILLET + ks.name, FILLET_END + ks.name),
@@ -1017,8 +1018,8 @@ class FatigueResult:
     method: str
     Se: float
     Sf: float
-    marin: object        # strength.sn.Marin at the governing diameter
-    curve: object        # strength.sn.ShigleyCurve | TableCurve at the governing diameter
+    marin: Marin         # at the governing diameter
+    curve: ShigleyCurve | TableCurve  # at the governing diameter
     marin_applies: bool  # the Marin factors correct the curve (Shigley) or not (an S-N table)
     cycle: tuple = ()    # the governing cycle: one state (steady) or the pair of states it goes between
     states: tuple = ()   # the states the worst-cycle search used
@@ -1027,7 +1028,7 @@ class FatigueResult:
     node_fields: dict | None = None
     notes: list = field(default_factory=list)
     assumed: str | None = None
-    fe_check: object | None = field(default=None, repr=False, compare=False)  # FESurfaceCheck, set up (duty reuses it)
+    fe_check: FESurfaceCheck | None = field(default=None, repr=False, compare=False)  # set up (duty reuses it)
     local_strain: ls.LocalStrainSummary | None = None  # the local strain approach where it gives the shortest life
     life_method: str = "stress-life"    # how life_cycles was found: stress-life | local-strain
 
@@ -1182,7 +1183,7 @@ class KeyFatigue:
     Ssu: float
     Ssy: float
     criterion: str
-    marin: object  # strength.sn.Marin
+    marin: Marin
 
 
 def key_fatigue(tau_a, tau_m, material, criterion: str = "goodman", *, surface: str = "cold-drawn",

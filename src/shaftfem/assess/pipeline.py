@@ -4,24 +4,28 @@ from __future__ import annotations
 import math
 import time
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
-import shaftfem.assess.fatigue as fatigue_stage
 import shaftfem.assess.din743 as din743_stage
 import shaftfem.assess.duty as duty_stage
+import shaftfem.assess.fatigue as fatigue_stage
 import shaftfem.beam.dynamics as dynamics_stage
 import shaftfem.fe.memory as fe_memory
 import shaftfem.fe.mesh as fe_mesh
 import shaftfem.fe.system as fe_system
-from shaftfem.fe.convergence import ConvergenceStudy, Level, study
 from shaftfem.assess.basis import StrengthBasis, strength_basis
 from shaftfem.assess.keys import check_keys
 from shaftfem.assess.static import StaticCheck, static_checks
 from shaftfem.assess.verdict import Check, checks, verdict
 from shaftfem.beam.statics import Statics, solve_statics
 from shaftfem.beam.stresses import ClosedForm, closed_form
+from shaftfem.fe.convergence import ConvergenceStudy, Level, study
 from shaftfem.fe.crosscheck import fe_case_results
 from shaftfem.loads.acceleration import RacingLife, life_hours
 from shaftfem.model import Model
+
+if TYPE_CHECKING:
+    from shaftfem.fe.field import FEField
 
 
 @dataclass
@@ -32,16 +36,16 @@ class Assessment:
     statics: Statics
     closed: ClosedForm
     keys: dict
-    fe_field: object | None = None
+    fe_field: FEField | None = None
     fe_cases: dict | None = None
-    fatigue: object | None = None
-    dynamics: object | None = None
+    fatigue: fatigue_stage.FatigueResult | None = None
+    dynamics: dynamics_stage.DynamicsCheck | None = None
     static: tuple[StaticCheck, ...] = ()   # every static check; the smallest FOS governs
     checks: tuple[Check, ...] = ()
     racing_life: RacingLife | None = None  # the fatigue life in hours of racing (a vehicle section)
-    duty: object | None = None             # assess.duty.DutyResult: damage and life of the duty block
+    duty: duty_stage.DutyResult | None = None  # damage and life of the duty block
     convergence: ConvergenceStudy | None = None  # with mesh "converged": the peaks per level, extrapolated
-    din743: object | None = None           # assess.din743.Din743Result: DIN 743 beside Shigley (fatigue.standards)
+    din743: din743_stage.Din743Result | None = None  # DIN 743 beside Shigley (fatigue.standards)
     basis: StrengthBasis | None = None     # the materials' strength basis; the checks on the minimum
     timings: dict = field(default_factory=dict)
     warnings: list = field(default_factory=list)

@@ -65,6 +65,7 @@ from scipy.optimize import brentq
 from shaftfem.fe.field import combine, von_mises_coordinates
 from shaftfem.fe.linearize import (
     N_STATIONS,
+    Line,
     equivalents,
     keyseat_lines,
     line_operator,
@@ -159,7 +160,7 @@ class LinearizedLine:
     ``angle`` (rad). Shakedown: ``range`` (Pa) between the states ``states`` at ``angles``.
     """
 
-    line: object
+    line: Line
     case: str
     angle: float
     membrane: tuple

@@ -169,6 +169,8 @@ def slope_limit(btype: str | None, given: float | None) -> tuple[float, str]:
     if given is not None:
         return given, "given"
     t = bearing_type(btype or DEFAULT_BEARING)
+    if t is None:
+        raise ValueError(f"bearing type {btype!r} is not in Shigley's Table 7-2 ({', '.join(BEARING_SLOPE_LIMITS)})")
     lo, hi = BEARING_SLOPE_LIMITS[t]
     return hi, f"Shigley 9th ed. Table 7-2, {t} {lo:g}-{hi:g} rad (the upper end)"
 

@@ -32,13 +32,13 @@ N_STATIONS = 200  # uniform intervals of the output diagrams (plus every load, s
 class SectionLoads:
     """Internal forces at a section, SI units (N, N·m); arrays for many sections at once."""
 
-    x: float
-    Vy: float
-    Vz: float
-    Mz: float
-    My: float
-    T: float
-    Fx: float
+    x: float | np.ndarray
+    Vy: float | np.ndarray
+    Vz: float | np.ndarray
+    Mz: float | np.ndarray
+    My: float | np.ndarray
+    T: float | np.ndarray
+    Fx: float | np.ndarray
 
     def row(self, i: int) -> "SectionLoads":
         """The loads of section ``i`` of an array result, as floats (as ``at`` gives one section).
@@ -166,8 +166,8 @@ def _beam_nodes(shaft: Shaft, points: list[float], n_grid: int = 0) -> np.ndarra
     reproduce, so no further nodes are needed (and fewer keep the beam matrix well conditioned).
     """
     L = shaft.length
-    xs = [0.0, L, *[s.x0 for s in shaft.segments], *points, *np.linspace(0, L, n_grid + 1)]
-    xs = np.unique(np.round(np.asarray(xs, float), 12))
+    given = [0.0, L, *[s.x0 for s in shaft.segments], *points, *np.linspace(0, L, n_grid + 1)]
+    xs = np.unique(np.round(np.asarray(given, float), 12))
     keep = np.concatenate([[True], np.diff(xs) > TOL])
     return xs[keep]
 

@@ -12,6 +12,7 @@ import shaftfem.cli.common as common
 import shaftfem.cli.compare as cli_compare
 import shaftfem.cli.size as cli_size
 import shaftfem.cli.sweep as cli_sweep
+import shaftfem.reporting.background as background
 from shaftfem.cli.common import (
     EXIT_CANNOT,
     EXIT_FAIL,
@@ -27,7 +28,6 @@ from shaftfem.io.results import write
 from shaftfem.io.stl import write_stl
 from shaftfem.io.version import __version__
 from shaftfem.model import InsufficientMemory, OutputError, OutputLocked, interrupts
-import shaftfem.reporting.background as background
 from shaftfem.reporting.background import Background
 from shaftfem.reporting.early import Warmup
 from shaftfem.reporting.summary import summary_text

@@ -46,7 +46,7 @@ def cmd_compare(args) -> int:
     if any(m is None for m in models):
         return EXIT_INPUT
     say = Progress(args.quiet)
-    from shaftfem.reporting.compare import COMPARE_FILES, text_table, write_outputs   # matplotlib: only here
+    from shaftfem.reporting.compare import COMPARE_FILES, text_table, write_outputs  # matplotlib: only here
 
     with OutputSet(args.out, "compare.json", legacy=COMPARE_FILES,
                    command="shaftfem compare " + " ".join(map(str, args.files))) as outs:

@@ -58,7 +58,7 @@ def cmd_sweep(args) -> int:
                 "workers": res.workers, "reused": res.reused, "computed": res.computed,
                 "pareto": [res.rows[i]["hash"] for i in front],
                 "lightest_feasible": None if best is None else best["hash"]}
-        from shaftfem.reporting import figures as plots   # matplotlib: only here
+        from shaftfem.reporting import figures as plots  # matplotlib: only here
 
         with plots.style():
             fig = plots.fig_pareto(res.rows, front)

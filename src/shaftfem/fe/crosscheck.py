@@ -121,7 +121,7 @@ def plain_intervals(model: Model, margin: float = 1.0) -> list[tuple[float, floa
         blocked.append((s.x0 - grow, s.x1 + grow))
     for ks in shaft.keyseats:
         blocked.append(G.keyseat_extent(ks, shaft.segment_at(ks.x).od))
-    for x, a, b in shaft.steps:
+    for x, _, _ in shaft.steps:
         blocked.append((x, x))
     blocked += [(0.0, 0.0), (L, L)]
     blocked = [(a - margin * od_near(a, b), b + margin * od_near(a, b)) for a, b in blocked]
@@ -209,11 +209,11 @@ def closed_form_with_shear(shaft: Shaft, cs, x: float) -> float:
 
 
 def _keyseat_nodes(field: FEField, ks: Keyseat, shaft: Shaft) -> np.ndarray:
-    """Surface nodes on the keyseat and around it (one keyseat width or two depths)."""
+    """Surface nodes on the keyseat and around it (its ``zone_margin``)."""
     X = field.nodes[field.surface]
     od = shaft.segment_at(ks.x).od
     xa, xb = G.keyseat_extent(ks, od)
-    m = max(ks.width, 2 * ks.depth)
+    m = ks.zone_margin
     c, s = math.cos(ks.angle), math.sin(ks.angle)
     yl = X[:, 1] * c + X[:, 2] * s
     zl = -X[:, 1] * s + X[:, 2] * c

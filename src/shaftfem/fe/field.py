@@ -113,14 +113,26 @@ def principal(s: np.ndarray) -> np.ndarray:
     return np.linalg.eigvalsh(t)[..., ::-1]
 
 
-def _unit(store: dict, name: str, comp: str, value: float, rows=None):
-    """value × the unit field of (name, comp) (its ``rows`` only, if given); a negative torque of a
-    keyed hub takes its own field (name, "T-"), the unit torque of −1 N·m through the other flank
-    (fe.flank)."""
+def unit_column(store: dict, name: str, comp: str, value: float) -> tuple[tuple[str, str], float]:
+    """The unit load (its key in ``store``) and the factor on it that make ``value`` of (name, comp):
+    a negative torque of a keyed hub takes its own unit load (name, "T-"), −1 N·m through the other
+    flank (fe.flank), with the factor −value; every other load (name, comp) × value.
+
+    >>> unit_column({("hub", "T"): 0, ("hub", "T-"): 0}, "hub", "T", -20.0)
+    (('hub', 'T-'), 20.0)
+    >>> unit_column({("hub", "T"): 0}, "hub", "T", -20.0)
+    (('hub', 'T'), -20.0)
+    """
     if comp == "T" and value < 0 and (name, "T-") in store:
-        value, comp = -value, "T-"
-    u = store[(name, comp)]
-    return value * (u if rows is None else u[rows])
+        return (name, "T-"), -value
+    return (name, comp), value
+
+
+def _unit(store: dict, name: str, comp: str, value: float, rows=None):
+    """value × the unit field of (name, comp) (its ``rows`` only, if given; :func:`unit_column`)."""
+    key, factor = unit_column(store, name, comp, value)
+    u = store[key]
+    return factor * (u if rows is None else u[rows])
 
 
 def combine(store: dict, case: Case, rotate: float = 0.0, parts: tuple[str, ...] = COMPONENTS,
@@ -189,9 +201,7 @@ class FEField:
             for comp in COMPONENTS:
                 if v[comp] == 0.0:
                     continue
-                unit = {k: np.asarray(r) for k, r in self.unit_reaction[(load.name, comp)].items()}
-                if comp == "T" and v[comp] < 0 and (load.name, "T-") in self.unit_reaction:
-                    unit = {k: -np.asarray(r) for k, r in self.unit_reaction[(load.name, "T-")].items()}
-                for sup, r in unit.items():
-                    out[sup] = out.get(sup, 0.0) + v[comp] * r
+                key, factor = unit_column(self.unit_reaction, load.name, comp, v[comp])
+                for sup, r in self.unit_reaction[key].items():
+                    out[sup] = out.get(sup, 0.0) + factor * np.asarray(r)
         return out

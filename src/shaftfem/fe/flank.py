@@ -49,7 +49,7 @@ import numpy as np
 from shaftfem.fe.assembly import FacetQuad, load_vector, resultant, seat_basis, solve_pattern
 from shaftfem.fe.keycontact import ContactPattern, KeySection, contact_pattern, start_patterns
 from shaftfem.model import Hub, Keyseat, Model
-from shaftfem.strength.keys import key_form, key_shares
+from shaftfem.strength.keys import bearing_span, key_form, key_shares, keyseats_under
 
 __all__ = ["Flank", "describe", "flank_loads", "flank_torque_vector", "key_shares", "start_contact"]
 
@@ -97,11 +97,7 @@ def hub_of(model: Model, name: str) -> Hub | None:
 
 def _band(ks: Keyseat, form: str, x0: float, x1: float) -> tuple[float, float]:
     """The key's bearing part along x, within the seat [x0, x1]."""
-    a, b = ks.x0, ks.x1
-    if form in ("A", "C"):
-        a += ks.width / 2
-    if form == "A":
-        b -= ks.width / 2
+    a, b = bearing_span(ks.x0, ks.x1, ks.width, form)
     return max(a, x0), min(b, x1)
 
 
@@ -110,12 +106,11 @@ def _contact_hubs(model: Model, hubs):
     for key in model.keys:
         if key.fe_torque not in ("auto", "contact"):
             continue
-        seats = [model.shaft.keyseat(n) for n in key.keyseats]
         for hub in hubs:
             geo = hub_of(model, hub.name)
-            under = [ks for ks in seats if ks.x1 > hub.x0 and ks.x0 < hub.x1]
+            under = keyseats_under(model, key, hub.x0, hub.x1)
             if geo is not None and under:
-                yield key, hub, geo, under[:key.n_sharing]
+                yield key, hub, geo, under
 
 
 def start_contact(model: Model, hubs):
@@ -135,15 +130,14 @@ def flank_loads(model: Model, hubs, height: str = "uniform") -> dict[str, list[F
         seats = [model.shaft.keyseat(n) for n in key.keyseats]
         form = key_form(key, seats[0])
         for hub in hubs:
-            under = [ks for ks in seats if ks.x1 > hub.x0 and ks.x0 < hub.x1]
-            if not under:
+            carry = keyseats_under(model, key, hub.x0, hub.x1)
+            if not carry:
                 continue
             geo = hub_of(model, hub.name)
             contact = geo is not None and key.fe_torque in ("auto", "contact")
             lo, hi = hub.x0, hub.x1
             if geo is not None:
                 lo, hi = max(lo, hub.x - geo.length / 2), min(hi, hub.x + geo.length / 2)
-            carry = under[:key.n_sharing]
             for ks, share in zip(carry, key_shares(len(carry))):
                 x0, x1 = _band(ks, form, lo, hi)
                 if x1 <= x0:

@@ -370,7 +370,7 @@ def _classify(gmsh, shaft: Shaft, seat_list, geo: Geometry) -> None:
         groups[FILLET_END + ks.name] = []
         geo.fillet_radius[FILLET + ks.name] = ks.fillet
     steps = [(x, b.fillet) for x, a, b in shaft.steps if b.fillet > 0]
-    for i, (x, rho) in enumerate(steps):
+    for i, (_, rho) in enumerate(steps):
         groups[f"{SHOULDER}{i}"] = []
         geo.fillet_radius[f"{SHOULDER}{i}"] = rho
 

@@ -77,7 +77,6 @@ from shaftfem.fe.linsolve import Analysis, solve_constrained, start_analysis
 from shaftfem.fe.recovery import nodal_stress
 from shaftfem.model import Model
 
-
 # --------------------------------------------------------------------------- the FE run
 
 
@@ -261,7 +260,7 @@ def mesh_warnings(model: Model, sm: M.ShaftMesh) -> list[str]:
                    f"and {i['end_fillet_h_over_r']:g} x at their ends (mesh ladder rung {i['rung']}/"
                    f"{i['end_rung']}, the '{i['preset']}' budget's limit): fillet peaks not converged "
                    f"to better than a few % (benchmarks/README.md)")
-    for x, a, b in model.shaft.steps:
+    for x, _a, b in model.shaft.steps:
         if b.fillet <= 0:
             out.append(f"shoulder at {x * 1e3:g} mm has no fillet radius: the FE stress at its re-entrant "
                        f"corner is not converged (it grows with refinement)")

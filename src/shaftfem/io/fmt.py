@@ -24,6 +24,24 @@ def shown(v):
     return v + 0.0
 
 
+def mm(v):
+    """m -> mm as the outputs show it (:func:`shown`: None and NaN None, inf 'infinite').
+
+    >>> mm(0.0325), mm(None)
+    (32.5, None)
+    """
+    return None if v is None else shown(float(v) * 1e3)
+
+
+def mpa(v):
+    """Pa -> MPa as the outputs show it (:func:`shown`).
+
+    >>> mpa(48e6), mpa(float("inf"))
+    (48.0, 'infinite')
+    """
+    return None if v is None else shown(float(v) / 1e6)
+
+
 def fixed(v, nd: int = 2) -> str:
     """Fixed decimals; '-' for None, a string as it is."""
     if v is None:
@@ -33,11 +51,15 @@ def fixed(v, nd: int = 2) -> str:
     return f"{v:.{nd}f}"
 
 
-def f_fos(v) -> str:
+def f_fos(v, none: str = "-") -> str:
     """Safety factor: 3 significant digits, trailing zeros kept (4.16, 0.876, 2.10, 12.3), whole
-    numbers from 100 up."""
+    numbers from 100 up; ``none`` for None.
+
+    >>> f_fos(999.6), f_fos(None), f_fos(None, none="n/a"), f_fos("infinite")
+    ('1000', '-', 'n/a', 'infinite')
+    """
     if v is None:
-        return "-"
+        return none
     if isinstance(v, str):
         return v
     return f"{v:.0f}" if abs(v) >= 100 else f"{v:#.3g}"

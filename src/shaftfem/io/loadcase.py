@@ -227,8 +227,8 @@ def _check_keyseat_overlaps(kss: list[Keyseat], r: Reader, kp: str, shaft: Shaft
                 continue
             gap = abs(math.remainder(a.angle - b.angle, 2 * math.pi))
             od = shaft.segment_at(a.x).od
-            half = lambda k: math.asin(min(1.0, k.width / od))  # noqa: E731  half-angle of the cut
-            if gap < half(a) + half(b):
+            half_a, half_b = (math.asin(min(1.0, k.width / od)) for k in (a, b))  # half-angles of the cuts
+            if gap < half_a + half_b:
                 r.bad(join(kp, i), f"keyseat '{a.name}' overlaps keyseat '{b.name}' "
                                     f"(same angular position, {fmt_mm(max(a.x0, b.x0))} to {fmt_mm(min(a.x1, b.x1))})")
 
@@ -734,22 +734,19 @@ def read_surface(m: dict, r: Reader):
     """``surface:`` one finish for every surface (a name or ``{finish, Rz}``), or {outer, bore,
     keyseat}, each a name or ``{finish, Rz}`` (each defaults to machined).
 
-    Returns (the outer finish, Finish or None when one finish name is given for all).
+    Returns the Finish (None: a problem recorded).
     """
     node = m.get("surface", "machined")
     if not isinstance(node, dict) or "finish" in node or "Rz" in node:
         spec = _finish_spec({"surface": node}, "surface", r, "")
-        if spec is None:
-            return None, None
-        fin, rz = spec
-        return fin, (None if rz is None else Finish(fin, fin, fin, rz, rz, rz))
+        return None if spec is None else Finish.everywhere(*spec)
     sm = r.mapping(node, "surface", set(FINISH_KEYS))
     if sm is None:
-        return None, None
+        return None
     specs = {k: _finish_spec(sm, k, r, "surface") if k in sm else ("machined", None) for k in FINISH_KEYS}
     if None in specs.values():
-        return None, None
-    return specs["outer"][0], Finish(*(specs[k][0] for k in FINISH_KEYS), *(specs[k][1] for k in FINISH_KEYS))
+        return None
+    return Finish(*(specs[k][0] for k in FINISH_KEYS), *(specs[k][1] for k in FINISH_KEYS))
 
 
 def read_standards(node, r: Reader) -> tuple[str, ...] | None:
@@ -884,7 +881,7 @@ def parse_model(data, path: Path, label: str | None = None) -> Model:
     if fatigue is not None and fatigue.sn == "material" and material is not None and material.sn_curve is None:
         r.bad("fatigue.sn", f"'material' takes the material's S-N table, and {material.name} has none "
                             f"(give material.sn_curve, or sn: {', '.join(c for c in _sn_choices() if c != 'material')})")
-    surface, finish = read_surface(m, r)
+    finish = read_surface(m, r)
     reliability = r.num(m, "reliability", "dimensionless", "", default=0.99, lo=0.5, hi=0.999999)
     standards = read_standards(m.get("fatigue"), r)
     din743 = read_din743(m["din743"], r, cases) if "din743" in m else None
@@ -901,8 +898,8 @@ def parse_model(data, path: Path, label: str | None = None) -> Model:
     notes += [f"{k} not given: assumed {v}" for k, v in
               (("surface", "machined"), ("reliability", "0.99")) if k not in m]
     return Model(name=str(m.get("name") or path.stem), source=path, shaft=shaft, material=material,
-                 surface=surface, reliability=reliability, supports=tuple(supports), cases=cases,
-                 keys=tuple(keys or ()), fatigue=fatigue, required_fos=fos, notes=tuple(notes), finish=finish,
+                 finish=finish, reliability=reliability, supports=tuple(supports), cases=cases,
+                 keys=tuple(keys or ()), fatigue=fatigue, required_fos=fos, notes=tuple(notes),
                  vehicle=veh, drivetrain=drv, duty=duty, standards=standards, din743=din743)
 
 

@@ -14,12 +14,12 @@ from pathlib import Path
 
 import numpy as np
 
-from shaftfem.assess.local_strain import SN_FLOOR
 from shaftfem.assess.din743 import STANDARD as DIN743_STANDARD
 from shaftfem.assess.din743 import surface_rz
+from shaftfem.assess.local_strain import SN_FLOOR
 from shaftfem.assess.pipeline import Assessment
 from shaftfem.io.atomic import atomic_write
-from shaftfem.io.fmt import shown
+from shaftfem.io.fmt import mm, mpa, shown
 from shaftfem.io.remedies import remedies_json
 from shaftfem.io.version import __version__
 from shaftfem.strength.din743 import K1, K1_equation
@@ -46,11 +46,13 @@ def significant(x, nd: int = 6):
 
 
 def _mm(x):
-    return significant(x * 1e3)
+    """m -> mm (io.fmt.mm), to the results file's significant digits."""
+    return significant(mm(x))
 
 
 def _mpa(x):
-    return significant(x / 1e6)
+    """Pa -> MPa (io.fmt.mpa), to the results file's significant digits."""
+    return significant(mpa(x))
 
 
 def file_sha256(path: Path) -> str:
@@ -162,9 +164,8 @@ def _model_json(a: Assessment) -> dict:
                                                                   "Sy_MPa": _mpa(mat.minimum[1]),
                                                                   "source": mat.minimum_source},
                      **({"din743": din743_material_json(mat.din743)} if mat.din743 is not None else {})},
-        "surface": m.surface,
-        "surfaces": ({"outer": m.surface, "bore": m.surface, "keyseat": m.surface} if m.finish is None else
-                     {"outer": m.finish.outer, "bore": m.finish.bore, "keyseat": m.finish.keyseat}),
+        "surface": m.finish.outer,
+        "surfaces": {w: m.finish.of(w) for w in ("outer", "bore", "keyseat")},
         "roughness_Rz_um": {w: significant(surface_rz(m, w) * 1e6) for w in ("outer", "bore", "keyseat")},
         "reliability": m.reliability,
         "supports": [{"name": s.name, "x_mm": _mm(s.x), "width_mm": _mm(s.width), "axial": s.axial}
@@ -499,7 +500,7 @@ def fatigue_json(f, model) -> dict:
     st, r = f.settings, decimals
     sn = curve_json(f.curve)
     marin = marin_json(f.marin)
-    marin.update(surface=f.finish or model.surface, reliability=model.reliability,
+    marin.update(surface=f.finish or model.finish.outer, reliability=model.reliability,
                  applied_to=("the Shigley S-N line (Se)" if f.marin_applies else
                              "nothing: the S-N table is taken as the component's curve"))
     out = {"criterion": st.criterion, "Se_MPa": r(f.Se / MPA, 3), "fos": r(f.fos, 4),

@@ -14,7 +14,7 @@ def write_stl(model_or_shaft, path, size: float | None = None) -> dict:
     :meth:`Shaft.volume` (segments minus keyseat prisms). Raises RuntimeError if the surface
     is not watertight or misses the closed form by more than 0.5 %.
     """
-    import trimesh   # 0.3 s to import: only when an STL is written (shaftfem check: in its child)
+    import trimesh  # 0.3 s to import: only when an STL is written (shaftfem check: in its child)
 
     shaft, _, density = shaft_and_seats(model_or_shaft)
     v, f = surface_triangles(model_or_shaft, size)

@@ -220,7 +220,7 @@ def power_curve(engine) -> callable:
 
 def _cvt_phase(name, kind, v0, v1, t0, accel, ratio, ratio_end, n=200) -> Phase:
     """Integrate dt = dv / a(v) from v0 to v1 on n samples."""
-    from scipy.integrate import quad   # here: 0.2 s of imports that a check without a CVT run skips
+    from scipy.integrate import quad  # here: 0.2 s of imports that a check without a CVT run skips
 
     v = np.linspace(v0, v1, n)
     a_v = [accel(s) for s in v]

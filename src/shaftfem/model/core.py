@@ -10,6 +10,10 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field, replace
 from pathlib import Path
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:
+    from shaftfem.model.vehicle import Drivetrain, Vehicle
 
 
 @dataclass(frozen=True)
@@ -79,6 +83,12 @@ class Keyseat:
     @property
     def x1(self) -> float:
         return self.x + self.length / 2
+
+    @property
+    def zone_margin(self) -> float:
+        """How far (m) the keyseat's stress raiser reaches past its ends and sides along the surface:
+        one width or two depths, the larger (its fatigue zone and its FE peak search both use it)."""
+        return max(self.width, 2 * self.depth)
 
 
 @dataclass(frozen=True)
@@ -362,7 +372,22 @@ class Finish:
     Rz_bore: float | None = None
     Rz_keyseat: float | None = None
 
+    @classmethod
+    def everywhere(cls, name: str, Rz: float | None = None) -> Finish:
+        """One finish (and Rz, m) on every surface: what ``surface: <name>`` means.
+
+        >>> Finish.everywhere("ground").of("bore")
+        'ground'
+        """
+        return cls(name, name, name, Rz, Rz, Rz)
+
+    @property
+    def uniform(self) -> bool:
+        """Whether every surface has the same finish (and Rz)."""
+        return len({self.outer, self.bore, self.keyseat}) == 1 and len({self.Rz_outer, self.Rz_bore, self.Rz_keyseat}) == 1
+
     def of(self, where: str) -> str:
+        """The finish of a kind of surface: "outer", "bore" or "keyseat"."""
         return getattr(self, where)
 
     def rz(self, where: str) -> float | None:
@@ -399,7 +424,7 @@ class Model:
     source: Path
     shaft: Shaft
     material: Material
-    surface: str
+    finish: Finish                  # per surface (Finish.everywhere: one finish on all)
     reliability: float
     supports: tuple[Support, ...]
     cases: dict  # name -> Case, in file order
@@ -407,9 +432,8 @@ class Model:
     fatigue: FatigueSettings | None = None
     required_fos: RequiredFos = RequiredFos()
     notes: tuple[str, ...] = ()
-    finish: Finish | None = None  # per surface; None: ``surface`` everywhere
-    vehicle: object | None = None  # vehicle.Vehicle when the file has a vehicle: section
-    drivetrain: object | None = None  # vehicle.Drivetrain when it has a drivetrain: section
+    vehicle: Vehicle | None = None  # when the file has a vehicle: section
+    drivetrain: Drivetrain | None = None  # when it has a drivetrain: section
     duty: Duty | None = None          # a repeated block of operation (damage, life in blocks/km/hours)
     standards: tuple[str, ...] = ("shigley",)  # fatigue assessments reported; the first governs the verdict
     din743: Din743Settings | None = None       # the din743: block (None: its defaults)

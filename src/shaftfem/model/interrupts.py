@@ -28,6 +28,7 @@ from __future__ import annotations
 import signal
 import threading
 from contextlib import contextmanager
+from dataclasses import dataclass, field
 
 SIGNALS = tuple(s for s in (getattr(signal, n, None) for n in ("SIGINT", "SIGTERM", "SIGHUP")) if s is not None)
 EXIT = {int(s): 128 + int(s) for s in SIGNALS}   # SIGINT 130, SIGTERM 143, SIGHUP 129 (as a shell reports them)
@@ -42,7 +43,16 @@ class Terminated(BaseException):
         super().__init__(signal.Signals(signum).name)
 
 
-_state = {"installed": {}, "depth": 0, "pending": None, "fired": None, "abandoned": False}
+@dataclass
+class _State:
+    installed: dict = field(default_factory=dict)   # {signal: the handler before install()}
+    depth: int = 0                 # nesting of critical() sections
+    pending: int | None = None     # a signal held by critical()
+    fired: int | None = None       # the signal that stopped the run
+    abandoned: bool = False        # a blocking() call was left running in C
+
+
+_state = _State()
 _stops: list = []
 _left_running: list = []     # (fn, args, kw) of the calls a signal left running (blocking)
 
@@ -58,18 +68,18 @@ def install() -> bool:
     elsewhere, nothing installed). :func:`restore` puts the previous handlers back."""
     if threading.current_thread() is not threading.main_thread():
         return False
-    _state.update(pending=None, fired=None, abandoned=False, depth=0)
+    _state.pending, _state.fired, _state.abandoned, _state.depth = None, None, False, 0
     for s in SIGNALS:
-        _state["installed"][s] = signal.signal(s, handle)
+        _state.installed[s] = signal.signal(s, handle)
     return True
 
 
 def restore() -> None:
     """The handlers from before :func:`install` (a command run inside a Python process, as
     the tests do, leaves it as it found it)."""
-    for s, old in _state["installed"].items():
+    for s, old in _state.installed.items():
         signal.signal(s, old if old is not None else signal.SIG_DFL)
-    _state["installed"] = {}
+    _state.installed = {}
 
 
 def reassert() -> None:
@@ -79,7 +89,7 @@ def reassert() -> None:
     dump on a crash went too). Main thread only; nothing without :func:`install`."""
     if threading.current_thread() is not threading.main_thread():
         return
-    for s in _state["installed"]:
+    for s in _state.installed:
         signal.signal(s, handle)
     import faulthandler
 
@@ -91,30 +101,30 @@ def reassert() -> None:
 
 
 def installed() -> bool:
-    return bool(_state["installed"])
+    return bool(_state.installed)
 
 
 def fired() -> int | None:
     """The signal that stopped the run, or None."""
-    return _state["fired"]
+    return _state.fired
 
 
 def handle(signum, frame=None) -> None:
     """The signal handler: held inside :func:`critical`, else :func:`stop`."""
-    if _state["depth"]:
-        _state["pending"] = signum
+    if _state.depth:
+        _state.pending = signum
         return
     stop(signum)
 
 
 def stop(signum: int) -> None:
     """Stop hooks, further signals ignored, then KeyboardInterrupt or :class:`Terminated`."""
-    for s in _state["installed"] or SIGNALS:
+    for s in _state.installed or SIGNALS:
         try:
             signal.signal(s, signal.SIG_IGN)
         except (ValueError, OSError):   # not the main thread: the hooks still run
             pass
-    _state["fired"] = int(signum)
+    _state.fired = int(signum)
     for fn in list(_stops):
         try:
             fn()
@@ -128,14 +138,14 @@ def stop(signum: int) -> None:
 @contextmanager
 def critical():
     """A block a signal does not interrupt: one arriving inside is raised when it ends."""
-    _state["depth"] += 1
+    _state.depth += 1
     try:
         yield
     finally:
-        _state["depth"] -= 1
-        pending = _state["pending"]
-        if not _state["depth"] and pending is not None:
-            _state["pending"] = None
+        _state.depth -= 1
+        pending = _state.pending
+        if not _state.depth and pending is not None:
+            _state.pending = None
             stop(pending)
 
 
@@ -179,7 +189,7 @@ def blocking(fn, *args, **kw):
         while t.is_alive():
             t.join(0.1)
     except BaseException:
-        _state["abandoned"] = True
+        _state.abandoned = True
         # the call goes on reading what it was given (arrays by address): keep it from being freed
         # while the stack unwinds, until the process exits
         _left_running.append((fn, args, kw))
@@ -192,4 +202,4 @@ def blocking(fn, *args, **kw):
 def abandoned() -> bool:
     """Whether a :func:`blocking` call was left running in C by a signal: its library (gmsh,
     MKL) must not be finalised or freed under it; the process exits instead."""
-    return _state["abandoned"]
+    return _state.abandoned

@@ -25,6 +25,13 @@ DEFAULT_HUB_WIDTH = 0.040  # m
 DEFAULT_SEAT_WIDTH = 0.030  # m (the load-case default seat width)
 
 
+def _given(value: float | None, key: str) -> float:
+    """``value``, which the reader requires for the loads that use it (ValueError names ``key``)."""
+    if value is None:
+        raise ValueError(f"{key} is required for this load")
+    return value
+
+
 @dataclass(frozen=True)
 class CaseSpec:
     """One case to generate. Ratios are the gearbox gear (1-based) or the CVT ratio."""
@@ -71,15 +78,18 @@ class Vehicle:
 
     def rear_axle_load(self, a: float) -> float:
         """Dynamic rear-axle load (both wheels), N: m·g·wr + m·a·hcg/Lwb."""
-        m = self.mass
-        return m * self.g * self.rear_weight_fraction + m * a * self.cg_height / self.wheelbase
+        m = _given(self.mass, "vehicle.mass")
+        wr = _given(self.rear_weight_fraction, "vehicle.rear_weight_fraction")
+        hcg, lwb = _given(self.cg_height, "vehicle.cg_height"), _given(self.wheelbase, "vehicle.wheelbase")
+        return m * self.g * wr + m * a * hcg / lwb
 
     @property
     def braking_torque(self) -> float:
         """Tb, N·m: given, or m·d·rg (all braking on the rear axle)."""
         if self.brake_torque is not None:
             return self.brake_torque
-        return self.mass * self.brake_deceleration * self.wheel_radius
+        return (_given(self.mass, "vehicle.mass") * _given(self.brake_deceleration, "vehicle.brake_deceleration")
+                * _given(self.wheel_radius, "vehicle.wheel_radius"))
 
 
 @dataclass(frozen=True)
@@ -152,11 +162,11 @@ class Drivetrain:
     def to_shaft(self, sel: float) -> float:
         """Overall ratio engine -> this shaft for a gear or CVT ratio ``sel``."""
         r = self.primary_reduction * sel
-        return r * self.sprocket_ratio if self.shaft == "rear-axle" else r
+        return r * _given(self.sprocket_ratio, "drivetrain.sprocket_ratio") if self.shaft == "rear-axle" else r
 
     def drive_torque(self, sel: float) -> float:
         """Engine maximum torque at this shaft, N·m: Te·Pr·sel(·Sr)·η."""
-        return self.engine.max_torque * self.to_shaft(sel) * self.efficiency
+        return _given(self.engine.max_torque, "drivetrain.engine.max_torque") * self.to_shaft(sel) * self.efficiency
 
     def sprocket_teeth(self) -> int | None:
         """Teeth of the sprocket on this shaft (driven on the axle, driver on a jackshaft)."""

@@ -108,7 +108,7 @@ def text_table(cmp: dict, color: bool = False) -> str:
     L.append("  " + " " * w0 + "".join(f"  {str(i + 1):>{w}s}" for i, w in enumerate(wc)))
     for r in rows:
         cells = []
-        for i, (c, w) in enumerate(zip(r[1:], wc)):
+        for c, w in zip(r[1:], wc):
             s = f"{c:>{w}s}"
             if color and r[0] == "verdict":
                 s = f"\033[{'32' if c == 'PASS' else '31'}m{s}\033[0m"

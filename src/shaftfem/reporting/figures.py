@@ -30,8 +30,8 @@ from matplotlib.figure import Figure
 from matplotlib.patches import FancyArrowPatch, Polygon, Rectangle
 
 from shaftfem.fe.field import von_mises
+from shaftfem.io.fmt import f_fos, shown
 from shaftfem.io.fmt import fixed as fmt
-from shaftfem.io.fmt import shown
 from shaftfem.io.vtu import read_vtu
 from shaftfem.strength.criteria import CRITERIA, mean_factor
 from shaftfem.strength.strainlife import damage_parameter_at, notch_range
@@ -128,7 +128,7 @@ def _fe_case(result: Result, case: str):
 
 
 def _fos_val(v):
-    """A typed safety factor as the results file prints it to _fos_txt: inf -> 'infinite', NaN -> None."""
+    """A typed safety factor as the results file prints it to f_fos: inf -> 'infinite', NaN -> None."""
     return shown(v)
 
 
@@ -724,7 +724,7 @@ def fig_fe_unrolled(result: Result, surf: Surface | None, case: str, keyseats: l
     if fos_map:
         req = _required_fatigue_fos(result)
         fig.suptitle(f"FE fatigue safety factor around the keyseats (surface nodes; minimum "
-                     f"{_fos_txt(_fos_val(fe.min_fos))} at {fe.zone[fe.imin]})\nsurface unrolled: θ from the "
+                     f"{f_fos(_fos_val(fe.min_fos), none='n/a')} at {fe.zone[fe.imin]})\nsurface unrolled: θ from the "
                      "keyseat's centre line; ★ lowest node", fontsize=8.5, fontweight="bold")
     else:
         fig.suptitle(f"FE von Mises around the keyseats, case '{case}'\nsurface unrolled: θ from the keyseat's "
@@ -884,10 +884,10 @@ def fig_haigh(result: Result, fig=None):
         sig_m, sig_a = s.sigma_m / 1e6, s.sigma_a / 1e6
         gov = i == 0
         n = float(s.fos if s.fos_stress_life is None else s.fos_stress_life)   # this diagram's criterion
-        extra = f"; local strain n = {_fos_txt(s.fos)}" if s.life_method == "local-strain" else ""
+        extra = f"; local strain n = {f_fos(s.fos, none='n/a')}" if s.life_method == "local-strain" else ""
         ax.plot([sig_m], [sig_a], marker=marks[i], ms=7 if gov else 5,
                 mfc=CRIT_COLOR if gov else "white", mec=INK, ls="none", zorder=6,
-                label=f"{p.label} @ {fmt(s.x * 1e3, 1)} mm: n = {_fos_txt(n)}{extra}")
+                label=f"{p.label} @ {fmt(s.x * 1e3, 1)} mm: n = {f_fos(n, none='n/a')}{extra}")
         if gov:
             ax.plot([0, n * sig_m], [0, n * sig_a], color=CRIT_COLOR, lw=0.8,
                     ls=(0, (4, 2)), zorder=5, label="load line of the governing point")
@@ -895,10 +895,10 @@ def fig_haigh(result: Result, fig=None):
     if fe is not None and np.isfinite(fe.sigma_a[fe.imin]):
         i = fe.imin
         n_sl = fe.min_fos if fe.fos_stress_life is None else float(fe.fos_stress_life[i])
-        extra = (f"; local strain n = {_fos_txt(_fos_val(fe.min_fos))}"
+        extra = (f"; local strain n = {f_fos(_fos_val(fe.min_fos), none='n/a')}"
                  if fe.local is not None and fe.local.mask[i] else "")
         ax.plot([fe.sigma_m[i] / 1e6], [fe.sigma_a[i] / 1e6], marker="*", ms=10, mfc=COLORS[3], mec=INK, ls="none",
-                zorder=7, label=f"FE surface node ({fe.zone[i]}): n = {_fos_txt(_fos_val(n_sl))}{extra}")
+                zorder=7, label=f"FE surface node ({fe.zone[i]}): n = {f_fos(_fos_val(n_sl), none='n/a')}{extra}")
     # the axes hold every point drawn (a notch's FE point can lie far beyond Sy)
     shown_m = [s.section.sigma_m / 1e6 for s in pts[:6]]
     shown_a = [s.section.sigma_a / 1e6 for s in pts[:6]]
@@ -992,15 +992,6 @@ def fig_sn(result: Result, fig=None):
 
 # ---------------------------------------------------------------- compare
 
-def _fos_txt(v) -> str:
-    """3 significant digits, trailing zeros kept (as the report prints safety factors)."""
-    if v is None:
-        return "n/a"
-    if isinstance(v, str):
-        return v
-    return f"{v:.0f}" if abs(v) >= 1000 else f"{v:#.3g}".rstrip(".")
-
-
 def fig_compare_bars(cmp: dict, fig=None):
     """Grouped bars: static, fatigue and key FOS (with the required values and the paper's) per
     design, and life, shaft mass and max deflection in their own panels; designs told apart by
@@ -1022,7 +1013,7 @@ def fig_compare_bars(cmp: dict, fig=None):
         bars = ax.bar(xs, [v or 0 for v in vals], w * 0.95, color=greys[j % 6], edgecolor=INK, lw=0.6,
                       hatch=hatches[j % 6], label=names[j])
         for b, v in zip(bars, vals):
-            ax.annotate(_fos_txt(v), (b.get_x() + b.get_width() / 2, b.get_height()), xytext=(0, 2),
+            ax.annotate(f_fos(v, none='n/a'), (b.get_x() + b.get_width() / 2, b.get_height()), xytext=(0, 2),
                         textcoords="offset points", ha="center", fontsize=6.5)
         for i, (_, k) in enumerate(metrics):
             req = (d.get("required") or {}).get(k.replace("_fos", ""))

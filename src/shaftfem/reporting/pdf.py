@@ -28,7 +28,7 @@ from matplotlib.patches import FancyBboxPatch
 
 import shaftfem.reporting.figures as plots
 import shaftfem.reporting.first_page as first_page
-from shaftfem.io.fmt import f2, f_fos, f_g, f_int, f_life, f_mm, shown
+from shaftfem.io.fmt import f2, f_fos, f_g, f_int, f_life, f_mm, mm, mpa, shown
 from shaftfem.io.results import (
     Result,
     curve_json,
@@ -67,14 +67,17 @@ SHAFT_CAPTION = "Shaft drawn to scale with its keyseats, bearings and loads."
 _n = shown   # a number as the report prints it: inf 'infinite', NaN None (printed '-'), -0.0 as 0.0
 
 
-def _mpa(v):
-    """Pa -> MPa."""
-    return None if v is None else _n(v / 1e6)
+_mpa, _mm = mpa, mm   # Pa -> MPa, m -> mm as the outputs show them (io.fmt)
 
 
-def _mm(v):
-    """m -> mm."""
-    return None if v is None else _n(v * 1e3)
+def _finish_text(fin) -> str:
+    """Every surface's finish (model.Finish), with its Rz where the file gives one."""
+    def one(where):
+        rz = fin.rz(where)
+        return fin.of(where) + ("" if rz is None else f" (Rz {f_g(rz * 1e6)} µm)")
+    if fin.uniform:
+        return f"{one('outer')} on every surface"
+    return ", ".join(f"{label} {one(w)}" for w, label in (("outer", "outer"), ("bore", "bore"), ("keyseat", "keyseats")))
 
 
 def _header(result: Result) -> Header:
@@ -254,7 +257,7 @@ def _inputs(doc: Doc, result: Result) -> None:
                                      "not stated: give basis: minimum | typical" if mat.basis == "unstated" else
                                      "typical values; no specified minimum known")]],
               caption=f"Material: {mat.name}")
-    doc.para(f"Surface finish: {m.surface}; reliability {f_g(m.reliability, 6)}.")
+    doc.para(f"Surface finish: {_finish_text(m.finish)}; reliability {f_g(m.reliability, 6)}.")
     doc.heading("2.3 Loads", 2)
     doc.para("Forces [Fy, Fz] in N and torques about +x in N·m, each acting at x (beam statics) and spread "
              "over its seat width in the 3D model.", size=7.5, color="0.3")

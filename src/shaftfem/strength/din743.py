@@ -20,7 +20,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 
-from shaftfem.model import Din743Material as Material   # class, σ_B, σ_S at d_B: the DIN 743-3 data
+from shaftfem.model import Din743Material as Material  # class, σ_B, σ_S at d_B: the DIN 743-3 data
 
 MM = 1e-3
 MPA = 1e6
@@ -45,7 +45,7 @@ SIGMA_B_HARD_CHECK = 1300e6   # above this (or with a hard surface layer) DIN 74
 # K1 laws, DIN 743-2 eqs. (10)-(14): K1 = 1 - a·lg(d_eff / ref) for ref < d_eff < d_high, 1 below
 # ref, the printed constant above d_high. ref "dB" is the strengths' reference diameter d_B, "2dB"
 # twice it, a number a fixed diameter in mm. (equation, a, ref, d_high mm, constant above)
-_K1 = {
+_K1: dict[tuple[str, str], tuple[str, float, float | str, float, float]] = {
     ("structural", "B"): ("(10)", 0.23, 100.0, 300.0, 0.89),
     ("structural", "S"): ("(11)", 0.26, "2dB", 300.0, 0.75),
     ("quenched and tempered", "B"): ("(12)", 0.26, "dB", 300.0, 0.67),
@@ -89,7 +89,7 @@ def K1(d_eff: float, cls: str, strength: str, d_B: float = 0.016) -> float:
     (1.0, 0.8965)
     """
     _, a, ref, d_high, const = _K1[(cls, strength)]
-    ref_mm = {"dB": d_B / MM, "2dB": 2 * d_B / MM}.get(ref, ref)
+    ref_mm = {"dB": d_B / MM, "2dB": 2 * d_B / MM}[ref] if isinstance(ref, str) else ref
     d = d_eff / MM
     if d <= ref_mm:
         return 1.0

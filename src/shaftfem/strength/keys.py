@@ -57,9 +57,39 @@ def din6885_key(d: float) -> KeySize:
     raise ValueError(f"DIN 6885-1 covers shaft diameters 6 to 230 mm, not {dmm:g} mm")
 
 
+def round_ends(b: float, form: str) -> tuple[float, float]:
+    """What the round ends take off a key of width b (m) at its start and at its end, DIN 6892:
+    b/2 each (form A), none (B), b/2 at the start (C)."""
+    return (b / 2 if form in ("A", "C") else 0.0), (b / 2 if form == "A" else 0.0)
+
+
+def bearing_span(x0: float, x1: float, b: float, form: str) -> tuple[float, float]:
+    """The part [a, c] of a key over [x0, x1] (m) that carries load, DIN 6892: the straight part
+    between the round ends, l − b (form A, both ends round), l (B, none), l − b/2 (C, the round end
+    at x0).
+
+    >>> bearing_span(0.0, 0.040, 0.008, "C")
+    (0.004, 0.04)
+    """
+    start, end = round_ends(b, form)
+    return x0 + start, x1 - end
+
+
 def bearing_length(length: float, b: float, form: str) -> float:
-    """The key length that carries load (m): l − b (form A), l (B), l − b/2 (C)."""
-    return {"A": length - b, "B": length, "C": length - b / 2}[form]
+    """The key length that carries load (m): l − b (form A), l (B), l − b/2 (C) (:func:`round_ends`).
+
+    >>> round(bearing_length(0.040, 0.008, "A"), 9), round(bearing_length(0.040, 0.008, "C"), 9)
+    (0.032, 0.036)
+    """
+    start, end = round_ends(b, form)
+    return length - (start + end)
+
+
+def keyseats_under(model, key, x0: float, x1: float) -> list:
+    """The keyseats of a key group under a hub seat [x0, x1] (m) that carry its torque: those the
+    seat overlaps, the first ``key.n_sharing`` of them in the group's order."""
+    seats = [model.shaft.keyseat(n) for n in key.keyseats]
+    return [ks for ks in seats if ks.x1 > x0 and ks.x0 < x1][:key.n_sharing]
 
 
 def key_shares(n: int) -> list[float]:

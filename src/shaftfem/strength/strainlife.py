@@ -179,7 +179,7 @@ def _rule_coefficient(curve: CyclicCurve, rule: str) -> float:
     raise ValueError(f"notch rule {rule!r}: {' | '.join(NOTCH_RULES)}")
 
 
-def notch_stress(s, curve: CyclicCurve, rule: str = "neuber", Kp: float | None = None):
+def notch_stress(s, curve: CyclicCurve, rule: str = "neuber", Kp: float | np.ndarray | None = None):
     """Local stress σ (Pa) at a notch root whose elastic notch stress is s (Pa), first loading.
 
     Neuber σ·ε = s²/E and Glinka's ESED on the stable cyclic curve (module doc). ``extended-neuber``
@@ -216,7 +216,7 @@ def notch_stress(s, curve: CyclicCurve, rule: str = "neuber", Kp: float | None =
     return out[()]
 
 
-def notch_range(ds, curve: CyclicCurve, rule: str = "neuber", Kp: float | None = None):
+def notch_range(ds, curve: CyclicCurve, rule: str = "neuber", Kp: float | np.ndarray | None = None):
     """(Δσ, Δε) on a Masing branch for an elastic notch stress range Δs ≥ 0 (Pa): twice the
     first-loading values at Δs/2 (module doc)."""
     half = 0.5 * np.asarray(ds, float)

@@ -66,8 +66,8 @@ class VariantResult:
     model: Model
     field: FEField
     fe_cases: dict
-    fatigue: object
-    duty: object | None
+    fatigue: fatigue_stage.FatigueResult
+    duty: duty_stage.DutyResult | None
     static: tuple
     torque_input: dict = field(default_factory=dict)
 

@@ -101,7 +101,7 @@ def _din743_row(d: dict | None) -> dict | None:
 
 def default_workers(fe: bool) -> int:
     """One worker per core, as many as the memory holds (FE_WORKER_GB per FE check)."""
-    import psutil            # a dependency of dask.distributed
+    import psutil  # a dependency of dask.distributed
 
     cores = os.cpu_count() or 1
     gb = psutil.virtual_memory().available / 2**30
