@@ -34,7 +34,7 @@ vehicle:
   slip_ratio: 1.25
   top_speed: 90 km/h
   acceleration: 3.867          # m/s²: the paper's W_rA acceleration (first-gear average, Table 3)
-  braking: {deceleration_g: 0.7, torque: 153.58, from_speed: 70 km/h}
+  braking: {deceleration_g: 0.7, torque: 153.58}   # the paper brakes from 70 km/h: no load depends on that speed
   wheel_hubs: {left: 0, right: 880, width: 40}
   mounted_weights: physical
   load_path: full              # chain_pull, tyre_forces, caliper, lateral

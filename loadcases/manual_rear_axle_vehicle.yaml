@@ -31,7 +31,7 @@ vehicle:
   slip_ratio: 1.25             # wheel surface speed / kart speed (Table 1 "S")
   top_speed: 90 km/h           # design target (Table 1)
   acceleration: {speed: 30.35 km/h, time: 2.18 s}   # first-gear average, Table 3 (3.867 m/s²)
-  braking: {deceleration_g: 0.7, torque: 153.58, from_speed: 70 km/h}   # Table 1 (Tb given)
+  braking: {deceleration_g: 0.7, torque: 153.58}   # Table 1 (Tb given; from 70 km/h, which no load depends on)
   wheel_hubs: {left: 0, right: 880, width: 40}
   mounted_weights: physical
   load_path: paper

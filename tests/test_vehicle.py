@@ -273,6 +273,21 @@ def test_unknown_key_hint_and_load_model_error(tmp_path):
     assert "vehicle.mas: unknown key (did you mean 'mass'?)" in text
 
 
+def test_an_input_that_does_nothing_is_rejected(tmp_path, capsys):
+    """vehicle.braking.from_speed was read and used by nothing: now a one-line error with its key
+    path, exit 2, nothing written."""
+    from helpers import run_cli
+
+    d = raw("manual_rear_axle")
+    d["shaft"] = str(GEOMETRY / "manual_rear_axle.yaml")
+    d["vehicle"]["braking"] = dict(d["vehicle"]["braking"], from_speed="70 km/h")
+    out = tmp_path / "out"
+    assert run_cli(["check", write_case(tmp_path, d), "--no-fe", "--quiet", "--out", out]) == 2
+    err = capsys.readouterr().err
+    assert "vehicle.braking.from_speed: no load or check uses the speed braking starts from" in err
+    assert not out.exists()
+
+
 def test_units_as_strings_give_the_same_cases():
     veh, dt = sections("manual_rear_axle")
     veh2 = dict(veh, mass="160 kg", wheel_radius="0.1397 m", wheelbase="1.1 m", cg_height="15.04 cm",

@@ -79,14 +79,11 @@ def _timed(timings: dict, name: str, fn, *args, **kw):
     return out
 
 
-STAGES = ("fe",)   # the stages ``on_stage`` of :func:`run` is called after
-
-
 def run(model: Model, fe: bool = True, mesh: str = "default", progress=None, on_stage=None) -> Assessment:
     """Statics -> closed form -> keys -> dynamics -> (FE) -> fatigue -> verdict.
 
     ``progress`` takes a one-line message. ``on_stage(name, assessment)`` is called with the
-    assessment so far once a stage of :data:`STAGES` is done: "fe" when the FE has run (statics,
+    assessment so far once a stage is done (one: "fe", when the FE has run: statics,
     closed form, keys, dynamics, ``fe_field`` and ``fe_cases`` are final; fatigue has not run),
     so that work on them can start beside the rest (the CLI draws the FE figures there). A stage
     that fails raises; nothing is skipped silently.

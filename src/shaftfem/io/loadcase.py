@@ -571,8 +571,7 @@ def _check_hubs(cases: dict, shaft: Shaft, keys, r: Reader) -> None:
 
 
 # ------------------------------------------------------------------ keys, fatigue, fos
-def read_keys(node, r: Reader, shaft: Shaft | None, shaft_material: Material | None,
-              notes: list | None = None) -> list[Key] | None:
+def read_keys(node, r: Reader, shaft: Shaft | None, notes: list | None = None) -> list[Key] | None:
     """Key groups; ``standard: DIN 6885 A|B|C`` fills b, h, t1 from DIN 6885-1 for the keyseats'
     diameter (explicit height/width/t1 override), and the keyseats must fit the key."""
     raw = r.seq(node, "keys")
@@ -871,7 +870,7 @@ def parse_model(data, path: Path, label: str | None = None) -> Model:
     material = read_material(m["material"], r, "material") if "material" in m else None
     supports = read_supports(m["supports"], r, L) if "supports" in m else None
     cases = read_cases(m.get("cases"), r, L, gen_cases) if ("cases" in m or gen_cases) else None
-    keys = read_keys(m["keys"], r, shaft, material, notes) if m.get("keys") is not None else []
+    keys = read_keys(m["keys"], r, shaft, notes) if m.get("keys") is not None else []
     raw = m.get("cases")
     case_names = cases if cases is not None else (
         {**gen_cases, **raw} if isinstance(raw, dict) else (gen_cases or None))

@@ -6,6 +6,7 @@ from importlib import resources
 
 import yaml
 
+from shaftfem.io.presets import preset
 from shaftfem.io.units import to_si
 from shaftfem.model import CyclicProperties, Din743Material, Material
 
@@ -54,7 +55,7 @@ def from_library(name: str) -> Material:
         Sy=to_si(raw["Sy"], "stress"),
         density=float(raw["density"]),
         sources=dict(raw.get("sources", {})),
-        sn_preset=raw.get("sn_preset"),
+        sn_curve=preset(raw["sn_preset"]) if "sn_preset" in raw else None,   # `fatigue.sn: material` uses it
         group=raw.get("group", "steel"),
         basis=raw.get("basis", "unstated"),
         minimum=minimum_of(raw),

@@ -59,12 +59,17 @@ class Reader:
     def bad(self, path: str, message: str) -> None:
         self.problems.append(Problem(self.label, path, message))
 
-    def mapping(self, node, path: str, allowed: set, required: set = frozenset()) -> dict | None:
+    def mapping(self, node, path: str, allowed: set, required: set = frozenset(),
+                retired: dict | None = None) -> dict | None:
+        """``node`` as a mapping of the ``allowed`` keys with the ``required`` ones; ``retired``:
+        {key: why} of keys that once were read and no longer do anything (rejected with why)."""
         if not isinstance(node, dict):
             self.bad(path, f"expected a mapping (key: value), got {describe(node)}")
             return None
         for k in node:
-            if k not in allowed:
+            if retired and k in retired:
+                self.bad(join(path, k), f"{retired[k]}: remove it")
+            elif k not in allowed:
                 hint = difflib.get_close_matches(str(k), sorted(allowed), n=1, cutoff=0.6)
                 tip = f" (did you mean '{hint[0]}'?)" if hint else f" (allowed: {', '.join(sorted(allowed))})"
                 self.bad(join(path, k), f"unknown key{tip}")
@@ -133,9 +138,9 @@ class Reader:
         return m[key]
 
 
-    def section(self, node, path: str, allowed: set) -> dict | None:
+    def section(self, node, path: str, allowed: set, retired: dict | None = None) -> dict | None:
         """An optional mapping: absent (None) reads as empty."""
-        return {} if node is None else self.mapping(node, path, allowed)
+        return {} if node is None else self.mapping(node, path, allowed, retired=retired)
 
     def choice(self, m: dict, key: str, path: str, choices, default):
         """One of ``choices`` (any type), or None (problem recorded) / default when absent."""

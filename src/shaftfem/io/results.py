@@ -113,6 +113,7 @@ def _key_json(a: Assessment, k) -> dict:
     return {
         "keyseats": list(next(kk.keyseats for kk in a.model.keys if kk.name == k.name)),
         "material": next(kk.material.name for kk in a.model.keys if kk.name == k.name),
+        "standard": next(kk.standard for kk in a.model.keys if kk.name == k.name),  # b, h, t1 from it (None: given)
         "governing_case": k.governing_case,
         "torque_Nm": significant(w.torque),
         "shear_MPa": _mpa(w.shear),

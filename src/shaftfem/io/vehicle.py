@@ -37,7 +37,10 @@ from shaftfem.model.vehicle import (
 VEHICLE_KEYS = {"mass", "g", "rear_weight_fraction", "wheel_radius", "wheelbase", "cg_height",
                 "tyre_mu", "slip_ratio", "top_speed", "acceleration", "braking", "wheel_hubs",
                 "wheel_mass", "mounted_weights", "load_path", "cases", "rolling_resistance", "notes"}
-BRAKING_KEYS = {"deceleration", "deceleration_g", "torque", "from_speed"}
+BRAKING_KEYS = {"deceleration", "deceleration_g", "torque"}
+# keys no load or check reads (rejected with the reason rather than silently accepted)
+BRAKING_RETIRED = {"from_speed": "no load or check uses the speed braking starts from (the lap's braking "
+                                 "starts at its own peak speed)"}
 HUB_KEYS = {"left", "right", "width"}
 ROLLING_KEYS = {"a0", "a2"}
 CASE_KEYS = {"kind", "gear", "ratio", "torque", "axle_load", "acceleration", "torque_wheel",
@@ -129,7 +132,7 @@ def read_vehicle(node, r: Reader, path: str = "vehicle") -> Vehicle | None:
                     kw["acceleration_note"] = f"a = {vv * 3.6:g} km/h / {tt:g} s"
         else:
             kw["acceleration"] = r.num(m, "acceleration", "acceleration", path, positive=True)
-    br = r.section(m.get("braking"), f"{path}.braking", BRAKING_KEYS)
+    br = r.section(m.get("braking"), f"{path}.braking", BRAKING_KEYS, retired=BRAKING_RETIRED)
     if br:
         bp = f"{path}.braking"
         if "deceleration" in br and "deceleration_g" in br:
@@ -139,7 +142,6 @@ def read_vehicle(node, r: Reader, path: str = "vehicle") -> Vehicle | None:
         g = kw["g"] or DEFAULT_G
         kw["brake_deceleration"] = d if d is not None else (dg * g if dg is not None else None)
         kw["brake_torque"] = r.num(br, "torque", "torque", bp, positive=True)
-        kw["brake_from_speed"] = r.num(br, "from_speed", "speed", bp, positive=True)
     hubs = r.section(m.get("wheel_hubs"), f"{path}.wheel_hubs", HUB_KEYS) if "wheel_hubs" in m else None
     if hubs:
         hp = f"{path}.wheel_hubs"

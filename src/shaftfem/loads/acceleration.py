@@ -27,8 +27,6 @@ import numpy as np
 
 from shaftfem.model.vehicle import ROLLING_A0, ROLLING_A2
 
-KMH = 1 / 3.6  # m/s per km/h
-
 
 @dataclass(frozen=True)
 class RollingResistance:

@@ -196,7 +196,6 @@ class Material:
     density: float
     sources: dict = field(default_factory=dict, compare=False, hash=False)
     sn_curve: SNCurve | None = None
-    sn_preset: str | None = None  # name of a shipped S-N table (data/sn_presets.yaml)
     group: str = "steel"          # FKM material group (strength.support.FKM_GROUPS): notch support
     cyclic: CyclicProperties | None = None
     din743: Din743Material | None = None  # DIN 743-3 class and strengths (None: not given)

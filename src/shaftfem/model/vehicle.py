@@ -66,7 +66,6 @@ class Vehicle:
     acceleration_note: str = ""
     brake_deceleration: float | None = None  # m/s²
     brake_torque: float | None = None  # N·m (None: m·d·rg)
-    brake_from_speed: float | None = None  # m/s
     hubs: dict | None = None  # {"left": x, "right": x}
     hub_width: float = DEFAULT_HUB_WIDTH
     wheel_mass: float = 0.0
