@@ -1,4 +1,6 @@
-"""Shared test set-up: the --runslow switch for the 3D FE tests, and repository paths."""
+"""Shared test set-up: the --runslow switch for the 3D FE tests, repository paths, and the FE solves
+several test modules use (session fixtures: each solved once per run, and only when a test that
+needs it runs; the tests treat them as read-only)."""
 from pathlib import Path
 
 import pytest
@@ -20,6 +22,38 @@ def pytest_collection_modifyitems(config, items):
     for item in items:
         if "slow" in item.keywords:
             item.add_marker(skip)
+
+
+@pytest.fixture(scope="session")
+def jackshaft_coarse():
+    """``shaftfem.check`` of loadcases/jackshaft.yaml on the coarse mesh (the smallest paper shaft
+    with the 3D stage): the plots, report and summary tests read it."""
+    import shaftfem
+
+    return shaftfem.check(LOADCASES / "jackshaft.yaml", mesh="coarse")
+
+
+@pytest.fixture(scope="session")
+def peterson_default():
+    """(model, FE field) of Peterson's keyseat in a solid shaft (tests/test_fe_keyseat.py), default mesh."""
+    from test_fe_keyseat import peterson_model
+
+    from shaftfem import fe
+
+    m = peterson_model()
+    return m, fe.run(m, "default")
+
+
+@pytest.fixture(scope="session")
+def plain_tube_default():
+    """(model, FE system, FE field) of the plain tube (tests/test_fe_plain.py), default mesh."""
+    from test_fe_plain import plain_model
+
+    from shaftfem import fe
+
+    m = plain_model()
+    system = fe.build_system(m, "default")
+    return m, system, fe.solve_system(system)
 
 
 # CI runs the property tests with a fixed seed so that a green run is reproducible; locally they

@@ -10,9 +10,7 @@ import dataclasses
 
 import numpy as np
 import pytest
-from test_fe_keyseat import peterson_model
 
-from shaftfem import fe
 from shaftfem.assess import fatigue
 from shaftfem.beam.statics import solve_statics
 from shaftfem.io.results import fatigue_json
@@ -21,11 +19,13 @@ from shaftfem.strength.support import fkm_support_factor
 
 
 @pytest.fixture(scope="module")
-def bending():
-    m = peterson_model()
+def bending(peterson_default):
+    """The bending case alone, on the suite's Peterson field (its unit loads are per load: the
+    torsion case's seats are 75 mm from the keyseat and its loads do not enter)."""
+    m, field = peterson_default
     m = dataclasses.replace(m, cases={"bending": m.cases["bending"]},
                             fatigue=FatigueSettings(cycle=("bending",), rotating=True, notch="full"))
-    return m, fe.run(m, "default")
+    return m, field
 
 
 @pytest.mark.slow

@@ -18,7 +18,6 @@ import numpy as np
 import pytest
 from test_fe_plain import ID, OD, plain_model
 
-from shaftfem import fe
 from shaftfem.fe import mesh as M
 from shaftfem.fe.assembly import from_shaft_mesh
 from shaftfem.fe.field import FEField, von_mises_coordinates
@@ -65,9 +64,8 @@ def test_interior_nodes_are_refused(tube_mesh):
 
 
 @pytest.mark.slow
-def test_torsion_of_a_tube_gives_G_one_over_radius():
-    m = plain_model()
-    field = fe.run(m, "default")
+def test_torsion_of_a_tube_gives_G_one_over_radius(plain_tube_default):
+    m, _, field = plain_tube_default
     sel = _middle(field.nodes, field.surface)
     ng = normal_gradient(field, sel)
     case = m.cases["c"]

@@ -57,9 +57,9 @@ def factors(field, model) -> tuple[float, float]:
 
 
 @pytest.fixture(scope="module")
-def fields():
-    m = peterson_model()
-    return m, {mesh: fe.run(m, mesh) for mesh in ("default", "fine")}
+def fields(peterson_default):
+    m, default = peterson_default
+    return m, {"default": default, "fine": fe.run(m, "fine")}
 
 
 @pytest.fixture(scope="module")

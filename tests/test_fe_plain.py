@@ -33,11 +33,8 @@ def plain_model() -> Model:
 
 
 @pytest.fixture(scope="module")
-def solved():
-    m = plain_model()
-    system = fe.build_system(m, "default")
-    field = fe.solve_system(system)
-    return m, system, field
+def solved(plain_tube_default):
+    return plain_tube_default
 
 
 @pytest.mark.slow

@@ -209,11 +209,11 @@ def test_report_with_fe_has_the_cross_check_and_contours(fe_made):
 
 
 @pytest.mark.slow
-def test_report_of_a_real_fe_run(tmp_path):
-    """`check` with the 3D stage (coarse mesh, the jackshaft: the smallest paper shaft, about
-    twenty seconds here) and `report`: the report reads the real FE results and field."""
+def test_report_of_a_real_fe_run(tmp_path, jackshaft_coarse):
+    """`check` with the 3D stage (coarse mesh, the jackshaft: the smallest paper shaft) and
+    `report`: the report reads the real FE results and field."""
     out = tmp_path / "out"
-    result = shaftfem.check(LOADCASES / "jackshaft.yaml", mesh="coarse")
+    result = jackshaft_coarse
     files = shaftfem.report(result, out)
     assert files["report"] == out / "report.pdf"
     res = __import__("json").loads((out / "results.json").read_text())

@@ -118,9 +118,10 @@ def test_chosen_section_passes_check(tmp_path):
     assert r["fatigue"]["fos"] == pytest.approx(res.fos["fatigue"], rel=1e-4)
 
 
-def test_catalogue_picks_the_lightest_passing_tube():
+def _assert_lightest_passing(tubes):
+    """The sizer's pick from ``tubes`` passes, and brute force: every lighter tube of the list fails
+    a check or its keyseat ligament."""
     m = load_model(LOADCASES / "cvt_rear_axle.yaml")
-    tubes = sizing.load_catalogue()
     res = sizing.size(m, target_fos=1.5, catalogue=tubes)
     chosen = res.chosen_tube
     assert chosen is not None and res.fos["fatigue"] >= 1.5
@@ -132,9 +133,23 @@ def test_catalogue_picks_the_lightest_passing_tube():
             lig = sizing.min_ligament_of(trial)
             fos = check(trial) if lig >= sizing.MIN_LIGAMENT - 1e-12 else None
             assert fos is None or min(fos[c] for c in ("static", "fatigue", "key")) < 1.5, t["designation"]
+    return res
+
+
+def test_catalogue_picks_the_lightest_passing_tube_of_two_sizes():
+    """The fast twin of the next test: the shipped list's 48 and 50 mm tubes (16 walls)."""
+    tubes = [t for t in sizing.load_catalogue() if round(t["od"] * 1e3) in (48, 50)]
+    assert len(tubes) == 16
+    _assert_lightest_passing(tubes)
     # the shipped list names its source
     text = (resources.files("shaftfem") / "data" / "tubes.yaml").read_text()
     assert "source:" in text and "EN 10305-1" in text
+
+
+@pytest.mark.slow
+def test_catalogue_picks_the_lightest_passing_tube():
+    """The whole shipped list (113 tubes, each a closed-form check, and again by brute force)."""
+    _assert_lightest_passing(sizing.load_catalogue())
 
 
 def test_vary_id_finds_the_largest_bore():

@@ -252,8 +252,8 @@ def test_infinite_and_missing_safety_factors():
 
 
 @pytest.mark.slow
-def test_summary_with_the_fe_column(tmp_path):
-    r = shaftfem.check(LOADCASES / "jackshaft.yaml", fe=True, mesh="coarse")
+def test_summary_with_the_fe_column(jackshaft_coarse):
+    r = jackshaft_coarse
     text = summary_text(r)
     assert "FE σvm max" in text.splitlines()[3]
     _assert_matches(text, expected(r.to_dict()))

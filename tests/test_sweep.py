@@ -96,9 +96,10 @@ def test_bad_vary_is_exit_2_and_nothing_written(tmp_path, capsys):
 @pytest.mark.slow
 def test_a_killed_sweep_resumes_with_its_finished_designs(tmp_path):
     """Kill the sweep (SIGKILL, no clean-up) once its first design is cached; the restart takes the
-    finished designs from the cache (their rows unchanged) and runs only the rest."""
+    finished design from the cache (its row unchanged) and runs only the other (two designs: the
+    fewest that show both, each a CVT coarse FE solve)."""
     out = tmp_path / "sw"
-    args = ["sweep", str(CVT), "--vary", "od=32:34:1", "--fe", "--mesh", "coarse", "--workers", "1",
+    args = ["sweep", str(CVT), "--vary", "od=32:33:1", "--fe", "--mesh", "coarse", "--workers", "1",
             "--out", str(out), "--quiet"]
     proc = subprocess.Popen([sys.executable, "-m", "shaftfem.cli", *args], stdout=subprocess.DEVNULL,
                             stderr=subprocess.DEVNULL, start_new_session=True)
@@ -109,9 +110,9 @@ def test_a_killed_sweep_resumes_with_its_finished_designs(tmp_path):
     os.killpg(proc.pid, signal.SIGKILL)
     proc.wait()
     done = {p.stem: json.loads(p.read_text()) for p in cache.glob("*.json")}
-    assert 1 <= len(done) < 3 and not (out / "sweep.json").exists()
-    res = sweep(CVT, [parse_vary("od=32:34:1")], fe=True, mesh="coarse", workers=1, out=out)
-    assert res.reused == len(done) and res.computed == 3 - len(done)
+    assert len(done) == 1 and not (out / "sweep.json").exists()
+    res = sweep(CVT, [parse_vary("od=32:33:1")], fe=True, mesh="coarse", workers=1, out=out)
+    assert res.reused == 1 and res.computed == 1
     for r in res.rows:
         if r["hash"] in done:
             assert r == done[r["hash"]]

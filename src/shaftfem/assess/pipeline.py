@@ -79,14 +79,16 @@ def _timed(timings: dict, name: str, fn, *args, **kw):
     return out
 
 
-def run(model: Model, fe: bool = True, mesh: str = "default", progress=None, on_stage=None) -> Assessment:
+def run(model: Model, fe: bool = True, mesh: str = "default", progress=None, on_stage=None,
+        dynamics: bool = True) -> Assessment:
     """Statics -> closed form -> keys -> dynamics -> (FE) -> fatigue -> verdict.
 
     ``progress`` takes a one-line message. ``on_stage(name, assessment)`` is called with the
     assessment so far once a stage is done (one: "fe", when the FE has run: statics,
     closed form, keys, dynamics, ``fe_field`` and ``fe_cases`` are final; fatigue has not run),
     so that work on them can start beside the rest (the CLI draws the FE figures there). A stage
-    that fails raises; nothing is skipped silently.
+    that fails raises; nothing is skipped silently. ``dynamics=False`` leaves out the critical
+    speeds and bearing slopes (and their checks): :func:`closed_form_checks` needs neither.
     """
     say = progress or (lambda msg: None)
     hook = on_stage or (lambda name, a: None)
@@ -95,7 +97,8 @@ def run(model: Model, fe: bool = True, mesh: str = "default", progress=None, on_
     cf = _timed(tm, "closed_form", closed_form, model, st)
     keys = _timed(tm, "keys", check_keys, model)
     a = Assessment(model, st, cf, keys, timings=tm)
-    a.dynamics = _timed(tm, "dynamics", dynamics_stage.check, model, st)
+    if dynamics:
+        a.dynamics = _timed(tm, "dynamics", dynamics_stage.check, model, st)
     fat = None
     if fe and mesh == "converged":
         a.fe_field, a.fe_cases, fat, a.convergence = _run_converged(model, st, say, tm)
@@ -229,7 +232,7 @@ def closed_form_checks(model: Model) -> dict:
     """Closed-form safety factors of a model (no FE): static, fatigue, key (min over groups). Static
     and fatigue are the verdict's: with DIN 743 first in ``fatigue.standards``, its S_F and S_D (and
     the Shigley FOS where a DIN row is not valid) count too."""
-    a = run(model, fe=False)
+    a = run(model, fe=False, dynamics=False)
     key = min((k.fos for k in a.keys.values()), default=float("inf"))
     fat = min((c.fos for c in a.checks if c.name.startswith("fatigue")), default=a.fatigue.fos)
     static = min([a.static_fos] + [c.fos for c in a.checks if c.name.startswith("static (")])
