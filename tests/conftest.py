@@ -34,6 +34,20 @@ def jackshaft_coarse():
 
 
 @pytest.fixture(scope="session")
+def cvt_default_results(tmp_path_factory):
+    """(exit status, results dict, output folder) of `shaftfem check loadcases/cvt_rear_axle.yaml`
+    on the default mesh (what users run: the README's quick start), without the report."""
+    import json
+
+    from helpers import run_cli
+
+    out = tmp_path_factory.mktemp("cvt_rear_axle")
+    rc = run_cli(["check", LOADCASES / "cvt_rear_axle.yaml", "--mesh", "default", "--out", out,
+                  "--json", out / "r.json", "--no-report", "--quiet"])
+    return rc, json.loads((out / "r.json").read_text()), out
+
+
+@pytest.fixture(scope="session")
 def peterson_default():
     """(model, FE field) of Peterson's keyseat in a solid shaft (tests/test_fe_keyseat.py), default mesh."""
     from test_fe_keyseat import peterson_model

@@ -1,4 +1,4 @@
-"""The paper's acceleration model (shaftfem.acceleration) and the duty cycle for fatigue hours.
+"""The paper's acceleration model (shaftfem.loads.acceleration) and the duty cycle for fatigue hours.
 
 Sources: DIGEST "Acceleration model" (0-90 km/h 18.66 s manual, 7.71 s CVT) and the paper's
 Table 3 / §2.3.8 (printed per-gear values, Part B end speed 25.5 m/s). Tolerance 2 % on the run

@@ -1,4 +1,4 @@
-"""Critical speed and bearing slopes (shaftfem.dynamics) against closed forms derived here.
+"""Critical speed and bearing slopes (shaftfem.beam.dynamics) against closed forms derived here.
 
 Closed forms: the uniform simply supported beam's first mode ωn = (π/L)²·√(EI/(ρA)) (Euler-
 Bernoulli); a massless span with a central point mass ω = √(48EI/(m L³)); the slope at the support

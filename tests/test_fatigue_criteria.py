@@ -1,4 +1,5 @@
-"""Mean-stress criteria, DE shaft equations and the key fatigue check (shaftfem.fatigue).
+"""Mean-stress criteria, DE shaft equations and the key fatigue check (shaftfem.strength.criteria,
+shaftfem.assess.fatigue).
 
 Sources: Shigley 8th ed. Problem 7-1 (solutions manual: d = 1.016 / 1.012 / 1.090 / 1.073 in
 for DE-Gerber / DE-elliptic / DE-Soderberg / DE-Goodman); Shigley Problem 6-13 figures

@@ -1,7 +1,7 @@
-"""shaftfem.fatigue.evaluate on a fake beam statics and a synthetic FE field.
+"""shaftfem.assess.fatigue.evaluate on a fake beam statics and a synthetic FE field.
 
 The statics is a two-bearing simply supported beam written here (internal loads on the
-left part, the DEV-BRIEF sign convention). The FE field is built from the same beam theory
+left part, the sign convention of beam.statics). The FE field is built from the same beam theory
 (Saint-Venant stresses at outer-surface nodes of a hollow tube: σx = -Mz·y/I + My·z/I,
 τxy = -T·z/J, τxz = T·y/J), so its unit fields are exact closed forms and the FE fatigue
 check must reproduce the DE shaft equations. A "notched" variant multiplies the unit fields

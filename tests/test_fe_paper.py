@@ -24,6 +24,8 @@ SHAFTS = [("cvt_rear_axle", "default"), ("manual_rear_axle", "coarse"), ("jacksh
 @pytest.fixture(scope="module", params=SHAFTS, ids=[s for s, _ in SHAFTS])
 def checked(request, tmp_path_factory):
     stem, mesh = request.param
+    if stem == "cvt_rear_axle":                 # the suite's CVT run (tests/conftest.py)
+        return request.getfixturevalue("cvt_default_results")
     out = tmp_path_factory.mktemp(stem)
     rc = run_cli(["check", LOADCASES / f"{stem}.yaml", "--mesh", mesh, "--out", out, "--json", out / "r.json",
                   "--no-report", "--quiet"])

@@ -1,4 +1,4 @@
-"""Stress-concentration factors and notch sensitivity (shaftfem.notch).
+"""Stress-concentration factors and notch sensitivity (shaftfem.strength.notch).
 
 Sources: Shigley 9th ed. Ex. 6-6 (Sut 690 MPa, r 3 mm, D/d 38/32: Kt 1.65 from Fig. A-15-9,
 √a 0.0622 √in, Kf 1.55) and Table 7-1; Peterson's keyseat curves as digitised in

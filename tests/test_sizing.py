@@ -1,4 +1,4 @@
-"""`shaftfem size` and shaftfem.sizing: the paper's sizing, impossible targets, catalogue, re-check.
+"""`shaftfem size` and shaftfem.studies.sizing: the paper's sizing, impossible targets, catalogue, re-check.
 
 Sources: DIGEST shaft 3, "Do for 48 MPa, accel. (K 0.8): 33 mm (check 33.66)" and "braking: 33.5 mm
 (check 33.79)" — the paper printed rounded-down diameters; the DIGEST check column re-solves its

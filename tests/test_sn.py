@@ -1,4 +1,4 @@
-"""Endurance limit, Marin factors and S-N curves (shaftfem.sn).
+"""Endurance limit, Marin factors and S-N curves (shaftfem.strength.sn).
 
 Sources: Shigley's Mechanical Engineering Design, 9th ed. (Budynas & Nisbett): eq. 6-8,
 Table 6-2 with Ex. 6-3, eq. 6-20, eq. 6-27 with Table 6-4, Table 6-5, Fig. 6-18 with Ex. 6-2;

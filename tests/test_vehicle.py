@@ -1,4 +1,4 @@
-"""The vehicle load generator (shaftfem.vehicle): the paper's numbers from vehicle inputs alone,
+"""The vehicle load generator (shaftfem.loads.vehicle): the paper's numbers from vehicle inputs alone,
 the twins of the hand-written load cases, and the full load path against hand calculations.
 
 Sources: DIGEST rows (Kumar, Mathur, Natu 2020) named at each assertion; closed forms derived in

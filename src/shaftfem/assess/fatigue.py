@@ -98,7 +98,7 @@ FIELD_FOS_CAP = 100.0      # node field: safety factors above this are written a
 LIFE_LOG10_INFINITE = 20.0  # node field: log10(life) written for "infinite" life
 N_THETA = 36               # shaft angles sampled per state before the Newton polish
 GRID_CHUNK = 48            # nodes per grid product: their (48, 36, 36) squared chords stay in the
-#                            core's cache (0.5 MB); 2300 nodes per einsum took 3-4x longer (benchmarks/README.md)
+#                            core's cache (0.5 MB); much larger chunks spill it (benchmarks/bench_fe.py)
 PRUNE_PAIRS = True         # skip a pair of states at nodes it provably cannot govern (exact; tests compare)
 
 
@@ -377,8 +377,8 @@ class ClosedFormCheck:
         K·σ_full/σ_net, and never below the net section's own stress (K_net ≥ 1). So the estimate
         takes max(Kf·σ_full, σ_net) for bending and max(Kfs·τ_full, τ_net) for torsion. The chart's
         K already holds the loss of section its solid shaft's keyseat makes; K on the net section's
-        stress (the estimate before issue 28) counted the cut twice: on the CVT axle's 1 mm
-        ligament τ_net = 3.2·τ_full, so Kfs·τ_net was 2.6× the stress a torque passing the keyseat
+        stress would count the cut twice: on the CVT axle's 1 mm
+        ligament τ_net = 3.2·τ_full, so Kfs·τ_net would be 2.6× the stress a torque passing the keyseat
         gives in the FE. Here torsion takes τ_net (3.2 τ_full > Kfs·τ_full = 2.6 τ_full), bending
         Kf·σ_full, and the FOS lies 11 % below the FE's torque-passing one (0.608 against 0.686,
         tests/test_ligament.py). Returns (moduli for de_stresses with Kf, Kfs folded in, label), or
@@ -479,7 +479,7 @@ def major_angle(b: np.ndarray, c: np.ndarray) -> np.ndarray:
 
 def sections_at(shaft, x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """(od, id) (m) of the segment at each x (m), the right one at a step (Shaft.segment_at's
-    rule, vectorised: a loop over 93k surface nodes took 0.3 s)."""
+    rule, vectorised over the surface nodes)."""
     segs = shaft.segments
     k = np.clip(np.searchsorted([sg.x1 for sg in segs], x, side="right"), 0, len(segs) - 1)
     return np.array([sg.od for sg in segs])[k], np.array([sg.id for sg in segs])[k]

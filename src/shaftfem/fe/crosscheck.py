@@ -142,7 +142,7 @@ MIN_SECTION_FRACTION = 0.1
 
 
 # stations at least this many diameters from every seat, keyseat, step and end (Saint-Venant: at
-# 1 D the FE and the beam still differ by 4-7 % on plain shafts, issue 10; at 2 D by < 0.5 %)
+# 1 D the FE and the beam still differ by 4-7 % on plain shafts; at 2 D by < 0.5 %)
 STATION_MARGIN_D = 2.0
 
 

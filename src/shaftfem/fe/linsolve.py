@@ -33,7 +33,7 @@ def _mkl_rt_in_prefix() -> str | None:
 
 def _pardiso_solver(**kw):
     """A PyPardisoSolver. MKL's path is set before the first one is made, so pypardiso
-    skips its search (find_library, then a recursive glob of sys.prefix: 1.2 s here)."""
+    skips its search (find_library, then a recursive glob of sys.prefix, slow on a large environment)."""
     import os
 
     # before the import: pypardiso makes a solver (and searches for MKL) when it is imported

@@ -72,8 +72,8 @@ LADDER = ((0.35, 0.25), (0.5, 0.3), (0.6, 0.4), (0.8, 0.6), (1.0, 0.8), (1.3, 1.
 # (benchmarks/README.md): Peterson's keyseat, default = rung 1/1 vs fine 0/0: Kt +1.6 %,
 # Kts -0.6 %, von Mises -2 %; the CVT axle (0.2 mm floor radii along 45 mm keyseats),
 # default = 4/2 vs fine 3/2: every keyseat peak of every case within 2.6 % with the hubs'
-# torque on their seats, within 6.5 % since it enters through the keys' flanks (issue 11:
-# those peaks grow with refinement, --mesh converged), the torque passing a keyseat within
+# torque on their seats, within 6.5 % with it entering through the keys' flanks (those
+# peaks grow with refinement: --mesh converged), the torque passing a keyseat within
 # 2.7 %; coarse 5/3 within 8.5 %. Plain sections are within 1 % (default: 0.51 % at worst).
 PRESETS = {
     "coarse": Preset(rung=3, budget=25e3, keyseat=1.0, plain=2.0, tolerance=0.12),
@@ -370,8 +370,8 @@ def generate(model_or_shaft, preset: str | Preset = "default", progress=None, be
         gmsh.option.setNumber("Mesh.Optimize", 1)
         gmsh.option.setNumber("Mesh.OptimizeThreshold", 0.2)  # 3x faster than 0.3, same worst elements
         gmsh.option.setNumber("Mesh.ElementOrder", 1)
-        # the size field is integrated along every curve to this precision: the default
-        # 1e-9 spends 3.7 s on the CVT axle's curves, 1e-6 0.5 s, the same 1D mesh
+        # the size field is integrated along every curve to this precision: 1e-6 gives the same
+        # 1D mesh as the default 1e-9 in a fraction of its time
         gmsh.option.setNumber("Mesh.LcIntegrationPrecision", 1e-6)
         checkpoint("fe:meshing")
         # seconds inside gmsh: run where a signal still stops the command (model.interrupts)

@@ -1,6 +1,6 @@
 """3D linear elasticity of the shaft with curved P2 tetrahedra: unit-load fields by superposition.
 
-Pipeline: :mod:`shaftfem.mesh` (gmsh) → the P2 mesh and its faces (:mod:`~shaftfem.fe.assembly`)
+Pipeline: :mod:`shaftfem.fe.mesh` (gmsh) → the P2 mesh and its faces (:mod:`~shaftfem.fe.assembly`)
 → a vectorised element-stiffness kernel (all shape-function gradient products from one batched
 matmul, 3x3 node-pair blocks; the same matrix as scikit-fem's generic form, 20x faster) → one
 factorisation → one solve per (load name, component) → nodal stresses (strain evaluated

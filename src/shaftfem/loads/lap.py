@@ -1,4 +1,4 @@
-"""A lap of a kart track as a duty block: events of the acceleration model (issue 12).
+"""A lap of a kart track as a duty block: events of the acceleration model.
 
 The lap (assumed, stated in the results): ``length`` m with ``corners`` evenly spaced corners,
 each taken at ``corner_speed``. Out of a corner the kart accelerates as the paper's acceleration

@@ -1,6 +1,6 @@
 """The validated model: plain, typed, SI-unit objects that every later stage reads.
 
-Produced by :mod:`shaftfem.inputs` from the YAML files; nothing downstream reads YAML.
+Produced by :mod:`shaftfem.io.loadcase` from the YAML files; nothing downstream reads YAML.
 Lengths in m, forces in N, moments and torques in N·m, stresses in Pa, masses in kg,
 angles in rad, densities in kg/m³.
 Axes (contract): x along the shaft from its left end, y vertical up, z = x × y.

@@ -83,8 +83,8 @@ def rotate_to_peak(s: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
 def unique_rows(ranks: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """``np.unique(ranks, axis=0, return_inverse=True)`` of rows of ranks (n, m), values in
     [0, m): each row read as one base-m number (the first column most significant, so the
-    numbers sort as the rows do) and those made unique: 0.27 -> 0.016 s on 93k rows of 12 ranks
-    (numpy sorts rows as structured records); numpy's own where the number would not fit in 63 bits.
+    numbers sort as the rows do) and those made unique, an order of magnitude faster than numpy's
+    row sort (which sorts structured records); numpy's own where the number would not fit in 63 bits.
 
     >>> p, inv = unique_rows(np.array([[1, 0], [0, 1], [1, 0]]))
     >>> p.tolist(), inv.tolist()

@@ -1,6 +1,6 @@
 """Sizing: the lightest hollow section that meets the required safety factors.
 
-The closed-form checks of a trial model (``shaftfem.pipeline.closed_form_checks``: static Sy/σvm,
+The closed-form checks of a trial model (``shaftfem.assess.pipeline.closed_form_checks``: static Sy/σvm,
 fatigue, keys) are monotone in the section, so a bracketing root-find (Brent) on
 
     g(section) = min over the checks of FOS_i / required_i − 1
