@@ -20,8 +20,8 @@ from shaftfem import fe
 from shaftfem.beam.statics import solve_statics
 from shaftfem.fe import crosscheck
 from shaftfem.io.loadcase import load_model
-from shaftfem.io.stl import write_stl
-from shaftfem.io.vtu import write_vtu
+from shaftfem.output.stl import write_stl
+from shaftfem.output.vtu import write_vtu
 
 ROOT = Path(__file__).resolve().parents[1]
 

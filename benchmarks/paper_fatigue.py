@@ -21,7 +21,7 @@ from pathlib import Path
 from shaftfem.assess import fatigue, pipeline
 from shaftfem.io.loadcase import load_model
 from shaftfem.io.presets import preset
-from shaftfem.io.results import fatigue_json
+from shaftfem.output.results import fatigue_json
 
 ROOT = Path(__file__).resolve().parents[1]
 # (file, label, the paper's ANSYS FOS, the two states its runs cycled between)

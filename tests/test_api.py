@@ -7,7 +7,7 @@ from conftest import LOADCASES
 from helpers import base_case, run_cli, write_case
 
 import shaftfem
-from shaftfem.io.results import Result
+from shaftfem.output.results import Result
 
 SHIPPED = sorted(LOADCASES.glob("*.yaml"))
 WALL_CLOCK = ("timings_s", "files", "run")  # how long each stage took, where this run wrote its files, its id

@@ -90,7 +90,7 @@ def test_numbers_are_those_of_check(ran, checked):
 
 
 def test_compare_returns_the_results_it_summarizes(ran, checked_results):
-    from shaftfem.io.results import Result
+    from shaftfem.output.results import Result
     from shaftfem.studies.compare import compare, summarize
 
     _, _, cmp_file = ran

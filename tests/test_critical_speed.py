@@ -14,8 +14,8 @@ from helpers import base_case, write_case
 from shaftfem.beam import dynamics as D
 from shaftfem.beam.statics import solve_statics
 from shaftfem.io.loadcase import load_model
-from shaftfem.io.results import dynamics_json
 from shaftfem.model import Material, Segment, Shaft
+from shaftfem.output.results import dynamics_json
 
 STEEL = Material("steel", E=207e9, nu=0.292, Sut=400e6, Sy=300e6, density=7800.0)
 

@@ -20,7 +20,6 @@ from helpers import run_cli
 from shaftfem.assess import duty as D
 from shaftfem.assess import pipeline
 from shaftfem.io.loadcase import load_model
-from shaftfem.io.results import Result
 from shaftfem.model import (
     Case,
     Duty,
@@ -34,6 +33,7 @@ from shaftfem.model import (
     Shaft,
     Support,
 )
+from shaftfem.output.results import Result
 
 ASTM = [-2, 1, -3, 5, -1, 3, -4, 4, -2]
 

@@ -21,9 +21,9 @@ import pytest
 from shaftfem.assess import fatigue
 from shaftfem.fe.field import FEField
 from shaftfem.io.presets import preset
-from shaftfem.io.results import fatigue_json
 from shaftfem.model import Case, Finish, Keyseat, Load, Material, Model, Segment, Shaft, Support
 from shaftfem.model import FatigueSettings as Settings
+from shaftfem.output.results import fatigue_json
 from shaftfem.strength import notch, sn
 
 
@@ -205,7 +205,7 @@ def test_thin_ligament_takes_the_thin_wall_estimate_without_fe():
     FE the thin-wall estimate takes the charts' peak referred to the net section, never below the
     net section's own stress (issue 28: Kf on the net section counted the cut twice): max(Kf·σ_full,
     σ_net), max(Kfs·τ_full, τ_net) with the net section's weakest bending modulus and Bredt's
-    torsion of the ligament, derived here from assess.static.net_section; the charts on the full
+    torsion of the ligament, derived here from strength.section.net_section; the charts on the full
     section are kept beside it, and the method says the FE must confirm."""
     from shaftfem.assess.static import net_section
     from shaftfem.strength.section import section_moduli

@@ -13,8 +13,8 @@ import pytest
 
 from shaftfem.assess import fatigue
 from shaftfem.beam.statics import solve_statics
-from shaftfem.io.results import fatigue_json
 from shaftfem.model import FatigueSettings
+from shaftfem.output.results import fatigue_json
 from shaftfem.strength.support import fkm_support_factor
 
 

@@ -15,8 +15,8 @@ import trimesh
 from scipy.integrate import quad
 
 from shaftfem.fe import geometry as G
-from shaftfem.io.stl import write_stl
 from shaftfem.model import Case, Finish, Keyseat, Load, Material, Model, Segment, Shaft, Support
+from shaftfem.output.stl import write_stl
 
 STEEL = Material("steel", E=205e9, nu=0.29, Sut=400e6, Sy=300e6, density=7850)
 # segments: (x0, length, od, id, shoulder fillet into it)

@@ -1,7 +1,7 @@
 """The package's layering (pyproject.toml [tool.importlinter]) and its import hygiene.
 
-- lint-imports keeps the layers contract: cli > api > reporting > studies > io > assess > fe >
-  loads > beam > strength > model, each importing only the layers below it;
+- lint-imports keeps the layers contract: cli > api > reporting > studies > output > assess > io >
+  fe > loads > beam > strength > model, each importing only the layers below it;
 - no import cycle between any two modules of shaftfem, imports inside functions included;
 - no ``except ImportError`` (a guarded sibling import that carries on would hide a broken stage);
 - no private name (``_x``) imported from another shaftfem module.

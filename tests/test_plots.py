@@ -203,7 +203,7 @@ def test_surface_of_the_result_is_the_stress_vtu_surface(tmp_path, jackshaft_coa
     """The surface built from the Result's FE field (no file) is the one stress.vtu gives: same
     faces, points in mm, and the file's von Mises and fatigue fields under the file's names at
     the surface's nodes (the von Mises only there: NaN at the nodes inside)."""
-    from shaftfem.io.vtu import write_vtu
+    from shaftfem.output.vtu import write_vtu
 
     result = jackshaft_coarse
     write_vtu(tmp_path / "stress.vtu", result.model, result.fe_field, extra_point_data=result.fatigue.node_fields)

@@ -121,7 +121,7 @@ def test_warmup_waits_for_the_child_it_follows(tmp_path, monkeypatch):
     job.finish()
     assert seen == [True]
     assert os.listdir(tmp_path) == ["stl.txt"]
-    assert "shaftfem.reporting.pdf" in sys.modules and "shaftfem.io.vtu" in sys.modules
+    assert "shaftfem.reporting.pdf" in sys.modules and "shaftfem.output.vtu" in sys.modules
 
 
 def test_warmup_joined_before_its_child_ends_is_skipped(tmp_path, monkeypatch):

@@ -17,14 +17,13 @@ import math
 
 import pytest
 import yaml
+from conftest import LOADCASES
+from helpers import run_cli
 
 import shaftfem
 import shaftfem.studies.remedy as remedy
 from shaftfem.io.sweepdoc import resolved
 from shaftfem.reporting.layout import MARGIN, PAGE_H, PAGE_W
-
-from conftest import LOADCASES
-from helpers import run_cli
 
 CVT = LOADCASES / "cvt_rear_axle.yaml"
 

@@ -12,7 +12,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from shaftfem.io.presets import preset
-from shaftfem.io.results import curve_json
+from shaftfem.output.results import curve_json
 from shaftfem.strength import sn
 
 KPSI = sn.KPSI

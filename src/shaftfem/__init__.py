@@ -4,10 +4,10 @@
 >>> shaftfem.check("loadcases/jackshaft.yaml", fe=False).verdict
 'pass'
 """
+from shaftfem._version import __version__
 from shaftfem.api import check, load, report, start_figures
-from shaftfem.io.results import Result
-from shaftfem.io.version import __version__
 from shaftfem.model import InputError, InsufficientMemory, Model, OutputError, OutputLocked
+from shaftfem.output.results import Result
 
 __all__ = ["InputError", "InsufficientMemory", "Model", "OutputError", "OutputLocked", "Result", "__version__", "check",
            "load", "report", "start_figures"]

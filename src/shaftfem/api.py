@@ -11,11 +11,11 @@ from __future__ import annotations
 from pathlib import Path
 
 import shaftfem.assess.pipeline as pipeline
-import shaftfem.io.results as results
+import shaftfem.output.results as results
 from shaftfem.io.atomic import OutputSet
 from shaftfem.io.loadcase import load_model
-from shaftfem.io.results import Result
 from shaftfem.model import Model
+from shaftfem.output.results import Result
 
 
 def load(path) -> Model:
@@ -89,7 +89,7 @@ def check(model, fe: bool = True, mesh: str = "default", progress=None, on_stage
     hook = None if on_stage is None else (lambda name, a: on_stage(name, Result.of(a)))
     result = Result.of(pipeline.run(model, fe=fe, mesh=mesh, progress=progress, on_stage=hook))
     if remedies:
-        import shaftfem.studies.remedy as remedy   # scipy's optimizers only when asked
+        import shaftfem.studies.remedy as remedy  # scipy's optimizers only when asked
 
         result.remedies = remedy.remedies(result, progress=progress)
         result.remedies_status = "computed" if result.verdict == "fail" else "not needed"
@@ -195,8 +195,8 @@ def report(result: Result, out_dir, *, pdf: bool = True, plots: bool = True, fie
     """
     # the writers (matplotlib, meshio, trimesh: 0.8 s of imports) only when files are written
     import shaftfem.reporting.background as background
-    from shaftfem.io.stl import write_stl
-    from shaftfem.io.vtu import write_vtu
+    from shaftfem.output.stl import write_stl
+    from shaftfem.output.vtu import write_vtu
     from shaftfem.reporting.pdf import write_report
 
     out = Path(out_dir)

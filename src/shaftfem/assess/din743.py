@@ -35,11 +35,10 @@ import numpy as np
 
 import shaftfem.strength.din743 as din
 from shaftfem.assess.fatigue import candidate_cycles, cycle_states, section_cycle
-from shaftfem.assess.static import net_section
 from shaftfem.assess.verdict import Check
 from shaftfem.model import Din743Material, Din743Settings, FatigueSettings
 from shaftfem.strength.notch import SHARP_SHOULDER_R_OVER_D
-from shaftfem.strength.section import section_moduli
+from shaftfem.strength.section import net_section, section_moduli
 
 STANDARD = "DIN 743-1:2012-12, DIN 743-2:2012-12, DIN 743-3 (material data of the 2024-07 tables)"
 PRESS_FIT_BORE_RATIO_MAX = 0.5   # d_i/d above which a press fit's tested β are not taken (module doc)
@@ -75,7 +74,7 @@ class DinSection:
 
 @dataclass
 class Din743Result:
-    """The DIN 743 stage's output (io.results.din743_json is its results block)."""
+    """The DIN 743 stage's output (output.results.din743_json is its results block)."""
 
     settings: Din743Settings
     material: Din743Material

@@ -62,7 +62,6 @@ from dataclasses import dataclass, field
 import numpy as np
 
 import shaftfem.assess.local_strain as ls
-from shaftfem.assess.static import NetSection, net_section
 from shaftfem.fe.field import von_mises_coordinates
 from shaftfem.fe.geometry import FILLET, FILLET_END, KEYSEAT
 from shaftfem.fe.gradient import normal_gradient
@@ -81,7 +80,7 @@ from shaftfem.strength.notch import (
     neuber_q,
     shoulder_notch,
 )
-from shaftfem.strength.section import de_max_stress, de_stresses, section_moduli
+from shaftfem.strength.section import NetSection, de_max_stress, de_stresses, net_section, section_moduli
 from shaftfem.strength.sn import (
     MPA,
     Marin,
@@ -998,7 +997,7 @@ class _GradientSupport:
 
 @dataclass
 class FatigueResult:
-    """The fatigue stage's output, SI (:func:`shaftfem.io.results.fatigue_json` is its results block).
+    """The fatigue stage's output, SI (:func:`shaftfem.output.results.fatigue_json` is its results block).
 
     fos: min of the closed-form and FE safety factors; life_cycles: min life (inf = the
     equivalent amplitude is below the curve's endurance value everywhere). node_fields:

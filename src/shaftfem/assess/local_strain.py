@@ -31,8 +31,8 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.optimize import elementwise
 
-from shaftfem.assess.static import net_section
 from shaftfem.strength.hcm import local_loops
+from shaftfem.strength.section import net_section
 from shaftfem.strength.strainlife import (
     CyclicCurve,
     loop_life,

@@ -57,7 +57,6 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from functools import lru_cache
 
 import numpy as np
 from scipy.optimize import brentq
@@ -73,80 +72,13 @@ from shaftfem.fe.linearize import (
 )
 from shaftfem.model import FatigueSettings
 from shaftfem.strength.keys import flank_force
+from shaftfem.strength.section import NetSection, net_section
 
 EPS_ULTIMATE_STEEL = 0.05   # FKM ε_ertr, ductile steel
 MEMBRANE_LIMIT = 1.0        # × Sy: Pm ≤ S, S = Sy/n (ASME VIII-2 §5.2.2.4)
 BENDING_LIMIT = 1.5         # × Sy: PL + Pb ≤ 1.5·S (the rectangle's plastic shape factor)
 SHAKEDOWN_LIMIT = 2.0       # × Sy: ΔS ≤ S_PS = max(3·S, 2·Sy) (ASME VIII-2 §5.5.6.1)
 N_ANGLES = 36               # orientations of a rotating shaft's bending tried (10°)
-N_THETA, N_R = 720, 40      # polar grid of the net section (Z, Zp within 1e-3 of a 4x finer grid; tests)
-N_PHI = 90                  # bending directions tried over 180°
-
-
-@dataclass(frozen=True)
-class NetSection:
-    """A keyseated section (m, m², m³): area, weakest elastic modulus and plastic modulus of bending
-    over all directions, Bredt's A_m and the ligament t (tube) or the floor's core diameter (solid)."""
-
-    area: float
-    Z_min: float
-    Zp_min: float
-    A_m: float
-    t: float
-    d_core: float
-    hollow: bool
-
-    def torsion_stress(self, T: float) -> float:
-        """Shear of the remaining wall under T (Pa): Bredt τ = T/(2·A_m·t), or 16T/(π d_f³) solid."""
-        if self.hollow:
-            return abs(T) / (2 * self.A_m * self.t)
-        return 16 * abs(T) / (math.pi * self.d_core**3)
-
-    def plastic_torque(self, tau_y: float) -> float:
-        """Fully plastic torque (N·m): 2·A_m·t·τy, or π d_f³ τy / 12 solid."""
-        if self.hollow:
-            return 2 * self.A_m * self.t * tau_y
-        return math.pi * self.d_core**3 * tau_y / 12
-
-
-@lru_cache(maxsize=64)
-def net_section(od: float, id: float, width: float, depth: float, n_theta: int = N_THETA,
-                n_r: int = N_R) -> NetSection:
-    """The tube od/id less a keyseat ``width`` × ``depth`` (from the outer surface), on a polar grid.
-
-    >>> s = net_section(0.032, 0.025, 1e-6, 1e-6)   # a vanishing keyseat: the plain tube
-    >>> round(s.Z_min / (math.pi * (0.032**4 - 0.025**4) / (32 * 0.032)), 3)
-    1.0
-    """
-    Ro, Ri = od / 2, id / 2
-    dr = (Ro - Ri) / n_r
-    r = Ri + (np.arange(n_r) + 0.5) * dr
-    th = (np.arange(n_theta) + 0.5) * 2 * np.pi / n_theta
-    R, TH = np.meshgrid(r, th, indexing="ij")
-    y, z = R * np.cos(TH), R * np.sin(TH)            # keyseat centred on +y
-    cut = (np.abs(z) < width / 2) & (y > Ro - depth)
-    keep = ~cut
-    y, z, dA = y[keep], z[keep], (R * dr * 2 * np.pi / n_theta)[keep]
-    # the extreme fibres lie on the outer circle or at the keyseat's corners, not at cell centres
-    tb = np.linspace(0, 2 * np.pi, 4 * n_theta, endpoint=False)
-    by, bz = Ro * np.cos(tb), Ro * np.sin(tb)
-    on = ~((np.abs(bz) < width / 2) & (by > Ro - depth))
-    edge = math.sqrt(max(Ro**2 - (width / 2) ** 2, 0.0))
-    by = np.concatenate([by[on], [Ro - depth, Ro - depth, edge, edge]])
-    bz = np.concatenate([bz[on], [width / 2, -width / 2, width / 2, -width / 2]])
-    A = dA.sum()
-    yc, zc = (y * dA).sum() / A, (z * dA).sum() / A
-    Z, Zp = [], []
-    for phi in np.arange(N_PHI) * np.pi / N_PHI:     # bending about the axis at φ: distance d
-        d = (y - yc) * np.cos(phi) + (z - zc) * np.sin(phi)
-        c = np.abs((by - yc) * np.cos(phi) + (bz - zc) * np.sin(phi)).max()
-        Z.append((d**2 * dA).sum() / c)
-        order = np.argsort(d)
-        d0 = d[order][np.searchsorted(np.cumsum(dA[order]), A / 2)]   # the plastic neutral axis
-        Zp.append((np.abs(d - d0) * dA).sum())
-    t = (Ro - Ri) - depth
-    rm = (Ro + Ri) / 2
-    return NetSection(float(A), float(min(Z)), float(min(Zp)), math.pi * rm**2, t, od - 2 * depth, id > 0)
 
 
 @dataclass(frozen=True)

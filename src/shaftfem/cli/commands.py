@@ -13,6 +13,7 @@ import shaftfem.cli.compare as cli_compare
 import shaftfem.cli.size as cli_size
 import shaftfem.cli.sweep as cli_sweep
 import shaftfem.reporting.background as background
+from shaftfem._version import __version__
 from shaftfem.cli.common import (
     EXIT_CANNOT,
     EXIT_FAIL,
@@ -24,10 +25,9 @@ from shaftfem.cli.common import (
     outputs_note,
 )
 from shaftfem.io.materials import from_library, library_names
-from shaftfem.io.results import write
-from shaftfem.io.stl import write_stl
-from shaftfem.io.version import __version__
 from shaftfem.model import InsufficientMemory, OutputError, OutputLocked, interrupts
+from shaftfem.output.results import write
+from shaftfem.output.stl import write_stl
 from shaftfem.reporting.background import Background
 from shaftfem.reporting.early import Warmup
 from shaftfem.reporting.summary import summary_text

@@ -9,10 +9,10 @@ from __future__ import annotations
 import sys
 from pathlib import Path
 
+from shaftfem._version import __version__
 from shaftfem.cli.common import EXIT_INPUT, EXIT_OK, Progress, interrupt_note, load_or_report
 from shaftfem.io.atomic import OutputSet
 from shaftfem.io.sweepdoc import SWEEP_FILES, designs, parse_vary, write_outputs
-from shaftfem.io.version import __version__
 from shaftfem.studies.sweep import lightest_feasible, pareto_front, sweep
 
 

@@ -18,9 +18,9 @@ import math
 import re
 from pathlib import Path
 
+from shaftfem._version import __version__
 from shaftfem.io.atomic import OutputSet, atomic_write
 from shaftfem.io.reader import named_file
-from shaftfem.io.version import __version__
 from shaftfem.io.yamlfile import read_yaml
 from shaftfem.model import InputError, Problem
 

@@ -9,7 +9,6 @@ from __future__ import annotations
 import math
 from pathlib import Path
 
-from shaftfem.beam.dynamics import BEARING_SLOPE_LIMITS, bearing_type
 from shaftfem.io.reader import Reader, describe, fmt_mm, join, named_file
 from shaftfem.io.units import UnitProblem, shown, to_si
 from shaftfem.io.yamlfile import read_yaml
@@ -33,6 +32,7 @@ from shaftfem.model.vehicle import (
     Engine,
     Vehicle,
 )
+from shaftfem.strength.bearings import BEARING_SLOPE_LIMITS, bearing_type
 
 VEHICLE_KEYS = {"mass", "g", "rear_weight_fraction", "wheel_radius", "wheelbase", "cg_height",
                 "tyre_mu", "slip_ratio", "top_speed", "acceleration", "braking", "wheel_hubs",
@@ -61,7 +61,7 @@ CVT_RATIO_KEYS = {"max", "min"}
 
 
 def read_bearing_type(m: dict, path: str, r) -> str | None:
-    """``type`` of a bearing as Shigley's Table 7-2 names it (beam.dynamics.bearing_type: case,
+    """``type`` of a bearing as Shigley's Table 7-2 names it (strength.bearings.bearing_type: case,
     hyphens and underscores free), or None (absent, or a problem recorded at ``path.type``)."""
     if "type" not in m:
         return None

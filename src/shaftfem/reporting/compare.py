@@ -8,9 +8,9 @@ import textwrap
 from matplotlib.backends.backend_pdf import PdfPages
 
 import shaftfem.reporting.figures as plots
+from shaftfem._version import __version__
 from shaftfem.io.atomic import OutputSet
-from shaftfem.io.fmt import f2, f_fos, f_life
-from shaftfem.io.version import __version__
+from shaftfem.output.fmt import f2, f_fos, f_life
 from shaftfem.reporting.layout import MARGIN, PAGE_H, PAGE_W, Col, Doc, FigItem, Header
 
 # ---------------------------------------------------------------- outputs

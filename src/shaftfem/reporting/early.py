@@ -128,7 +128,7 @@ def _warm_up(after=None, stop=None) -> None:
 
         from matplotlib.figure import Figure
 
-        import shaftfem.io.vtu  # noqa: F401 - meshio, for the report's VTU
+        import shaftfem.output.vtu  # noqa: F401 - meshio, for the report's VTU
         import shaftfem.reporting.figures as plots
         import shaftfem.reporting.pdf  # noqa: F401
 

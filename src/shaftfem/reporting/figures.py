@@ -1,4 +1,4 @@
-"""Figures of a check's :class:`~shaftfem.io.results.Result`, for the report and for files.
+"""Figures of a check's :class:`~shaftfem.output.results.Result`, for the report and for files.
 
 Every figure is drawn from the Result's typed stage outputs (SI units; converted to display
 units, mm and MPa, only where a number is plotted or printed): no stage is re-run and no
@@ -30,15 +30,15 @@ from matplotlib.figure import Figure
 from matplotlib.patches import FancyArrowPatch, Polygon, Rectangle
 
 from shaftfem.fe.field import von_mises
-from shaftfem.io.fmt import f_fos, shown
-from shaftfem.io.fmt import fixed as fmt
-from shaftfem.io.vtu import read_vtu
+from shaftfem.output.fmt import f_fos, shown
+from shaftfem.output.fmt import fixed as fmt
+from shaftfem.output.vtu import read_vtu
 from shaftfem.strength.criteria import CRITERIA, mean_factor
 from shaftfem.strength.strainlife import damage_parameter_at, notch_range
 
 if TYPE_CHECKING:
     from shaftfem.assess.fatigue import SectionCheck
-    from shaftfem.io.results import Result
+    from shaftfem.output.results import Result
 
 # Okabe-Ito colours, ordered so that neighbours also differ in luminance; each has its own
 # dash pattern, so a greyscale print keeps the curves apart.

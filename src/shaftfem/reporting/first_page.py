@@ -11,7 +11,7 @@ import math
 
 from matplotlib.patches import FancyBboxPatch, Polygon, Rectangle
 
-from shaftfem.io.fmt import f_fos, f_g
+from shaftfem.output.fmt import f_fos, f_g
 from shaftfem.reporting.layout import FAIL_C, MARGIN, PAGE_H, PAGE_W, PASS_C, TEXT_W, Col, wrap_text
 from shaftfem.reporting.remedies import rows as remedy_rows
 

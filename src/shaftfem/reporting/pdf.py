@@ -1,12 +1,12 @@
-"""report.pdf: a self-contained shaft report made from a check's :class:`~shaftfem.io.results.Result`.
+"""report.pdf: a self-contained shaft report made from a check's :class:`~shaftfem.output.results.Result`.
 
 Layout (A4 portrait, one matplotlib Figure per page, written with PdfPages, so matplotlib is
 the only dependency): 1 summary and title block, 2 inputs, 3 results, 4 figures, 5 FE
 cross-check, 6 method notes, 7 warnings. Every number printed is read from the result's typed
 stage outputs (SI: m, Pa, N, N·m), turned into display units (mm, MPa) where it is formatted,
-by the ``f_*`` functions of :mod:`shaftfem.io.fmt`; nothing is recomputed here. Blocks whose
+by the ``f_*`` functions of :mod:`shaftfem.output.fmt`; nothing is recomputed here. Blocks whose
 numbers exist only in the results file's form (the S-N curve, the Marin factors, the critical
-speeds in rpm) are taken from the small serialisers of :mod:`shaftfem.io.results`.
+speeds in rpm) are taken from the small serialisers of :mod:`shaftfem.output.results`.
 The figures are also written one by one to ``<out>/plots/`` as vector PDF and 300 dpi PNG.
 
 Printed precision (what the report tests look for): safety factors 3 significant digits
@@ -28,8 +28,8 @@ from matplotlib.patches import FancyBboxPatch
 
 import shaftfem.reporting.figures as plots
 import shaftfem.reporting.first_page as first_page
-from shaftfem.io.fmt import f2, f_fos, f_g, f_int, f_life, f_mm, mm, mpa, shown
-from shaftfem.io.results import (
+from shaftfem.output.fmt import f2, f_fos, f_g, f_int, f_life, f_mm, mm, mpa, shown
+from shaftfem.output.results import (
     Result,
     curve_json,
     din743_json,
@@ -41,8 +41,6 @@ from shaftfem.io.results import (
     mesh_facts,
     support_json,
 )
-from shaftfem.io.version import __version__
-from shaftfem.model.hooks import checkpoint
 from shaftfem.reporting.background import Background, forking
 from shaftfem.reporting.layout import (
     BOTTOM,
@@ -67,7 +65,7 @@ SHAFT_CAPTION = "Shaft drawn to scale with its keyseats, bearings and loads."
 _n = shown   # a number as the report prints it: inf 'infinite', NaN None (printed '-'), -0.0 as 0.0
 
 
-_mpa, _mm = mpa, mm   # Pa -> MPa, m -> mm as the outputs show them (io.fmt)
+_mpa, _mm = mpa, mm   # Pa -> MPa, m -> mm as the outputs show them (output.fmt)
 
 
 def _finish_text(fin) -> str:

@@ -1,4 +1,4 @@
-"""Plain-text summary of a :class:`~shaftfem.io.results.Result` (what `shaftfem check` prints).
+"""Plain-text summary of a :class:`~shaftfem.output.results.Result` (what `shaftfem check` prints).
 
 It reads the typed outputs (SI) and converts to display units only where it formats:
 
@@ -23,7 +23,7 @@ from __future__ import annotations
 
 import math
 
-from shaftfem.io.results import Result
+from shaftfem.output.results import Result
 from shaftfem.reporting.remedies import remedy_lines
 
 MPA = 1.0e6

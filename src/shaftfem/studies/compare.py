@@ -22,9 +22,9 @@ import numpy as np
 
 import shaftfem.assess.pipeline as pipeline
 import shaftfem.studies.remedy as remedy
-from shaftfem.io.fmt import f_fos
-from shaftfem.io.remedies import remedies_json
-from shaftfem.io.results import MPA, Result, decimals, file_sha256, significant, whole_cycles
+from shaftfem.output.fmt import f_fos
+from shaftfem.output.remedies import remedies_json
+from shaftfem.output.results import MPA, Result, decimals, file_sha256, significant, whole_cycles
 
 SCHEMA = "shaftfem-compare/1"
 
@@ -55,11 +55,11 @@ def _num(v):
 
 
 # The record's numbers are those of the design's results.json (schema shaftfem-results/1, file
-# units), rounded as that file rounds them (io.results): 6 significant digits, the fatigue block's
+# units), rounded as that file rounds them (output.results): 6 significant digits, the fatigue block's
 # lives to whole cycles and its positions and strengths to 3 decimals; inf as 'infinite'.
 
 def summarize(result: Result, source: str) -> dict:
-    """The comparison record of one design, from its :class:`~shaftfem.io.results.Result`."""
+    """The comparison record of one design, from its :class:`~shaftfem.output.results.Result`."""
     m, a = result.model, result
     chk = {c.name: {"fos": significant(c.fos), "required": c.required} for c in a.checks}
     keys = [c.fos for c in a.checks if c.name.startswith("key ")]
@@ -119,7 +119,7 @@ def summarize(result: Result, source: str) -> dict:
 
 
 def remedy_summary(result: Result) -> dict:
-    """``remedies`` (the results file's remedies[], io.remedies) and ``remedy``: the all-checks
+    """``remedies`` (the results file's remedies[], output.remedies) and ``remedy``: the all-checks
     remedy's change, FOS, mass and mass change (None where there is none); ``remedies_status``."""
     rs, status = remedies_json(result, significant)
     every = next((r for r in rs if r["check"] == "all"), None)
@@ -221,7 +221,7 @@ def _life(v) -> str:
 def compare(paths: list[Path], models: list, fe: bool = False, mesh: str = "default", progress=None,
             remedies: bool = False):
     """Run every design (models: validated Model per path) through the pipeline of `shaftfem check`;
-    returns (the comparison record, the designs' :class:`~shaftfem.io.results.Result`). With
+    returns (the comparison record, the designs' :class:`~shaftfem.output.results.Result`). With
     ``remedies`` each failing design's remedies too (studies.remedy; ``remedies`` and ``remedy``
     of its record)."""
     designs, full = [], []

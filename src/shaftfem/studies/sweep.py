@@ -26,10 +26,10 @@ import numpy as np
 
 import shaftfem.assess.pipeline as pipeline
 from shaftfem.io.loadcase import parse_model
-from shaftfem.io.results import Result, significant, write
 from shaftfem.io.sweepdoc import design_hash, designs, read_cached, write_cached
 from shaftfem.model import InputError, interrupts
 from shaftfem.model.hooks import checkpoint
+from shaftfem.output.results import Result, significant, write
 
 FE_WORKER_GB = 4.0     # one FE check at the default mesh, with margin (CVT axle: 2.45 GB peak, benchmarks/README.md)
 CF_WORKER_GB = 0.5     # a closed-form check

@@ -14,14 +14,14 @@ from pathlib import Path
 
 import numpy as np
 
+from shaftfem._version import __version__
 from shaftfem.assess.din743 import STANDARD as DIN743_STANDARD
 from shaftfem.assess.din743 import surface_rz
 from shaftfem.assess.local_strain import SN_FLOOR
 from shaftfem.assess.pipeline import Assessment
 from shaftfem.io.atomic import atomic_write
-from shaftfem.io.fmt import mm, mpa, shown
-from shaftfem.io.remedies import remedies_json
-from shaftfem.io.version import __version__
+from shaftfem.output.fmt import mm, mpa, shown
+from shaftfem.output.remedies import remedies_json
 from shaftfem.strength.din743 import K1, K1_equation
 
 SCHEMA = "shaftfem-results/1"
@@ -46,12 +46,12 @@ def significant(x, nd: int = 6):
 
 
 def _mm(x):
-    """m -> mm (io.fmt.mm), to the results file's significant digits."""
+    """m -> mm (output.fmt.mm), to the results file's significant digits."""
     return significant(mm(x))
 
 
 def _mpa(x):
-    """Pa -> MPa (io.fmt.mpa), to the results file's significant digits."""
+    """Pa -> MPa (output.fmt.mpa), to the results file's significant digits."""
     return significant(mpa(x))
 
 
@@ -233,7 +233,7 @@ class Result(Assessment):
     files: dict = field(default_factory=dict)  # kind -> path of every output written
     run: dict = field(default_factory=dict)    # {"id", "files"} of the output set written (io.atomic)
     remedies: list = field(default_factory=list)   # studies.remedy.Remedy: what passes the failing checks
-    remedies_status: str = "skipped"               # computed | not needed | skipped (io.remedies)
+    remedies_status: str = "skipped"               # computed | not needed | skipped (output.remedies)
 
     @classmethod
     def of(cls, a: Assessment, source=None) -> "Result":

@@ -24,7 +24,7 @@ import math
 
 def remedy_json(r, base_mass: float, significant) -> dict:
     """One remedy (studies.remedy.Remedy, SI) in file units; ``significant`` rounds a number as
-    the results file does (io.results.significant)."""
+    the results file does (output.results.significant)."""
     def _value(v):
         return significant(v * 1e3) if isinstance(v, float) else v
 
