@@ -5,9 +5,9 @@
 'pass'
 """
 from shaftfem._version import __version__
-from shaftfem.api import check, load, report, start_figures
+from shaftfem.api import check, compare, load, report, size, start_figures, sweep
 from shaftfem.model import InputError, InsufficientMemory, Model, OutputError, OutputLocked
 from shaftfem.output.results import Result
 
 __all__ = ["InputError", "InsufficientMemory", "Model", "OutputError", "OutputLocked", "Result", "__version__", "check",
-           "load", "report", "start_figures"]
+           "compare", "load", "report", "size", "start_figures", "sweep"]

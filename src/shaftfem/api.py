@@ -1,4 +1,5 @@
-"""The Python API: load a load-case file, check it, write its report.
+"""The Python API: load a load-case file, check it, write its report; size a section, compare
+designs, sweep varied inputs (what the commands of the same names do, without their files).
 
 >>> import shaftfem
 >>> model = shaftfem.load("loadcases/jackshaft.yaml")
@@ -12,8 +13,12 @@ from pathlib import Path
 
 import shaftfem.assess.pipeline as pipeline
 import shaftfem.output.results as results
+import shaftfem.studies.compare as compare_study
+import shaftfem.studies.sizing as sizing
+import shaftfem.studies.sweep as sweep_study
 from shaftfem.io.atomic import OutputSet
 from shaftfem.io.loadcase import load_model
+from shaftfem.io.sweepdoc import parse_vary
 from shaftfem.model import Model
 from shaftfem.output.results import Result
 
@@ -233,3 +238,94 @@ def report(result: Result, out_dir, *, pdf: bool = True, plots: bool = True, fie
         if outs.state != "committed":
             outs.abort()
     return dict(result.files)
+
+
+def _model(model) -> Model:
+    return model if isinstance(model, Model) else load(model)
+
+
+def size(model, target_fos=None, **kw) -> sizing.SizingResult:
+    """The lightest uniform tube that meets the safety factors (``shaftfem size``).
+
+    Parameters
+    ----------
+    model : Model or str or path-like
+        A validated model, or the path of a load-case file.
+    target_fos : float or dict, optional
+        One FOS for every check, {check: FOS}, or None (the file's ``required_fos``).
+    **kw
+        As :func:`shaftfem.studies.sizing.size`: ``vary`` ("od", "id", "both"), ``k`` (id/od),
+        ``checks``, ``criterion``, ``catalogue``, ``confirm_fe``, ``mesh`` ...
+
+    Returns
+    -------
+    SizingResult
+        ``od``, ``id`` (m), ``fos`` per check, ``mass`` (kg), what limits it.
+
+    Examples
+    --------
+    The manual axle's 35 mm tube with the largest bore that keeps a static FOS of 1.5:
+
+    >>> r = size("loadcases/manual_rear_axle.yaml", target_fos=1.5, vary="id", checks=("static",))
+    >>> round(r.od * 1e3, 1), 27.5 < r.id * 1e3 < 28.0, r.fos["static"] >= 1.5
+    (35.0, True, True)
+    """
+    return sizing.size(_model(model), target_fos=target_fos, **kw)
+
+
+def compare(paths, fe: bool = False, mesh: str = "default", progress=None) -> dict:
+    """Designs side by side (``shaftfem compare``): each file through :func:`check`.
+
+    Parameters
+    ----------
+    paths : list of str or path-like
+        Two or more load-case files.
+    fe, mesh, progress
+        As :func:`check` (the closed form alone by default, as the command).
+
+    Returns
+    -------
+    dict
+        The comparison record the command writes as compare.json: ``designs`` (one summary each,
+        in order) and ``answer`` (which is lighter, which is stronger, by how much).
+
+    Examples
+    --------
+    >>> c = compare(["loadcases/manual_rear_axle.yaml", "loadcases/cvt_rear_axle.yaml"])
+    >>> [d["verdict"] for d in c["designs"]]
+    ['fail', 'fail']
+    """
+    paths = [Path(p) for p in paths]
+    record, _ = compare_study.compare(paths, [load(p) for p in paths], fe=fe, mesh=mesh, progress=progress)
+    return record
+
+
+def sweep(path, vary, fe: bool = False, mesh: str = "default", **kw) -> sweep_study.SweepResult:
+    """Every combination of varied inputs (``shaftfem sweep``), one check each.
+
+    Parameters
+    ----------
+    path : str or path-like
+        The load-case file the designs vary.
+    vary : list of str
+        ``--vary`` specs: ``"od=30:34:2"`` (start:stop:step, mm) or ``"od=30,32"``, a key path of the
+        file for any other input.
+    fe, mesh
+        As :func:`check`.
+    **kw
+        As :func:`shaftfem.studies.sweep.sweep`: ``workers``, ``out`` (its cache folder) ...
+
+    Returns
+    -------
+    SweepResult
+        ``rows`` (one per design, in the order of the product) and how many came from the cache.
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> with tempfile.TemporaryDirectory() as tmp:
+    ...     res = sweep("loadcases/cvt_rear_axle.yaml", ["od=32,34"], workers=1, out=tmp)
+    >>> [r["values"] for r in res.rows]
+    [{'od': 32.0}, {'od': 34.0}]
+    """
+    return sweep_study.sweep(Path(path), [parse_vary(v) for v in vary], fe=fe, mesh=mesh, **kw)
