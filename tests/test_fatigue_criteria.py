@@ -1,5 +1,5 @@
 """Mean-stress criteria, DE shaft equations and the key fatigue check (shaftfem.strength.criteria,
-shaftfem.assess.fatigue).
+shaftfem.strength.keys).
 
 Sources: Shigley 8th ed. Problem 7-1 (solutions manual: d = 1.016 / 1.012 / 1.090 / 1.073 in
 for DE-Gerber / DE-elliptic / DE-Soderberg / DE-Goodman); Shigley Problem 6-13 figures
@@ -12,9 +12,8 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from scipy.optimize import brentq
 
-from shaftfem.assess import fatigue
 from shaftfem.model import Material
-from shaftfem.strength import criteria, section, sn
+from shaftfem.strength import criteria, keys, section, sn
 
 KPSI = sn.KPSI
 IN = 0.0254
@@ -126,13 +125,13 @@ def test_key_fatigue_torsional_endurance():
     # SS 304-like key: Sut 515, Sy 205 MPa, cold-drawn, 50 % reliability, kb = 1 (see docstring)
     m = Material(name="k", E=193e9, nu=0.29, Sut=515e6, Sy=205e6, density=8000.0)
     Sse = sn.surface_factor(515e6, "cold-drawn") * 0.59 * 0.5 * 515e6       # kc 0.59 torsion (eq. 6-26)
-    kf = fatigue.key_fatigue(20e6, 0.0, m)
+    kf = keys.key_fatigue(20e6, 0.0, m)
     assert kf.Sse == pytest.approx(Sse, rel=1e-12)
     assert kf.fos == pytest.approx(Sse / 20e6, rel=1e-12)
     # Goodman in shear with Ssu = 0.67 Sut; Soderberg with Ssy = 0.577 Sy
-    assert fatigue.key_fatigue_fos(20e6, 30e6, m) == pytest.approx(1 / (20e6 / Sse + 30e6 / (0.67 * 515e6)))
-    assert fatigue.key_fatigue_fos(20e6, 30e6, m, "soderberg") == pytest.approx(
+    assert keys.key_fatigue_fos(20e6, 30e6, m) == pytest.approx(1 / (20e6 / Sse + 30e6 / (0.67 * 515e6)))
+    assert keys.key_fatigue_fos(20e6, 30e6, m, "soderberg") == pytest.approx(
         1 / (20e6 / Sse + 30e6 / (0.577 * 205e6)))
     assert kf.fos_yield == pytest.approx(0.577 * 205e6 / 20e6)
     # reliability lowers the endurance by ke (Table 6-5: 99 % -> 0.814)
-    assert fatigue.key_fatigue(20e6, 0.0, m, reliability=0.99).Sse == pytest.approx(0.814 * Sse, rel=1e-3)
+    assert keys.key_fatigue(20e6, 0.0, m, reliability=0.99).Sse == pytest.approx(0.814 * Sse, rel=1e-3)

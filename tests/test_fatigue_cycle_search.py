@@ -80,7 +80,7 @@ def test_fe_pair_pruning_is_exact(monkeypatch):
     model = make_model(fatigue_settings=FatigueSettings(cycle=None), fy2=-300.0, t2=-40.0)
     field = synthetic_field(model, STATIONS, n_phi=24)
     fast = fatigue.evaluate(model, FakeStatics(model), field).fe
-    monkeypatch.setattr(fatigue, "PRUNE_PAIRS", False)
+    monkeypatch.setattr(fatigue.surface, "PRUNE_PAIRS", False)
     full = fatigue.evaluate(model, FakeStatics(model), field).fe
     assert fast.fos == pytest.approx(full.fos, rel=1e-12) and fast.cycle == full.cycle
     assert fast.life == pytest.approx(full.life, rel=1e-12)

@@ -28,7 +28,7 @@ def test_chord_matches_brute_force(k):
     n = 6
     a, b, c = (rng.normal(size=(n, k, 6)) for _ in range(3))
     a *= rng.uniform(0.2, 2.0, size=(n, k, 1))
-    p, q, vmax = fatigue._chord_rotating(a, b, c)
+    p, q, vmax = fatigue.chord_rotating(a, b, c)
     got = np.linalg.norm(p - q, axis=1)
     for m in range(n):
         ref, ref_max = brute_chord(a[m], b[m], c[m])
@@ -42,7 +42,7 @@ def test_single_ellipse_major_axis():
     a = np.array([[[0, 0, 0, 0, 0, 5.0]]])
     b = np.array([[[3.0, 0, 0, 0, 0, 0]]])
     c = np.array([[[0, 1.5, 0, 0, 0, 0]]])
-    p, q, _ = fatigue._chord_rotating(a, b, c)
+    p, q, _ = fatigue.chord_rotating(a, b, c)
     assert np.linalg.norm(p - q) == pytest.approx(6.0)
     assert (p + q) / 2 == pytest.approx(a[0])
 
@@ -57,7 +57,7 @@ def test_vm_coords_norm_is_von_mises():
 
 def test_static_chord_and_steady_state():
     P = np.array([[[1.0, 0, 0, 0, 0, 0], [0, 0, 0, 2.0, 0, 0], [0.5, 0, 0, 0, 0, 0]]])
-    p, q = fatigue._chord_static(P)
+    p, q = fatigue.chord_static(P)
     assert np.linalg.norm(p - q) == pytest.approx(math.sqrt(5.0))
-    p, q = fatigue._chord_static(P[:, :1])
+    p, q = fatigue.chord_static(P[:, :1])
     assert np.linalg.norm(p - q) == 0.0

@@ -62,8 +62,8 @@ def test_key_fatigue_where_the_torque_alternates(tmp_path):
     from conftest import LOADCASES
     from helpers import check_json
 
-    from shaftfem.assess.fatigue import key_fatigue_fos
     from shaftfem.io.materials import from_library
+    from shaftfem.strength.keys import key_fatigue_fos
 
     rc, res = check_json(LOADCASES / "cvt_rear_axle.yaml", tmp_path)
     kf = res["keys"]["disc keys"]["fatigue"]

@@ -23,9 +23,9 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-from shaftfem.assess.fatigue import candidate_cycles, cycle_states, key_fatigue
+from shaftfem.assess.fatigue import candidate_cycles, cycle_states
 from shaftfem.model import FatigueSettings, Key, Model
-from shaftfem.strength.keys import bearing_length, key_form, keys_carrying, signed_key_torque
+from shaftfem.strength.keys import bearing_length, key_fatigue, key_form, keys_carrying, signed_key_torque
 
 SSY_FACTOR = 0.577  # Ssy/Sy, distortion energy
 PAPER_CRUSH_FACTOR = 1.5  # the paper's crushing allowable 1.5·Sy (DIGEST, shaft 1 keys)

@@ -28,6 +28,8 @@ from matplotlib.patches import FancyBboxPatch
 
 import shaftfem.reporting.figures as plots
 import shaftfem.reporting.first_page as first_page
+from shaftfem._version import __version__
+from shaftfem.model.hooks import checkpoint
 from shaftfem.output.fmt import f2, f_fos, f_g, f_int, f_life, f_mm, mm, mpa, shown
 from shaftfem.output.results import (
     Result,

@@ -4,11 +4,14 @@ DIN 6885-1 (1968-08), "Drive type fastening without taper action; parallel keys,
 pattern": key width b × height h, shaft keyway depth t1 and hub keyway depth t2 by shaft diameter
 (the values as tabulated, for instance, in Siemens MD 31.1 (2016) p. 7/3 for d > 38 mm).
 Forms: A round ends, B square ends, C one round and one square end; the length that bears load
-is l − b (A), l (B), l − b/2 (C).
+is l − b (A), l (B), l − b/2 (C). A key's shear fatigue (:func:`key_fatigue`, Shigley 9th ed.).
 """
 from __future__ import annotations
 
 from dataclasses import dataclass
+
+from shaftfem.strength.criteria import criterion_fos, langer_fos
+from shaftfem.strength.sn import Marin, ShigleyCurve, fatigue_strength_fraction, marin_factors
 
 # (d above mm, d up to mm, b, h, t1, t2), mm
 DIN6885_1 = (
@@ -136,3 +139,45 @@ def flank_force(model, keyseat, case) -> float:
         l_b = bearing_length(keyseat.length, keyseat.width, key_form(key, keyseat))
         return 2 * abs(signed_key_torque(model, key, case)) * share / (d * l_b)
     return 0.0
+
+
+# ---------------------------------------------------------------- key fatigue
+
+@dataclass(frozen=True)
+class KeyFatigue:
+    """Key shear fatigue check (Pa): torsional endurance Sse, Ssu = 0.67 Sut, Ssy = 0.577 Sy."""
+
+    fos: float
+    fos_yield: float
+    Sse: float
+    Ssf: float
+    Ssu: float
+    Ssy: float
+    criterion: str
+    marin: Marin
+
+
+def key_fatigue(tau_a, tau_m, material, criterion: str = "goodman", *, surface: str = "cold-drawn",
+                reliability: float = 0.5, kd: float = 1.0, temperature: float | None = None,
+                kf_misc: float = 1.0, kb: float = 1.0, design_life: float = 1.0e6) -> KeyFatigue:
+    """Fatigue check of a key whose shear stress alternates (τa, τm in Pa).
+
+    Torsional endurance Sse = ka·kb·kc·kd·ke·kf·S'e with kc = 0.59 (eq. 6-26, torsion alone);
+    Ssu = 0.67·Sut (section 6-13), Ssy = 0.577·Sy; criteria as :func:`criterion_fos` in
+    shear terms. kb defaults to 1: a key is not a rotating round bar, and for keys below
+    7.6 mm equivalent diameter eq. 6-20 would give kb > 1 (kb = 1 is conservative).
+    Below 1e6 cycles the strength follows Shigley's line with Ssu in place of Sut (approximate).
+    """
+    marin = marin_factors(material.Sut, surface, 0.0, reliability, kd=kd, temperature=temperature,
+                          kf_misc=kf_misc, load="torsion", kb=kb)
+    Ssu, Ssy, Sse = 0.67 * material.Sut, 0.577 * material.Sy, marin.Se
+    Ssf = Sse if design_life >= 1e6 else float(
+        ShigleyCurve(Sut=Ssu, Se=Sse, f=fatigue_strength_fraction(material.Sut)).strength(design_life))
+    fos = float(criterion_fos(tau_a, tau_m, Ssf, Ssu, Ssy, criterion))
+    return KeyFatigue(fos=fos, fos_yield=float(langer_fos(tau_a, tau_m, Ssy)), Sse=Sse, Ssf=Ssf, Ssu=Ssu,
+                      Ssy=Ssy, criterion=criterion, marin=marin)
+
+
+def key_fatigue_fos(tau_a, tau_m, material, criterion: str = "goodman", **kw) -> float:
+    """Safety factor of a key in alternating shear (see :func:`key_fatigue` for keywords)."""
+    return key_fatigue(tau_a, tau_m, material, criterion, **kw).fos

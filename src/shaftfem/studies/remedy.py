@@ -16,7 +16,7 @@ no FOS below is estimated, each is the re-run check's. The kinds of change:
 - a key group: the key length (its keyseats' length) that passes shear and crushing on both
   sides (shaft and hub), the DIN 6885-1 key of the shaft diameter where its keyseat fits the
   wall, or the weakest library key material that passes;
-- the bearing type of Shigley's Table 7-2 (beam.dynamics.BEARING_SLOPE_LIMITS) with the smallest
+- the bearing type of Shigley's Table 7-2 (strength.bearings.BEARING_SLOPE_LIMITS) with the smallest
   slope limit that accepts the slope, on every support;
 - the shaft material: the library grade of the lowest Sut that passes.
 
@@ -39,12 +39,20 @@ from scipy.optimize import brentq
 
 import shaftfem.assess.pipeline as pipeline
 from shaftfem.fe.mesh import FoldedMesh
-from shaftfem.beam.dynamics import BEARING_SLOPE_LIMITS
 from shaftfem.io.catalogue import load_catalogue
 from shaftfem.io.materials import from_library, library_names
 from shaftfem.model import InsufficientMemory, Model
+from shaftfem.strength.bearings import BEARING_SLOPE_LIMITS
 from shaftfem.strength.keys import din6885_key
-from shaftfem.studies.sizing import HUB_OD_RATIO, MIN_LIGAMENT, SizingError, mass, min_ligament_of, uniform_section, with_section
+from shaftfem.studies.sizing import (
+    HUB_OD_RATIO,
+    MIN_LIGAMENT,
+    SizingError,
+    mass,
+    min_ligament_of,
+    uniform_section,
+    with_section,
+)
 
 FE_MESH = "coarse"        # the FE confirmation's mesh preset
 FE_CONFIRMATIONS = 2      # at most this many FE solves confirm the all-checks remedy
@@ -395,7 +403,7 @@ class _Remedies:
     # ------------------------------------------------------------ bearings
     def bearing(self, check, names=None, fixed=None):
         fixed, names = fixed or {}, names or [check]
-        for btype, (lo, hi) in sorted(BEARING_SLOPE_LIMITS.items(), key=lambda kv: kv[1][1]):
+        for btype, (_lo, hi) in sorted(BEARING_SLOPE_LIMITS.items(), key=lambda kv: kv[1][1]):
             v = fixed | {f"supports[{i}].type": btype for i in range(len(self.model.supports))}
             if all((s.type == btype) for s in self.model.supports):
                 continue
