@@ -137,6 +137,78 @@ def start_figures(result: Result, *, png: bool = False, folder=None):
     return EarlyFigures(result, png=png, folder=folder)
 
 
+def check_and_report(model, out_dir, *, fe: bool = True, mesh: str = "default", pdf: bool = True,
+                     png: bool = False, progress=None, command: str | None = None, on_open=None,
+                     remedies: bool = False) -> Result:
+    """:func:`check` and :func:`report` arranged as ``shaftfem check`` runs them: the output folder
+    is locked from the start, the STL is written in a child beside the FE stage, the report's
+    imports warm up beside the meshing, and the figures the FE stage fixes are drawn beside the
+    fatigue stage (:func:`start_figures`); every file is published at the end, all or none.
+
+    Parameters
+    ----------
+    model : Model or str or path-like
+        A validated model, or the path of a load-case file.
+    out_dir : path-like
+        The output folder (results.json, report.pdf, plots/, and with FE the VTU and STL).
+    fe, mesh, progress
+        As :func:`check`.
+    pdf, png
+        As :func:`report` (``pdf=False``: results.json and the fields only, as ``--no-report``).
+    command : str, optional
+        The command line the output set's record names.
+    on_open : callable, optional
+        ``on_open(output_set)`` once the folder is locked (the CLI registers what a signal leaves).
+    remedies : bool
+        As :func:`check`: each failing check's remedies and the all-checks remedy.
+
+    Returns
+    -------
+    Result
+        As :func:`check`; ``files`` lists what was written.
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> r = check_and_report("loadcases/jackshaft.yaml", tempfile.mkdtemp(), fe=False, pdf=False)
+    >>> r.verdict, sorted(r.files)[:1]
+    ('pass', ['results'])
+    """
+    from shaftfem.output.stl import write_stl
+    from shaftfem.reporting.background import Background, stop_all
+    from shaftfem.reporting.early import Warmup
+
+    model = model if isinstance(model, Model) else load(model)
+    say = progress or (lambda msg: None)
+    out = Path(out_dir)
+    with output_set(out, command=command or "shaftfem.check_and_report") as outs:
+        if on_open is not None:
+            on_open(outs)
+        outs.on_abort(stop_all)      # the STL's and the figures' children first
+        # the STL needs only the model: written beside the FE stage's single-threaded parts
+        stl = Background(write_stl, model, outs.path("shaft.stl")) if fe else None
+        # after the fork above: the report's imports and matplotlib's first use beside the meshing,
+        # once the STL is written
+        warm = Warmup(after=stl) if pdf else None
+        early = []   # the figures the FE stage fixes, drawn beside the fatigue stage
+
+        def on_stage(name, partial):
+            if name == "fe" and warm is not None:
+                warm.join()
+                early.append(start_figures(partial, png=png, folder=outs.staging / ".early"))
+
+        result = check(model, fe=fe, mesh=mesh, progress=progress, on_stage=on_stage, remedies=remedies)
+        if pdf:
+            say("report: plots and report.pdf")
+        if stl is not None:
+            result.files["stl"] = out / "shaft.stl"
+        if warm is not None:
+            warm.join()
+        report(result, out, pdf=pdf, png=png, stl=stl is None, early=next(iter(early), None), outputs=outs,
+               wait=[stl] if stl is not None else [])
+    return result
+
+
 def output_set(out_dir, command: str = "shaftfem.report") -> OutputSet:
     """An :class:`~shaftfem.io.atomic.OutputSet` for a check's files in ``out_dir`` (not yet
     opened): :func:`report` makes one itself; ``shaftfem check`` opens it before the FE stage

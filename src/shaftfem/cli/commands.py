@@ -12,7 +12,6 @@ import shaftfem.cli.common as common
 import shaftfem.cli.compare as cli_compare
 import shaftfem.cli.size as cli_size
 import shaftfem.cli.sweep as cli_sweep
-import shaftfem.reporting.background as background
 from shaftfem._version import __version__
 from shaftfem.cli.common import (
     EXIT_CANNOT,
@@ -27,9 +26,6 @@ from shaftfem.cli.common import (
 from shaftfem.io.materials import from_library, library_names
 from shaftfem.model import InsufficientMemory, OutputError, OutputLocked, interrupts
 from shaftfem.output.results import write
-from shaftfem.output.stl import write_stl
-from shaftfem.reporting.background import Background
-from shaftfem.reporting.early import Warmup
 from shaftfem.reporting.summary import summary_text
 
 
@@ -128,36 +124,13 @@ def cmd_check(args) -> int:
     model = load_or_report(args.file)
     if model is None:
         return EXIT_INPUT
-    say = Progress(args.quiet)
     out = args.out or Path("reports") / args.file.stem
-    # the folder is locked from here (a second check on it is refused at once); every file goes
-    # into its staging folder and is published with results.json last (io.atomic)
-    with api.output_set(out, command=f"shaftfem check {args.file}") as outs:
-        outputs_note(outs)
-        outs.on_abort(background.stop_all)      # the STL's and the figures' children first
-        # the STL needs only the model: written beside the FE stage's single-threaded parts
-        stl = Background(write_stl, model, outs.path("shaft.stl")) if not args.no_fe else None
-        # after the fork above: the report's imports and matplotlib's first use beside the meshing,
-        # once the STL is written
-        warm = Warmup(after=stl) if not args.no_report else None
-        early = []   # the figures the FE stage fixes, drawn beside the fatigue stage
-
-        def on_stage(name, partial):
-            if name == "fe" and not args.no_report:
-                warm.join()
-                early.append(api.start_figures(partial, png=args.png, folder=outs.staging / ".early"))
-
-        result = api.check(model, fe=not args.no_fe, mesh=args.mesh, progress=say, on_stage=on_stage,
-                           remedies=common.remedies_wanted(args.no_remedy))
-        result.source = args.file
-        if say and not args.no_report:
-            say("report: plots and report.pdf")
-        if stl is not None:
-            result.files["stl"] = out / "shaft.stl"
-        if warm is not None:
-            warm.join()
-        api.report(result, out, pdf=not args.no_report, png=args.png, stl=stl is None,
-                   early=next(iter(early), None), outputs=outs, wait=[stl] if stl is not None else [])
+    # the folder is locked from the start (a second check on it is refused at once); every file is
+    # published with results.json last (io.atomic)
+    result = api.check_and_report(model, out, fe=not args.no_fe, mesh=args.mesh, pdf=not args.no_report,
+                                  png=args.png, progress=Progress(args.quiet), command=f"shaftfem check {args.file}",
+                                  on_open=outputs_note, remedies=common.remedies_wanted(args.no_remedy))
+    result.source = args.file
     res = result.to_dict()
     if args.json:
         write(res, args.json)
