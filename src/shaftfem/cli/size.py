@@ -8,7 +8,6 @@ from __future__ import annotations
 import json
 import math
 import sys
-from dataclasses import replace
 from pathlib import Path
 
 import shaftfem.studies.sizing as sizing
@@ -69,10 +68,7 @@ def run(args) -> int:
             return _fail("give --target-fos or --allowable-stress, not both", EXIT_INPUT)
         criterion = args.criterion or "mnst"
         checks = checks if args.checks else ("static",)
-        target = {"static": model.material.Sy / (args.allowable_stress * 1e6)}
-        for c in checks:
-            if c != "static":
-                target[c] = getattr(model.required_fos, c)
+        target = sizing.allowable_stress_targets(model, args.allowable_stress * 1e6, checks)
     if target is not None and not isinstance(target, dict) and not target > 0:
         return _fail("--target-fos must be positive", EXIT_INPUT)
     if args.k is not None and not 0 <= args.k < 1:
@@ -82,8 +78,7 @@ def run(args) -> int:
         missing = [c for c in names if c not in model.cases]
         if missing:
             return _fail(f"--cases: no case {', '.join(missing)} (cases: {', '.join(model.cases)})", EXIT_INPUT)
-        model = replace(model, cases={c: model.cases[c] for c in names},
-                        fatigue=_fatigue_for(model, names))
+        model = sizing.only_cases(model, names)
     try:
         od0, _ = sizing.uniform_section(model)
     except sizing.SizingError as e:
@@ -103,7 +98,7 @@ def run(args) -> int:
     except sizing.SizingError as e:
         return _fail(f"impossible target: {e}", EXIT_FAIL)
     if args.no_fe:
-        res.confirm = _closed_form_confirm(sizing, model, res)
+        res.confirm = sizing.closed_form_confirm(model, res)
     out = sizing.to_json(res)
     out["name"] = model.name
     out["file"] = str(args.file)
@@ -113,33 +108,7 @@ def run(args) -> int:
         print(json.dumps(out, indent=1, default=str))
     else:
         print(_text(model, res))
-    return EXIT_OK if res.confirm["pass"] or _sizing_only(checks, criterion) else EXIT_FAIL
-
-
-def _sizing_only(checks, criterion) -> bool:
-    """A partial sizing (subset of checks, or the paper's mnst) is not judged by the full check."""
-    return tuple(checks) != ("static", "fatigue", "key") or criterion != "von-mises"
-
-
-def _fatigue_for(model, names):
-    f = model.fatigue
-    if f is None:
-        return None
-    if all(c in names for c in f.cycle):
-        return f
-    return replace(f, cycle=(names[0],))
-
-
-def _closed_form_confirm(sizing, model, res) -> dict:
-    chk = sizing.default_checks()(sizing.with_section(model, res.od, res.id))
-    req = model.required_fos
-    out = {}
-    for c in ("static", "fatigue", "key"):
-        if chk.get(c) is not None:
-            r = getattr(req, c)
-            out[c] = {"fos": float(chk[c]), "required": r, "pass": bool(chk[c] >= r)}
-    return {"fe": False, "note": "closed form only (--no-fe)", "pass": all(v["pass"] for v in out.values()),
-            "checks": out}
+    return EXIT_OK if res.confirm["pass"] or sizing.partial(checks, criterion) else EXIT_FAIL
 
 
 def _fmt(x) -> str:

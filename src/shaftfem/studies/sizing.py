@@ -427,3 +427,38 @@ def to_json(res: SizingResult) -> dict:
     if res.confirm is not None:
         out["confirm"] = res.confirm
     return out
+
+
+def allowable_stress_targets(model: Model, allowable: float, checks) -> dict:
+    """Targets for sizing to an allowable stress (Pa, the paper's way): static FOS Sy/allowable,
+    the other ``checks`` at the file's required FOS."""
+    return {"static": model.material.Sy / allowable,
+            **{c: getattr(model.required_fos, c) for c in checks if c != "static"}}
+
+
+def only_cases(model: Model, names) -> Model:
+    """The model with only the cases ``names``; a fatigue cycle naming another case becomes the first
+    of them held steady."""
+    f = model.fatigue
+    if f is not None and not all(c in names for c in f.cycle):
+        f = replace(f, cycle=(names[0],))
+    return replace(model, cases={c: model.cases[c] for c in names}, fatigue=f)
+
+
+def partial(checks, criterion: str) -> bool:
+    """Whether a sizing is partial (a subset of the checks, or the paper's mnst): the full re-check
+    does not judge it."""
+    return tuple(checks) != CHECKS or criterion != "von-mises"
+
+
+def closed_form_confirm(model: Model, res: SizingResult) -> dict:
+    """The re-check of a sized section by the closed form alone (``size --no-fe``): each check's FOS
+    against the file's required FOS."""
+    chk = default_checks()(with_section(model, res.od, res.id))
+    out = {}
+    for c in CHECKS:
+        if chk.get(c) is not None:
+            r = getattr(model.required_fos, c)
+            out[c] = {"fos": float(chk[c]), "required": r, "pass": bool(chk[c] >= r)}
+    return {"fe": False, "note": "closed form only (--no-fe)", "pass": all(v["pass"] for v in out.values()),
+            "checks": out}
