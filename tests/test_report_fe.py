@@ -186,9 +186,18 @@ def test_3d_view_and_stress_overlay_show_the_results_values(fe_made):
     assert sorted(peaks.get_ydata()) == pytest.approx(sorted(v.max_von_mises / 1e6 for v in fe.features.values()))
 
 
-def test_report_with_fe_has_the_cross_check_and_contours(fe_made):
-    result, out, hot = fe_made
+@pytest.fixture(scope="module")
+def fe_report(fe_made):
+    """The report of the synthetic FE result, drawn once (its own figures, no early job): the
+    folder, and the Result it was written from."""
+    result, out, _ = fe_made
+    result = dataclasses.replace(result, files={})
     report.write_report(result, out)
+    return out, result
+
+
+def test_report_with_fe_has_the_cross_check_and_contours(fe_report):
+    out, result = fe_report
     text = re.sub(r"[ \t]+", " ", pdf_text(out / "report.pdf"))
     assert "3D FE not run" not in text
     for fe in result.fe_cases.values():
@@ -270,7 +279,7 @@ def _at_fe_stage(result):
 
 
 @pytest.mark.parametrize("fork", [True, False], ids=["forked", "no-fork"])
-def test_early_figures_are_the_figures_the_report_draws(fe_made, tmp_path, monkeypatch, fork):
+def test_early_figures_are_the_figures_the_report_draws(fe_made, fe_report, tmp_path, monkeypatch, fork):
     """The figures EarlyFigures draws from the result at the FE stage (the shaft, the stress plots,
     the FE von Mises contours) are, drawing for drawing, the ones the report draws from the final
     result; the report takes them and draws the rest (the diagrams mark the fatigue section, the
@@ -282,9 +291,9 @@ def test_early_figures_are_the_figures_the_report_draws(fe_made, tmp_path, monke
     assert job.job.started is fork
     tmp = job.folder
     report.write_report(result, tmp_path / "early", early=job)
-    report.write_report(dataclasses.replace(result, files={}), tmp_path / "plain")
+    plain = fe_report[0]                                      # the same result's report, drawn by itself
     assert not tmp.exists()                                   # the job's folder is cleaned up
-    stems = sorted(p.stem for p in (tmp_path / "plain" / "plots").glob("*.pdf"))
+    stems = sorted(p.stem for p in (plain / "plots").glob("*.pdf"))
     assert stems == sorted(p.stem for p in (tmp_path / "early" / "plots").glob("*.pdf"))
     early = [s for s in stems if early_figure(s)]
     peak = max(result.fe_cases, key=lambda c: result.fe_cases[c].max_von_mises)
@@ -293,7 +302,7 @@ def test_early_figures_are_the_figures_the_report_draws(fe_made, tmp_path, monke
     assert "fe_fatigue_keyseats" in stems and not early_figure("fe_fatigue_keyseats")
     for s in stems:
         assert _figure_streams(tmp_path / "early" / "plots" / f"{s}.pdf") == \
-            _figure_streams(tmp_path / "plain" / "plots" / f"{s}.pdf"), s
+            _figure_streams(plain / "plots" / f"{s}.pdf"), s
 
 
 def test_early_figures_of_other_png_setting_are_not_used(fe_made, tmp_path):
