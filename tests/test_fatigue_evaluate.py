@@ -207,7 +207,7 @@ def test_thin_ligament_takes_the_thin_wall_estimate_without_fe():
     σ_net), max(Kfs·τ_full, τ_net) with the net section's weakest bending modulus and Bredt's
     torsion of the ligament, derived here from strength.section.net_section; the charts on the full
     section are kept beside it, and the method says the FE must confirm."""
-    from shaftfem.assess.static import net_section
+    from shaftfem.strength.section import net_section
     from shaftfem.strength.section import section_moduli
 
     model = make_model(fatigue_settings=FatigueSettings(cycle=("s1", "s2")), keyseats=(KEYSEAT,))
@@ -393,7 +393,7 @@ def test_fe_keyseat_neuber_acts_on_the_excess_over_the_net_section():
 def test_fe_membrane_stress_of_the_ligament_is_not_reduced():
     """FE stress exactly the net section's nominal on the keyseat (a membrane, no peak): the Neuber
     check equals notch: full, to round-off."""
-    from shaftfem.assess.static import net_section
+    from shaftfem.strength.section import net_section
 
     st = FatigueSettings(cycle=("s1", "s2"), notch="neuber")
     model = make_model(fatigue_settings=st, keyseats=(KEYSEAT,))
