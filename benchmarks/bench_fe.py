@@ -7,6 +7,7 @@ stresses) and the FE post-processing (crosscheck.fe_case_results), then writes t
 and the STL, and prints each stage's wall time and the process's peak resident memory.
 Target for the CVT axle at the default mesh: under 60 s, under 4 GB.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -53,18 +54,30 @@ def main(argv=None) -> int:
             write_stl(model, Path(d) / "shaft.stl")
             t_stl = time.perf_counter() - t0
         i = field.info
-        print(f"{model.name}, mesh {args.mesh} (rung {i['rung']}: {i['fillet_h_over_r']} x fillet radius): "
-              f"{i['elements']} P2 tets, {i['nodes']} nodes, {i['dofs']} DOFs, {len(field.unit_stress)} unit loads, "
-              f"{i['solver']}")
+        print(
+            f"{model.name}, mesh {args.mesh} (rung {i['rung']}: {i['fillet_h_over_r']} x fillet radius): "
+            f"{i['elements']} P2 tets, {i['nodes']} nodes, {i['dofs']} DOFs, {len(field.unit_stress)} unit loads, "
+            f"{i['solver']}"
+        )
         for k, v in i["timings"].items():
             print(f"  {k:12s} {v:7.2f} s")
-        print(f"  {'postprocess':12s} {t_post:7.2f} s\n  {'write_vtu':12s} {t_vtu:7.2f} s\n  {'write_stl':12s} {t_stl:7.2f} s")
+        print(
+            f"  {'postprocess':12s} {t_post:7.2f} s\n  {'write_vtu':12s} {t_vtu:7.2f} s\n"
+            f"  {'write_stl':12s} {t_stl:7.2f} s"
+        )
         print(f"  FE stage {t_fe:.1f} s wall, peak RSS {peak_gb():.2f} GB")
         peak = max(res.values(), key=lambda r: r.max_von_mises)
-        print(f"  peak von Mises {peak.max_von_mises / 1e6:.1f} MPa at "
-              f"{[round(v * 1e3, 1) for v in peak.max_von_mises_at]} mm")
-        print("  keyseat peaks, von Mises MPa:", "  ".join(f"{c}: " + ", ".join(
-            f"{k} {v.max_von_mises / 1e6:.1f}" for k, v in r.features.items()) for c, r in res.items()))
+        print(
+            f"  peak von Mises {peak.max_von_mises / 1e6:.1f} MPa at "
+            f"{[round(v * 1e3, 1) for v in peak.max_von_mises_at]} mm"
+        )
+        print(
+            "  keyseat peaks, von Mises MPa:",
+            "  ".join(
+                f"{c}: " + ", ".join(f"{k} {v.max_von_mises / 1e6:.1f}" for k, v in r.features.items())
+                for c, r in res.items()
+            ),
+        )
     return 0
 
 

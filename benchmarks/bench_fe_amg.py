@@ -8,6 +8,7 @@ printing setup and per-solve times, CG iterations, peak memory and the differenc
 the two solutions. fe.run takes AMG only where PARDISO's analysis predicts a factor larger
 than 80 % of the free memory (fe.linsolve.PARDISO_MEMORY_SHARE).
 """
+
 from __future__ import annotations
 
 import argparse
@@ -39,10 +40,14 @@ def main(argv=None) -> int:
     args = ap.parse_args(argv)
     model = load_model(args.loadcase)
     t0 = time.perf_counter()
-    system = fe.build_system(model, M.Preset(rung=args.rung, budget=1e12, keyseat=1.0, plain=args.plain),
-                             analyse=False)   # each solver below starts from the assembled matrix
-    print(f"{model.name}: rung {args.rung}, {len(system.fm.tets)} P2 tets, {system.fm.ndofs} DOFs, "
-          f"built in {time.perf_counter() - t0:.1f} s {system.timings}, peak {peak_gb():.2f} GB", flush=True)
+    system = fe.build_system(
+        model, M.Preset(rung=args.rung, budget=1e12, keyseat=1.0, plain=args.plain), analyse=False
+    )  # each solver below starts from the assembled matrix
+    print(
+        f"{model.name}: rung {args.rung}, {len(system.fm.tets)} P2 tets, {system.fm.ndofs} DOFs, "
+        f"built in {time.perf_counter() - t0:.1f} s {system.timings}, peak {peak_gb():.2f} GB",
+        flush=True,
+    )
     out = {}
     for solver in ["amg"] + (["pardiso"] if args.pardiso else []):
         # AMG: one CG per load, so a few; PARDISO: one factor, then every unit load
@@ -50,10 +55,13 @@ def main(argv=None) -> int:
         t0 = time.perf_counter()
         sol = fe.solve_constrained(system.Ku, F, system.C, system.fm.nodes, solver=solver)
         out[solver] = sol.U[:, : args.rhs]
-        print(f"  {sol.info['solver']}: factor/setup {sol.info['timings']['factor']:.1f} s, {F.shape[1]} solves "
-              f"{sol.info['timings']['solve']:.1f} s, iterations {sol.info.get('cg_iterations')}, "
-              f"factor memory (PARDISO's analysis) {sol.info.get('factor_memory_GB', '-')} GB, "
-              f"total {time.perf_counter() - t0:.1f} s, peak {peak_gb():.2f} GB", flush=True)
+        print(
+            f"  {sol.info['solver']}: factor/setup {sol.info['timings']['factor']:.1f} s, {F.shape[1]} solves "
+            f"{sol.info['timings']['solve']:.1f} s, iterations {sol.info.get('cg_iterations')}, "
+            f"factor memory (PARDISO's analysis) {sol.info.get('factor_memory_GB', '-')} GB, "
+            f"total {time.perf_counter() - t0:.1f} s, peak {peak_gb():.2f} GB",
+            flush=True,
+        )
     if len(out) == 2:
         d = np.abs(out["amg"] - out["pardiso"]).max() / np.abs(out["pardiso"]).max()
         print(f"  max |u_amg - u_pardiso| / max |u| = {d:.1e}")

@@ -14,6 +14,7 @@ Printed per mesh: the rungs used, elements, DOFs, wall time, bending Kt (max |σ
 nominal), torsion Kts (max principal / nominal shear), and the von Mises ratios of both,
 so each preset's accuracy is the distance from the finest mesh.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -43,8 +44,10 @@ def keyseat_model(kind: str) -> tuple[Model, float, float]:
         ks = Keyseat("k", 0.120, 0.045, 0.004, 0.0025, 0.0, "end-milled", 0.0002)
     shaft = Shaft(kind, (Segment(0.0, 0.240, od, idd),), (ks,))
     sup = (Support("A", 0.010, 0.010), Support("B", 0.230, 0.010, axial=True))
-    cases = {"bending": Case("bending", (Load("P1", 0.010 + ARM, 0.010, Fy=-F), Load("P2", 0.230 - ARM, 0.010, Fy=-F))),
-             "torsion": Case("torsion", (Load("T1", 0.025, 0.010, torque=T), Load("T2", 0.215, 0.010, torque=-T)))}
+    cases = {
+        "bending": Case("bending", (Load("P1", 0.010 + ARM, 0.010, Fy=-F), Load("P2", 0.230 - ARM, 0.010, Fy=-F))),
+        "torsion": Case("torsion", (Load("T1", 0.025, 0.010, torque=T), Load("T2", 0.215, 0.010, torque=-T))),
+    }
     return Model(kind, Path(f"{kind}.yaml"), shaft, STEEL, Finish.everywhere("machined"), 0.99, sup, cases), od, idd
 
 
@@ -71,10 +74,12 @@ def main(argv=None) -> int:
             reg = field.regions["keyseat:k"]
             sb, st = field.stress(m.cases["bending"])[reg], field.stress(m.cases["torsion"])[reg]
             rungs = f"{field.info['rung']}/{field.info['end_rung']}"
-            print(f"  {mesh:8s} {rungs:>6s} {field.info['elements']:9d} {field.info['dofs']:8d} {dt:8.1f}"
-                  f"   {np.abs(sb[:, 0]).max() / s_nom:6.3f}   {principal(st)[:, 0].max() / t_nom:6.3f}"
-                  f"  {von_mises(sb).max() / s_nom:6.3f}  {von_mises(st).max() / (math.sqrt(3) * t_nom):6.3f}",
-                  flush=True)
+            print(
+                f"  {mesh:8s} {rungs:>6s} {field.info['elements']:9d} {field.info['dofs']:8d} {dt:8.1f}"
+                f"   {np.abs(sb[:, 0]).max() / s_nom:6.3f}   {principal(st)[:, 0].max() / t_nom:6.3f}"
+                f"  {von_mises(sb).max() / s_nom:6.3f}  {von_mises(st).max() / (math.sqrt(3) * t_nom):6.3f}",
+                flush=True,
+            )
     return 0
 
 

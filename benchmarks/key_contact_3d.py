@@ -18,6 +18,7 @@ largest principal stress on the loaded floor fillet along x (the hub end nearer 
 shaft's torque leaves, against the middle of the key), the flank force per unit length along the
 key, and the two peaks. No timings (benchmarks/README.md).
 """
+
 from __future__ import annotations
 
 import argparse
@@ -34,13 +35,13 @@ from shaftfem.model import Keyseat
 
 MM = 1e-3
 R, RI, B, D, RF, H, RH, LH = 16 * MM, 12.5 * MM, 4 * MM, 2.5 * MM, 0.2 * MM, 4 * MM, 28 * MM, 50 * MM
-XH, LS, LKS = 40 * MM, 130 * MM, 45 * MM      # hub centre, shaft piece, keyseat length
+XH, LS, LKS = 40 * MM, 130 * MM, 45 * MM  # hub centre, shaft piece, keyseat length
 T = 153.58
 E_STEEL, NU_STEEL, E_KEY, NU_KEY = 207e9, 0.292, 193e9, 0.29
 SHAFT, KEY, HUB = 0, 1, 2
 PENALTY = 1e3
 TET10 = 11
-GMSH_TO_SKFEM = [0, 1, 2, 3, 4, 5, 6, 7, 9, 8]        # gmsh's tet10 edge order (01 12 20 30 32 31) -> skfem's
+GMSH_TO_SKFEM = [0, 1, 2, 3, 4, 5, 6, 7, 9, 8]  # gmsh's tet10 edge order (01 12 20 30 32 31) -> skfem's
 
 
 def build(gmsh, args):
@@ -49,11 +50,23 @@ def build(gmsh, args):
     yf = R - D
     x0, x1 = XH - LKS / 2, XH + LKS / 2
     # the end mill's pocket: a stadium prism from the floor up, its bottom loop rounded with the fillet
-    p = [occ.addPoint(x0 + B / 2, yf, -B / 2), occ.addPoint(x1 - B / 2, yf, -B / 2), occ.addPoint(x1, yf, 0),
-         occ.addPoint(x1 - B / 2, yf, B / 2), occ.addPoint(x0 + B / 2, yf, B / 2), occ.addPoint(x0, yf, 0)]
+    p = [
+        occ.addPoint(x0 + B / 2, yf, -B / 2),
+        occ.addPoint(x1 - B / 2, yf, -B / 2),
+        occ.addPoint(x1, yf, 0),
+        occ.addPoint(x1 - B / 2, yf, B / 2),
+        occ.addPoint(x0 + B / 2, yf, B / 2),
+        occ.addPoint(x0, yf, 0),
+    ]
     ca, cb = occ.addPoint(x0 + B / 2, yf, 0), occ.addPoint(x1 - B / 2, yf, 0)
-    loop = [occ.addLine(p[0], p[1]), occ.addCircleArc(p[1], cb, p[2]), occ.addCircleArc(p[2], cb, p[3]),
-            occ.addLine(p[3], p[4]), occ.addCircleArc(p[4], ca, p[5]), occ.addCircleArc(p[5], ca, p[0])]
+    loop = [
+        occ.addLine(p[0], p[1]),
+        occ.addCircleArc(p[1], cb, p[2]),
+        occ.addCircleArc(p[2], cb, p[3]),
+        occ.addLine(p[3], p[4]),
+        occ.addCircleArc(p[4], ca, p[5]),
+        occ.addCircleArc(p[5], ca, p[0]),
+    ]
     base = occ.addPlaneSurface([occ.addCurveLoop(loop)])
     prism = [t for d, t in occ.extrude([(2, base)], 0, D + 0.3 * R, 0) if d == 3][0]
     occ.synchronize()
@@ -67,8 +80,9 @@ def build(gmsh, args):
     floor = next(s for s in kfaces_ if abs(occ.getCenterOfMass(2, s)[1] - yf) < 1e-7)
     kedges = [abs(e) for _, e in gmsh.model.getBoundary([(2, floor)], oriented=False) if occ.getMass(1, abs(e)) > B]
     keyv = occ.chamfer([key], kedges, [floor] * len(kedges), [RF], removeVolume=True)[0][1]
-    hub = occ.cut([(3, occ.addCylinder(XH - LH / 2, 0, 0, LH, 0, 0, RH))],
-                  [(3, occ.addCylinder(XH - LH / 2, 0, 0, LH, 0, 0, R))])[0]
+    hub = occ.cut(
+        [(3, occ.addCylinder(XH - LH / 2, 0, 0, LH, 0, 0, RH))], [(3, occ.addCylinder(XH - LH / 2, 0, 0, LH, 0, 0, R))]
+    )[0]
     way = occ.addBox(XH - LH / 2, R - D / 2, -B / 2, LH, D / 2 + H - D, B)
     hub = occ.cut(hub, [(3, way)])[0]
     _, mapping = occ.fragment(shaft + [(3, keyv)] + hub, [])
@@ -89,7 +103,9 @@ def build(gmsh, args):
                 cm = occ.getCenterOfMass(2, abs(s))
                 if yf - 1e-7 < cm[1] < yf + RF and abs(cm[2]) < B / 2:
                     fil.append(abs(s))
-    kfaces = [abs(s) for v, bd in owner.items() if bd == KEY for _, s in gmsh.model.getBoundary([(3, v)], oriented=False)]
+    kfaces = [
+        abs(s) for v, bd in owner.items() if bd == KEY for _, s in gmsh.model.getBoundary([(3, v)], oriented=False)
+    ]
     f = gmsh.model.mesh.field
     d1 = f.add("Distance")
     f.setNumbers(d1, "SurfacesList", fil)
@@ -168,7 +184,7 @@ def contact_operator(nodes, tets, body, pairs):
     rows, cols, vals, W, K, XX = [], [], [], [], [], []
     q0 = 0
     for _a, _b, fa, fb in pairs:
-        Xe = nodes[fa]                                           # (nf, 6, 3)
+        Xe = nodes[fa]  # (nf, 6, 3)
         x = np.einsum("iq,fia->fqa", N, Xe)
         tu = np.einsum("iq,fia->fqa", dN[:, 0], Xe)
         tv = np.einsum("iq,fia->fqa", dN[:, 1], Xe)
@@ -183,12 +199,12 @@ def contact_operator(nodes, tets, body, pairs):
         q0 += nf * nq
         for side, fe_ in ((1.0, fb), (-1.0, fa)):
             for comp in range(3):
-                v = side * N[None] * nrm[:, None, :, comp]        # (nf, 6, q)
+                v = side * N[None] * nrm[:, None, :, comp]  # (nf, 6, q)
                 rows.append(np.broadcast_to(q[:, None, :], v.shape).ravel())
                 cols.append(np.broadcast_to(3 * fe_[:, :, None] + comp, v.shape).ravel())
                 vals.append(v.ravel())
         W.append((J * Wq).ravel())
-        h = np.sqrt(2 * J.mean(1) * 0.5)                          # an edge length of the face
+        h = np.sqrt(2 * J.mean(1) * 0.5)  # an edge length of the face
         K.append(np.repeat(PENALTY * E_KEY / h, nq))
         XX.append(x.reshape(-1, 3))
     G = sp.csr_matrix((np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))), shape=(q0, 3 * len(nodes)))
@@ -203,14 +219,16 @@ def assemble(nodes, tets, body):
 
 
 def boundary_faces(fm, keep):
-    c = fm.nodes[fm.face_nodes(fm.boundary)[:, :3]]               # (nf, 3, 3)
+    c = fm.nodes[fm.face_nodes(fm.boundary)[:, :3]]  # (nf, 3, 3)
     sel = keep(c)
     return Faces(fm.boundary.tet[sel], fm.boundary.local[sel])
 
 
 def hub_torque(fm_all, T):
     """Tangential traction on the hub's outer cylinder with the moment T about +x."""
-    q = facet_quad(fm_all, boundary_faces(fm_all, lambda c: np.all(np.abs(np.hypot(c[..., 1], c[..., 2]) - RH) < 1e-6, 1)))
+    q = facet_quad(
+        fm_all, boundary_faces(fm_all, lambda c: np.all(np.abs(np.hypot(c[..., 1], c[..., 2]) - RH) < 1e-6, 1))
+    )
     _, y, z = q.x
     t = np.stack([np.zeros_like(y), -z, y]) / RH
     M = np.einsum("fq,fq->", (q.x[1] * t[2] - q.x[2] * t[1]), q.dx)
@@ -236,8 +254,13 @@ def fillet_profile(nodes, S, shaft_nodes, side=+1):
     X = nodes[shaft_nodes]
     w, y = X[:, 2], X[:, 1]
     cz, cy = side * (B / 2 - RF), R - D + RF
-    on = (np.abs(np.hypot(w - cz, y - cy) - RF) < 0.02 * RF) & (y < cy) & (side * w > B / 2 - RF) \
-        & (X[:, 0] > XH - LKS / 2 + B / 2) & (X[:, 0] < XH + LKS / 2 - B / 2)
+    on = (
+        (np.abs(np.hypot(w - cz, y - cy) - RF) < 0.02 * RF)
+        & (y < cy)
+        & (side * w > B / 2 - RF)
+        & (X[:, 0] > XH - LKS / 2 + B / 2)
+        & (X[:, 0] < XH + LKS / 2 - B / 2)
+    )
     return X[on, 0], max_principal(S[shaft_nodes][on])
 
 
@@ -284,13 +307,16 @@ def main() -> None:
     xs, s1 = fillet_profile(nodes, S3, shaft_nodes)
     # the flank force along the key: the pressure on the shaft's loaded flank, per 2 mm of x
     p = kq * np.maximum(-(G @ U), 0.0)
-    fc = G.T @ (W * p)                                   # contact forces on every DOF
+    fc = G.T @ (W * p)  # contact forces on every DOF
     sd = (3 * np.nonzero(on_shaft)[0][:, None] + np.arange(3)).ravel()
     Fs = np.zeros(3 * n)
     Fs[sd] = fc[sd]
     Fs = Fs.reshape(-1, 3)
-    print(f"torque the contacts put into the shaft: {(nodes[:, 1] * Fs[:, 2] - nodes[:, 2] * Fs[:, 1]).sum():.2f} N·m "
-          f"of {T}; by the flank alone {(nodes[:, 1] * Fs[:, 2] - nodes[:, 2] * Fs[:, 1])[np.abs(nodes[:, 2] - B / 2) < 1e-7].sum():.2f}")
+    print(
+        f"torque the contacts put into the shaft: {(nodes[:, 1] * Fs[:, 2] - nodes[:, 2] * Fs[:, 1]).sum():.2f} N·m "
+        f"of {T}; by the flank alone "
+        f"{(nodes[:, 1] * Fs[:, 2] - nodes[:, 2] * Fs[:, 1])[np.abs(nodes[:, 2] - B / 2) < 1e-7].sum():.2f}"
+    )
     flank = (np.abs(xq[:, 2] - B / 2) < 1e-7) & (xq[:, 1] < R) & (xq[:, 1] > R - D)
     bins = np.arange(XH - LKS / 2, XH + LKS / 2 + 1e-9, 2 * MM)
     force = np.histogram(xq[flank, 0], bins, weights=(p * W)[flank])[0] / (2 * MM)
@@ -301,25 +327,43 @@ def main() -> None:
     fm_s = fe_mesh(nodes, ts)
     ks = Keyseat("k", XH, LKS, B, D, 0.0, "end-milled", RF)
     fl = Flank(ks, 1.0, XH - LKS / 2 + B / 2, XH + LKS / 2 - B / 2, R - D + RF, "key", R, pat)
-    keyq = facet_quad(fm_s, boundary_faces(fm_s, lambda c: np.all(np.hypot(c[..., 1], c[..., 2]) < R - 1e-7, 1)
-                                           & np.all(c[..., 1] > R - D - 1e-7, 1)))
-    seatq = facet_quad(fm_s, boundary_faces(fm_s, lambda c: np.all(np.abs(np.hypot(c[..., 1], c[..., 2]) - R) < 1e-6, 1)
-                                            & np.all(np.abs(c[..., 0] - XH) <= LH / 2 + 1e-9, 1)))
+    keyq = facet_quad(
+        fm_s,
+        boundary_faces(
+            fm_s, lambda c: np.all(np.hypot(c[..., 1], c[..., 2]) < R - 1e-7, 1) & np.all(c[..., 1] > R - D - 1e-7, 1)
+        ),
+    )
+    seatq = facet_quad(
+        fm_s,
+        boundary_faces(
+            fm_s,
+            lambda c: (
+                np.all(np.abs(np.hypot(c[..., 1], c[..., 2]) - R) < 1e-6, 1)
+                & np.all(np.abs(c[..., 0] - XH) <= LH / 2 + 1e-9, 1)
+            ),
+        ),
+    )
     fp = T * flank_torque_vector(fm_s, [fl], {"k": keyq}, seatq, XH, +1)
     sfree = np.setdiff1d((3 * shaft_nodes[:, None] + np.arange(3)).ravel(), fixed)
     us = np.zeros(3 * n)
     us[sfree] = solve_linear(K[sfree][:, sfree], fp[sfree])
     S2 = nodal_stress(fm_all, us[:, None], E_STEEL, NU_STEEL)[:, :, 0]
     xs2, s12 = fillet_profile(nodes, S2, shaft_nodes)
-    mid = lambda xv, sv: sv[np.abs(xv - XH) < 4 * MM].max()                   # noqa: E731
-    end = lambda xv, sv: sv[xv > XH + LKS / 2 - B / 2 - 8 * MM].max()         # noqa: E731
-    print("\nloaded fillet, largest principal stress (MPa): | 3D contact | contact key load (section, uniform along x) |")
-    print(f"  peak along the key     | {s1.max() / 1e6:.1f} at x {xs[np.argmax(s1)] / MM:.1f} mm | "
-          f"{s12.max() / 1e6:.1f} at x {xs2[np.argmax(s12)] / MM:.1f} mm |")
+    mid = lambda xv, sv: sv[np.abs(xv - XH) < 4 * MM].max()  # noqa: E731
+    end = lambda xv, sv: sv[xv > XH + LKS / 2 - B / 2 - 8 * MM].max()  # noqa: E731
+    print(
+        "\nloaded fillet, largest principal stress (MPa): | 3D contact | contact key load (section, uniform along x) |"
+    )
+    print(
+        f"  peak along the key     | {s1.max() / 1e6:.1f} at x {xs[np.argmax(s1)] / MM:.1f} mm | "
+        f"{s12.max() / 1e6:.1f} at x {xs2[np.argmax(s12)] / MM:.1f} mm |"
+    )
     print(f"  middle of the key (x 36-44) | {mid(xs, s1) / 1e6:.1f} | {mid(xs2, s12) / 1e6:.1f} |")
     print(f"  the hub end (last 8 mm of the key) | {end(xs, s1) / 1e6:.1f} | {end(xs2, s12) / 1e6:.1f} |")
-    print(f"\nflank force along the key, N/mm per 2 mm (x from {bins[0] / MM:.1f} mm), uniform would be "
-          f"{T / (R - D / 2) / (LKS - B) / 1e3:.1f}:")
+    print(
+        f"\nflank force along the key, N/mm per 2 mm (x from {bins[0] / MM:.1f} mm), uniform would be "
+        f"{T / (R - D / 2) / (LKS - B) / 1e3:.1f}:"
+    )
     print("  " + " ".join(f"{v / 1e3:.0f}" for v in force))
 
 

@@ -9,6 +9,7 @@ keyseat in its worst case, the FE fatigue FOS and life, the duty life, and the l
 and shakedown checks at the keyseat where the torque enters; and the sensitivities against the
 uniform flank with one key (docs/KEYS.md, README). No timings (benchmarks/README.md).
 """
+
 from __future__ import annotations
 
 import argparse
@@ -40,8 +41,11 @@ def main() -> None:
     closed = shaftfem.check(model, fe=False)
     print(f"{model.name}: {args.mesh} mesh; closed-form thin-wall fatigue FOS {closed.fatigue.fos:.3g}")
     ref = res["uniform flank"]
-    print("\n| variant | keyseat peaks, MPa (case) | FE fatigue FOS (fatigue FOS) | life (cycles) | duty life: blocks, km, h, "
-          "at | linearized: membrane / m+b MPa, FOS | shakedown: range MPa, FOS |")
+    print(
+        "\n| variant | keyseat peaks, MPa (case) | FE fatigue FOS (fatigue FOS) | life (cycles) "
+        "| duty life: blocks, km, h, "
+        "at | linearized: membrane / m+b MPa, FOS | shakedown: range MPa, FOS |"
+    )
     print("|---|---|---|---|---|---|---|")
     for v in VARIANTS:
         r = res[v.label]
@@ -53,20 +57,30 @@ def main() -> None:
         sd = next(c for c in r.static if c.method == "shakedown" and c.feature == lin.feature)
         life = r.fatigue.life_cycles
         du = r.duty
-        duty = "-" if du is None else (f"{du.life_blocks:.3g}, {du.life_km if du.life_km is not None else float('nan'):.3g}, "
-                                       f"{du.life_hours if du.life_hours is not None else float('nan'):.3g}, {du.governed_by}")
+        duty = (
+            "-"
+            if du is None
+            else (
+                f"{du.life_blocks:.3g}, {du.life_km if du.life_km is not None else float('nan'):.3g}, "
+                f"{du.life_hours if du.life_hours is not None else float('nan'):.3g}, {du.governed_by}"
+            )
+        )
         fe_fos = r.fatigue.fe.min_fos if r.fatigue.fe is not None else float("nan")
-        print(f"| {v.label} | {'; '.join(peaks)} | {fe_fos:.3g} ({r.fatigue.fos:.3g}) "
-              f"| {'infinite' if math.isinf(life) else f'{life:.3g}'} "
-              f"| {duty} | {lin.feature}: {lin.line.sigma_m / 1e6:.0f} / {lin.line.sigma_mb / 1e6:.0f}, {lin.fos:.3g} "
-              f"| {sd.line.range / 1e6:.0f}, {sd.fos:.3g} |")
+        print(
+            f"| {v.label} | {'; '.join(peaks)} | {fe_fos:.3g} ({r.fatigue.fos:.3g}) "
+            f"| {'infinite' if math.isinf(life) else f'{life:.3g}'} "
+            f"| {duty} | {lin.feature}: {lin.line.sigma_m / 1e6:.0f} / {lin.line.sigma_mb / 1e6:.0f}, {lin.fos:.3g} "
+            f"| {sd.line.range / 1e6:.0f}, {sd.fos:.3g} |"
+        )
     print("\nSensitivity of the keyed keyseats' peaks against the uniform flank with one key:")
     keyed = [(k.keyseats[0], max(model.cases, key=lambda c, n=k.keyseats[0]: ref.peak(n, c))) for k in model.keys]
     for top in keyed:
         for v in VARIANTS:
             r = res[v.label]
-            print(f"  {v.label:40s} {top[0]} {top[1]}: {r.peak(*top) / 1e6:8.1f} MPa  "
-                  f"{r.peak(*top) / ref.peak(*top) - 1:+.1%}")
+            print(
+                f"  {v.label:40s} {top[0]} {top[1]}: {r.peak(*top) / 1e6:8.1f} MPa  "
+                f"{r.peak(*top) / ref.peak(*top) - 1:+.1%}"
+            )
     for v in VARIANTS:
         print(f"\n{v.label}: " + "; ".join(f"{n}: {t}" for n, t in res[v.label].torque_input.items()))
 

@@ -11,6 +11,7 @@ and its von Mises peak, per mesh preset.
 
     python benchmarks/keyseat_flank.py [--mesh default fine]
 """
+
 from __future__ import annotations
 
 import argparse
@@ -35,8 +36,17 @@ def model(through_flank: bool) -> Model:
     x_in = 0.120 if through_flank else 0.025
     loads = (Load("in", x_in, 0.030 if through_flank else 0.010, torque=T), Load("out", 0.215, 0.010, torque=-T))
     keys = (Key("key", ("k",), D / 8 * 1.6, STEEL),) if through_flank else ()
-    return Model("peterson", Path("peterson.yaml"), shaft, STEEL, Finish.everywhere("machined"), 0.99, sup,
-                 {"torsion": Case("torsion", loads)}, keys=keys)
+    return Model(
+        "peterson",
+        Path("peterson.yaml"),
+        shaft,
+        STEEL,
+        Finish.everywhere("machined"),
+        0.99,
+        sup,
+        {"torsion": Case("torsion", loads)},
+        keys=keys,
+    )
 
 
 def peaks(m: Model, mesh: str) -> tuple[float, float, float, float]:
@@ -47,8 +57,12 @@ def peaks(m: Model, mesh: str) -> tuple[float, float, float, float]:
     nominal = 16 * T / (math.pi * D**3)
     s1 = principal(S[reg])[:, 0]
     i = int(np.argmax(s1))
-    return float(s1[i] / nominal), float(von_mises(S[reg]).max() / 1e6), float(field.nodes[reg[i], 0] * 1e3), \
-        time.perf_counter() - t0
+    return (
+        float(s1[i] / nominal),
+        float(von_mises(S[reg]).max() / 1e6),
+        float(field.nodes[reg[i], 0] * 1e3),
+        time.perf_counter() - t0,
+    )
 
 
 def main(argv=None) -> None:

@@ -6,6 +6,7 @@ each load-path variant of its vehicle section (docs/VEHICLE.md and the README's 
 Each variant rewrites the file's ``vehicle:`` section (weights and load_path) and runs
 ``shaftfem.check(..., fe=False)``; one row per case, at its critical section (full section, no notch).
 """
+
 import sys
 import tempfile
 from pathlib import Path
@@ -37,8 +38,17 @@ def rows(loadcase: Path):
             r = shaftfem.check(p, fe=False)
         for cname, cs in r.closed.cases.items():
             c = cs.critical()
-            yield (name, cname, c.x * 1e3, c.M, abs(c.T), c.sigma_mnst / 1e6, c.sigma_vm / 1e6,
-                   r.model.material.Sy / c.sigma_vm, r.fatigue.fos)
+            yield (
+                name,
+                cname,
+                c.x * 1e3,
+                c.M,
+                abs(c.T),
+                c.sigma_mnst / 1e6,
+                c.sigma_vm / 1e6,
+                r.model.material.Sy / c.sigma_vm,
+                r.fatigue.fos,
+            )
 
 
 def main(loadcase: Path) -> None:

@@ -10,6 +10,7 @@ stage's own time), how many nodes took the local strain approach and the host's 
 run (the cores the rest of the machine kept busy, the load average and a fixed 3M-step loop, as
 ``check_wall.py``). Timings are never asserted in the tests.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -49,8 +50,10 @@ def main(argv=None) -> int:
     t = time.perf_counter()
     field = fe_system.run(model, mesh=a.mesh)
     print(f"FE ({a.mesh}): {field.info['dofs']} DOFs, {time.perf_counter() - t:.1f} s (not timed below)")
-    modes = {m: dataclasses.replace(model, fatigue=dataclasses.replace(model.fatigue, life=m))
-             for m in ("stress-life", "auto")}
+    modes = {
+        m: dataclasses.replace(model, fatigue=dataclasses.replace(model.fatigue, life=m))
+        for m in ("stress-life", "auto")
+    }
     runs = {m: [] for m in modes}
     for r in range(a.repeats):
         for mode, mm in modes.items():
@@ -58,16 +61,22 @@ def main(argv=None) -> int:
             tf, td, fat, du = timed(mm, statics, field)
             runs[mode].append((tf, td))
             nodes = int(fat.fe.local.mask.sum()) if fat.fe is not None and fat.fe.local is not None else 0
-            print(f"run {r + 1} {mode:12s} fatigue {tf:6.2f} s  duty {td:5.2f} s  | fos {fat.fos:.4g}, life "
-                  f"{fat.life_cycles:.4g} ({fat.life_method}), local-strain nodes {nodes}"
-                  + (f", duty {du.life_blocks:.4g} {du.duty.block}s ({du.life_method})" if du else "")
-                  + f"  | host: {h['other_cores_busy']:.2f} cores busy, loadavg {h['loadavg_1min']}, "
-                    f"loop {h['loop_s']} s")
+            print(
+                f"run {r + 1} {mode:12s} fatigue {tf:6.2f} s  duty {td:5.2f} s  | fos {fat.fos:.4g}, life "
+                f"{fat.life_cycles:.4g} ({fat.life_method}), local-strain nodes {nodes}"
+                + (f", duty {du.life_blocks:.4g} {du.duty.block}s ({du.life_method})" if du else "")
+                + f"  | host: {h['other_cores_busy']:.2f} cores busy, loadavg {h['loadavg_1min']}, "
+                f"loop {h['loop_s']} s"
+            )
     med = {m: (statistics.median(v[0] for v in runs[m]), statistics.median(v[1] for v in runs[m])) for m in runs}
-    print(f"median fatigue: stress-life {med['stress-life'][0]:.2f} s, auto {med['auto'][0]:.2f} s "
-          f"-> local strain {med['auto'][0] - med['stress-life'][0]:.2f} s")
-    print(f"median duty:    stress-life {med['stress-life'][1]:.2f} s, auto {med['auto'][1]:.2f} s "
-          f"-> local strain {med['auto'][1] - med['stress-life'][1]:.2f} s")
+    print(
+        f"median fatigue: stress-life {med['stress-life'][0]:.2f} s, auto {med['auto'][0]:.2f} s "
+        f"-> local strain {med['auto'][0] - med['stress-life'][0]:.2f} s"
+    )
+    print(
+        f"median duty:    stress-life {med['stress-life'][1]:.2f} s, auto {med['auto'][1]:.2f} s "
+        f"-> local strain {med['auto'][1] - med['stress-life'][1]:.2f} s"
+    )
     return 0
 
 

@@ -11,6 +11,7 @@ and how it was found (stress-life, or local strain past yield: ``fatigue.life: a
 
     python benchmarks/paper_fatigue.py [--mesh coarse|default|fine] [--no-fe]
 """
+
 from __future__ import annotations
 
 import argparse
@@ -25,15 +26,22 @@ from shaftfem.output.results import fatigue_json
 
 ROOT = Path(__file__).resolve().parents[1]
 # (file, label, the paper's ANSYS FOS, the two states its runs cycled between)
-SHAFTS = [("manual_rear_axle", "manual rear axle", 2.42, ("acceleration", "fifth-gear")),
-          ("jackshaft", "CVT jackshaft", 1.89, ("acceleration", "top-speed")),
-          ("cvt_rear_axle", "CVT rear axle", 1.27, ("top-speed", "braking"))]
+SHAFTS = [
+    ("manual_rear_axle", "manual rear axle", 2.42, ("acceleration", "fifth-gear")),
+    ("jackshaft", "CVT jackshaft", 1.89, ("acceleration", "top-speed")),
+    ("cvt_rear_axle", "CVT rear axle", 1.27, ("top-speed", "braking")),
+]
 ANSYS = preset("ansys-structural-steel")
-VARIANTS = [("paper loading, Shigley S-N", dict(rotating=False), True),
-            ("paper loading, ANSYS Structural Steel S-N",
-             dict(rotating=False, sn="ansys-structural-steel", sn_curve=ANSYS), True),
-            ("rotating shaft, Shigley S-N", dict(rotating=True), True),
-            ("rotating shaft, Shigley S-N, worst cycle", dict(rotating=True, cycle=None), False)]
+VARIANTS = [
+    ("paper loading, Shigley S-N", dict(rotating=False), True),
+    (
+        "paper loading, ANSYS Structural Steel S-N",
+        dict(rotating=False, sn="ansys-structural-steel", sn_curve=ANSYS),
+        True,
+    ),
+    ("rotating shaft, Shigley S-N", dict(rotating=True), True),
+    ("rotating shaft, Shigley S-N, worst cycle", dict(rotating=True, cycle=None), False),
+]
 
 
 def _life(v) -> str:
@@ -45,8 +53,10 @@ def main(argv=None) -> None:
     ap.add_argument("--mesh", default="default")
     ap.add_argument("--no-fe", action="store_true")
     args = ap.parse_args(argv)
-    print("| shaft | paper (ANSYS) | loading, S-N | FOS charts, full section | FOS closed form | FOS FE | "
-          "life (cycles, found by) | governed by, cycle |")
+    print(
+        "| shaft | paper (ANSYS) | loading, S-N | FOS charts, full section | FOS closed form | FOS FE | "
+        "life (cycles, found by) | governed by, cycle |"
+    )
     print("|---|---|---|---|---|---|---|---|")
     for stem, label, paper, paper_cycle in SHAFTS:
         model = load_model(ROOT / "loadcases" / f"{stem}.yaml")
@@ -63,10 +73,14 @@ def main(argv=None) -> None:
             cyc = " ↔ ".join(best.cycle)
             # the charts as they read on the full section (what a hand calculation gives), beside the closed
             # form that governs without FE (the thin-wall estimate where the charts do not apply)
-            charts = min(s.full_section[0] if s.full_section else
-                         (s.fos if s.fos_stress_life is None else s.fos_stress_life) for s in cf.sections)
-            print(f"| {label} | {paper} | {name} | {charts:.3g} | {cf.fos:.3g} | {fe_fos} | "
-                  f"{_life(best.life_cycles)} ({best.life_method}) | {best.governed_by}, {cyc} |")
+            charts = min(
+                s.full_section[0] if s.full_section else (s.fos if s.fos_stress_life is None else s.fos_stress_life)
+                for s in cf.sections
+            )
+            print(
+                f"| {label} | {paper} | {name} | {charts:.3g} | {cf.fos:.3g} | {fe_fos} | "
+                f"{_life(best.life_cycles)} ({best.life_method}) | {best.governed_by}, {cyc} |"
+            )
         print(f"<!-- {label}: {time.perf_counter() - t:.1f} s -->")
 
 

@@ -11,6 +11,7 @@ children alternate, so host load falls on both alike; the host's state is printe
 The displacements of the two are compared (largest difference over the largest displacement)
 and the von Mises field at the nodes. Timings are never asserted in the tests.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -41,8 +42,12 @@ def child(case: str, mesh: str, solver: str, out: str) -> None:
     wall = time.perf_counter() - t0
     np.save(out + ".npy", sol.U)
     info = {k: v for k, v in sol.info.items() if k != "pins"}
-    info.update(wall=wall, dofs=int(system.Ku.shape[0]), rhs=int(system.F.reshape(system.Ku.shape[0], -1).shape[1]),
-                peak_rss_GB=resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024 / 1e9)
+    info.update(
+        wall=wall,
+        dofs=int(system.Ku.shape[0]),
+        rhs=int(system.F.reshape(system.Ku.shape[0], -1).shape[1]),
+        peak_rss_GB=resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024 / 1e9,
+    )
     Path(out + ".json").write_text(json.dumps(info))
 
 
@@ -61,14 +66,17 @@ def main() -> None:
         for solver in runs:
             state = host()
             out = f"{tmp}/{solver}-{k}"
-            subprocess.run([sys.executable, __file__, "--case", a.case, "--mesh", a.mesh, "--child", solver, out],
-                           check=True)
+            subprocess.run(
+                [sys.executable, __file__, "--case", a.case, "--mesh", a.mesh, "--child", solver, out], check=True
+            )
             r = json.loads(Path(out + ".json").read_text())
             runs[solver].append((r, out))
             t = r["timings"]
-            print(f"pair {k + 1} {solver:15s} {r['dofs']} DOFs, {r['rhs']} loads: factor {t['factor']:.2f} s, "
-                  f"solve {t['solve']:.2f} s, PARDISO {r['factor_memory_GB']:.2f} GB, process peak "
-                  f"{r['peak_rss_GB']:.2f} GB, refinement steps {r.get('refinement_steps', '-')}  | host: {state}")
+            print(
+                f"pair {k + 1} {solver:15s} {r['dofs']} DOFs, {r['rhs']} loads: factor {t['factor']:.2f} s, "
+                f"solve {t['solve']:.2f} s, PARDISO {r['factor_memory_GB']:.2f} GB, process peak "
+                f"{r['peak_rss_GB']:.2f} GB, refinement steps {r.get('refinement_steps', '-')}  | host: {state}"
+            )
     Ud = np.load(runs["pardiso"][0][1] + ".npy")
     Us = np.load(runs["pardiso-single"][0][1] + ".npy")
     print(f"max |U_single - U_double| / max |U_double| = {np.abs(Us - Ud).max() / np.abs(Ud).max():.2e}")

@@ -10,6 +10,7 @@ tractions of the distributing supports (fe.py), i.e. a self-equilibrated load ve
 displacements and stresses must agree to the solvers' round-off and ccx's print precision.
 Prints each stage's wall time, ccx's, their ratio, and the stress differences.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -55,8 +56,13 @@ def write_deck(path: Path, system: fe.FESystem, g: np.ndarray, pins: np.ndarray)
         if l.upper().startswith("*ELEMENT"):
             l = "*ELEMENT, TYPE=C3D10, ELSET=EALL"
         out.append(l)
-    out += ["*MATERIAL, NAME=STEEL", "*ELASTIC", f"{mat.E:.10e}, {mat.nu:.6f}",
-            "*SOLID SECTION, ELSET=EALL, MATERIAL=STEEL", "*BOUNDARY"]
+    out += [
+        "*MATERIAL, NAME=STEEL",
+        "*ELASTIC",
+        f"{mat.E:.10e}, {mat.nu:.6f}",
+        "*SOLID SECTION, ELSET=EALL, MATERIAL=STEEL",
+        "*BOUNDARY",
+    ]
     out += [f"{p // 3 + 1}, {p % 3 + 1}, {p % 3 + 1}, 0.0" for p in pins]
     out += ["*STEP", "*STATIC", "*CLOAD"]
     big = np.abs(g).max()
@@ -79,7 +85,7 @@ def read_frd(path: Path, n: int) -> tuple[np.ndarray, np.ndarray]:
                 block = {"DISP": U, "STRESS": S}.get(name)
             elif line.startswith(" -1") and block is not None:
                 node = int(line[3:13])
-                vals = [float(line[13 + 12 * k: 25 + 12 * k]) for k in range(block.shape[1])]
+                vals = [float(line[13 + 12 * k : 25 + 12 * k]) for k in range(block.shape[1])]
                 block[node - 1] = vals
             elif line.startswith(" -3"):
                 block = None
@@ -100,9 +106,17 @@ def ccx_style_stress(fm, U: np.ndarray, E: float, nu: float) -> np.ndarray:
     g = shape_gradients(fm.nodes[fm.tets], reference_gradients(Xg))  # (nel, gp, d, i)
     H = np.einsum("eic,eqdi->eqcd", u[fm.tets], g)
     tr = H[..., 0, 0] + H[..., 1, 1] + H[..., 2, 2]
-    sg = np.stack([2 * mu * H[..., 0, 0] + lam * tr, 2 * mu * H[..., 1, 1] + lam * tr,
-                   2 * mu * H[..., 2, 2] + lam * tr, mu * (H[..., 0, 1] + H[..., 1, 0]),
-                   mu * (H[..., 1, 2] + H[..., 2, 1]), mu * (H[..., 0, 2] + H[..., 2, 0])], -1)  # (nel, gp, 6)
+    sg = np.stack(
+        [
+            2 * mu * H[..., 0, 0] + lam * tr,
+            2 * mu * H[..., 1, 1] + lam * tr,
+            2 * mu * H[..., 2, 2] + lam * tr,
+            mu * (H[..., 0, 1] + H[..., 1, 0]),
+            mu * (H[..., 1, 2] + H[..., 2, 1]),
+            mu * (H[..., 0, 2] + H[..., 2, 0]),
+        ],
+        -1,
+    )  # (nel, gp, 6)
     corner = np.einsum("vq,eqk->evk", extra, sg)
     acc = np.zeros((fm.N, 6))
     np.add.at(acc, fm.tets[:, :4].ravel(), corner.reshape(-1, 6))
@@ -186,26 +200,45 @@ def main(argv=None) -> int:
     alpha = np.linalg.lstsq(R, diff, rcond=None)[0]
     du = np.abs(diff - R @ alpha).max() / np.abs(Usf).max()
     i = int(vx[np.argmax(vm_sf)])
-    print(f"model {model.name}, case {case.name}, mesh {args.mesh}: {len(nodes)} nodes, "
-          f"{len(system.fm.tets)} C3D10, {3 * len(nodes)} DOFs")
+    print(
+        f"model {model.name}, case {case.name}, mesh {args.mesh}: {len(nodes)} nodes, "
+        f"{len(system.fm.tets)} C3D10, {3 * len(nodes)} DOFs"
+    )
     print("wall times (s):")
-    for k in ("geometry", "mesh", "assembly", "shaftfem_factor", "shaftfem_solve_1rhs", "shaftfem_stress",
-              "shaftfem_all_unit_loads", "deck_write", "ccx"):
+    for k in (
+        "geometry",
+        "mesh",
+        "assembly",
+        "shaftfem_factor",
+        "shaftfem_solve_1rhs",
+        "shaftfem_stress",
+        "shaftfem_all_unit_loads",
+        "deck_write",
+        "ccx",
+    ):
         print(f"  {k:26s} {t[k]:8.2f}")
     ours = t["assembly"] + t["shaftfem_factor"] + t["shaftfem_solve_1rhs"] + t["shaftfem_stress"]
-    print(f"  shaftfem assemble+solve+stress (1 load) {ours:.2f} s vs ccx {t['ccx']:.2f} s: ratio ccx/shaftfem "
-          f"{t['ccx'] / ours:.2f}")
+    print(
+        f"  shaftfem assemble+solve+stress (1 load) {ours:.2f} s vs ccx {t['ccx']:.2f} s: ratio ccx/shaftfem "
+        f"{t['ccx'] / ours:.2f}"
+    )
     print(f"displacement: max |ccx - shaftfem| / max |u| = {du:.2e} after removing a rigid-body motion")
-    print(f"von Mises at vertices: peak shaftfem {vm_sf.max() / 1e6:.4f} MPa at {np.round(nodes[i] * 1e3, 2)} mm, "
-          f"ccx {vm_cx.max() / 1e6:.4f} MPa (diff {(vm_cx.max() - vm_sf.max()) / 1e6:+.4f} MPa, "
-          f"{vm_cx.max() / vm_sf.max() - 1:+.2e})")
+    print(
+        f"von Mises at vertices: peak shaftfem {vm_sf.max() / 1e6:.4f} MPa at {np.round(nodes[i] * 1e3, 2)} mm, "
+        f"ccx {vm_cx.max() / 1e6:.4f} MPa (diff {(vm_cx.max() - vm_sf.max()) / 1e6:+.4f} MPa, "
+        f"{vm_cx.max() / vm_sf.max() - 1:+.2e})"
+    )
     curved = curved_vertices(system.fm)[vx]
     dS = np.abs(S_cx_v - S_sf_v).max(axis=1)
-    print(f"  max |Δσ| at vertices of straight elements {dS[~curved].max() / 1e6:.4f} MPa, touching curved "
-          f"ones {dS[curved].max() / 1e6:.4f} MPa (of {np.abs(S_sf_v).max() / 1e6:.1f} MPa): recovery, not solution:")
+    print(
+        f"  max |Δσ| at vertices of straight elements {dS[~curved].max() / 1e6:.4f} MPa, touching curved "
+        f"ones {dS[curved].max() / 1e6:.4f} MPa (of {np.abs(S_sf_v).max() / 1e6:.1f} MPa): recovery, not solution:"
+    )
     S_like = ccx_style_stress(system.fm, sol.U, model.material.E, model.material.nu)[vx]
-    print(f"  shaftfem's solution recovered as ccx does (Gauss points extrapolated to corners): max |Δσ| "
-          f"{np.abs(S_cx_v - S_like).max() / 1e6:.4f} MPa, peak {von_mises(S_like).max() / 1e6:.4f} MPa")
+    print(
+        f"  shaftfem's solution recovered as ccx does (Gauss points extrapolated to corners): max |Δσ| "
+        f"{np.abs(S_cx_v - S_like).max() / 1e6:.4f} MPa, peak {von_mises(S_like).max() / 1e6:.4f} MPa"
+    )
     print(f"  the same case from the unit-load superposition: peak {von_mises(field.stress(case)).max() / 1e6:.4f} MPa")
     shutil.rmtree(work, ignore_errors=True)
     return 0

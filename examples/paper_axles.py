@@ -6,6 +6,7 @@ Kumar, Mathur & Natu (2020): the manual-gearbox rear axle, the CVT jackshaft and
 axle (loadcases/*.yaml). Closed form only (fe=False) so it runs in seconds; pass fe=True to
 shaftfem.check for the 3D model.
 """
+
 import sys
 from pathlib import Path
 
@@ -26,8 +27,10 @@ def main(out_dir: Path) -> dict:
         result = shaftfem.check(shaftfem.load(ROOT / "loadcases" / f"{stem}.yaml"), fe=False)
         results[stem] = result
         failing = ", ".join(f"{c.name} {c.fos:.3g} < {c.required:g}" for c in result.checks if not c.passed)
-        print(f"{result.model.name:42s} {result.verdict.upper():4s}  static FOS {result.closed.static_fos:5.2f}  "
-              f"fatigue FOS {result.fatigue.fos:5.3f}" + (f"  ({failing})" if failing else ""))
+        print(
+            f"{result.model.name:42s} {result.verdict.upper():4s}  static FOS {result.closed.static_fos:5.2f}  "
+            f"fatigue FOS {result.fatigue.fos:5.3f}" + (f"  ({failing})" if failing else "")
+        )
     cvt = results["cvt_rear_axle"]
     fig, ax = plt.subplots(figsize=(7, 3.2))
     for name, cs in cvt.statics.cases.items():

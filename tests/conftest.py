@@ -1,6 +1,7 @@
 """Shared test set-up: the --runslow switch for the 3D FE tests, repository paths, and the FE solves
 several test modules use (session fixtures: each solved once per run, and only when a test that
 needs it runs; the tests treat them as read-only)."""
+
 from pathlib import Path
 
 import pytest
@@ -11,8 +12,12 @@ GEOMETRY = ROOT / "geometry"
 
 
 def pytest_addoption(parser):
-    parser.addoption("--runslow", action="store_true", default=False,
-                     help="also run the tests marked slow (3D FE); CI and the README command do")
+    parser.addoption(
+        "--runslow",
+        action="store_true",
+        default=False,
+        help="also run the tests marked slow (3D FE); CI and the README command do",
+    )
 
 
 def pytest_collection_modifyitems(config, items):
@@ -42,8 +47,20 @@ def cvt_default_results(tmp_path_factory):
     from helpers import run_cli
 
     out = tmp_path_factory.mktemp("cvt_rear_axle")
-    rc = run_cli(["check", LOADCASES / "cvt_rear_axle.yaml", "--mesh", "default", "--out", out,
-                  "--json", out / "r.json", "--no-report", "--quiet"])
+    rc = run_cli(
+        [
+            "check",
+            LOADCASES / "cvt_rear_axle.yaml",
+            "--mesh",
+            "default",
+            "--out",
+            out,
+            "--json",
+            out / "r.json",
+            "--no-report",
+            "--quiet",
+        ]
+    )
     return rc, json.loads((out / "r.json").read_text()), out
 
 

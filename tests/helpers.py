@@ -1,4 +1,5 @@
 """Small builders shared by the tests."""
+
 from __future__ import annotations
 
 import json
@@ -35,16 +36,35 @@ def base_case(**over) -> dict:
     """A small valid load case: 600 mm 30/24 tube, two bearings, one keyed hub, two cases."""
     d = {
         "name": "test shaft",
-        "shaft": {"segments": [{"length": 600, "od": 30, "id": 24}],
-                  "keyseats": [{"name": "hub-a", "x": 300, "length": 40, "width": 4, "depth": 2,
-                                "profile": "end-milled", "fillet": 0.2}]},
+        "shaft": {
+            "segments": [{"length": 600, "od": 30, "id": 24}],
+            "keyseats": [
+                {
+                    "name": "hub-a",
+                    "x": 300,
+                    "length": 40,
+                    "width": 4,
+                    "depth": 2,
+                    "profile": "end-milled",
+                    "fillet": 0.2,
+                }
+            ],
+        },
         "material": "AISI 1020 as rolled",
         "supports": [{"name": "A", "x": 100, "width": 20}, {"name": "B", "x": 500, "width": 20, "axial": True}],
         "cases": {
-            "drive": {"loads": [{"name": "hub", "x": 300, "width": 40, "force": [-1000, 200], "torque": 100},
-                                {"name": "wheel", "x": 600, "width": 30, "torque": -100}]},
-            "coast": {"loads": [{"name": "hub", "x": 300, "width": 40, "force": [-500, 0], "torque": 20},
-                                {"name": "wheel", "x": 600, "width": 30, "torque": -20}]},
+            "drive": {
+                "loads": [
+                    {"name": "hub", "x": 300, "width": 40, "force": [-1000, 200], "torque": 100},
+                    {"name": "wheel", "x": 600, "width": 30, "torque": -100},
+                ]
+            },
+            "coast": {
+                "loads": [
+                    {"name": "hub", "x": 300, "width": 40, "force": [-500, 0], "torque": 20},
+                    {"name": "wheel", "x": 600, "width": 30, "torque": -20},
+                ]
+            },
         },
         "keys": [{"name": "hub key", "keyseats": ["hub-a"], "height": 4, "material": "SS 304"}],
         "fatigue": {"cycle": ["drive", "coast"], "rotating": True, "criterion": "goodman"},

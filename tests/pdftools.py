@@ -1,4 +1,5 @@
 """PDF text and page images for the tests, in Python (pypdf, pypdfium2): no system tools."""
+
 from __future__ import annotations
 
 import numpy as np
@@ -19,7 +20,7 @@ def render_pages(path, dpi=50, grey=True) -> list[np.ndarray]:
         for i in range(len(doc)):
             page = doc[i]
             bitmap = page.render(scale=dpi / 72, grayscale=grey, rev_byteorder=True)
-            images.append(np.array(bitmap.to_numpy()))   # a copy: the view dies with the bitmap
+            images.append(np.array(bitmap.to_numpy()))  # a copy: the view dies with the bitmap
             bitmap.close()
             page.close()
         return images

@@ -7,6 +7,7 @@ first-gear time 2.18 s is not what its own equations give, see test_first_gear_t
 kart's per-gear accelerations (Table 3 prints 3 significant digits). Closed forms are checked
 against a numerical integration derived here (solve_ivp, rtol 1e-10).
 """
+
 import math
 
 import numpy as np
@@ -40,8 +41,14 @@ def test_rolling_resistance_from_the_cr_formula():
 
 def test_kart_gear_accelerations_from_the_bike():
     v, d, _ = sections("manual_rear_axle")
-    a0 = A.kart_gear_accelerations(d.bike_gear_accelerations, d.bike_sprocket_ratio, d.bike_wheel_radius,
-                                   d.sprocket_ratio, v.wheel_radius, v.slip_ratio)
+    a0 = A.kart_gear_accelerations(
+        d.bike_gear_accelerations,
+        d.bike_sprocket_ratio,
+        d.bike_wheel_radius,
+        d.sprocket_ratio,
+        v.wheel_radius,
+        v.slip_ratio,
+    )
     # paper Table 3, a01..a05
     assert a0 == pytest.approx([4.83, 3.06, 2.31, 1.87, 1.63], rel=5e-3)
     # kart gear speeds v_i = 90 km/h·G5/G_i: Table 3 prints 30.35, 48, 63.5, 78.45, 90 km/h
@@ -70,8 +77,14 @@ def test_first_gear_time():
     v, d, _ = sections("manual_rear_axle")
     run = A.run_for(v, d)
     g1 = run.phase("gear 1")
-    a01 = A.kart_gear_accelerations(d.bike_gear_accelerations, d.bike_sprocket_ratio, d.bike_wheel_radius,
-                                    d.sprocket_ratio, v.wheel_radius, v.slip_ratio)[0]
+    a01 = A.kart_gear_accelerations(
+        d.bike_gear_accelerations,
+        d.bike_sprocket_ratio,
+        d.bike_wheel_radius,
+        d.sprocket_ratio,
+        v.wheel_radius,
+        v.slip_ratio,
+    )[0]
     assert g1.duration == pytest.approx(g1.v[-1] / (a01 - 0.562), rel=2e-3)
 
 

@@ -1,5 +1,6 @@
 """The Python API (../shared/spec/CONTRACT.md, "Python API"): shaftfem.load / check / report,
 Result.verdict and Result.to_dict(), InputError, and its agreement with the command line."""
+
 import json
 
 import pytest
@@ -25,7 +26,7 @@ def test_to_dict_equals_the_cli_json(path, tmp_path):
     result = shaftfem.check(shaftfem.load(path), fe=False)
     api = json.loads(json.dumps(result.to_dict()))  # the same JSON round trip as the file
     assert _without(api) == _without(cli)
-    assert set(cli["timings_s"]) == set(api["timings_s"])       # the same stages ran
+    assert set(cli["timings_s"]) == set(api["timings_s"])  # the same stages ran
     assert rc == (0 if result.verdict == "pass" else 1)
     assert result.verdict == cli["verdict"]
 
@@ -77,8 +78,9 @@ def test_on_stage_fe_comes_after_the_fe_stage_and_before_fatigue(monkeypatch):
     monkeypatch.setattr(pipeline, "_run_fe", lambda model, mesh, say, tm: order.append("fe") or field_)
     monkeypatch.setattr(pipeline, "fe_case_results", lambda model, st, f: order.append("post") or None)
     real = pipeline.fatigue_stage.evaluate
-    monkeypatch.setattr(pipeline.fatigue_stage, "evaluate",
-                        lambda model, st, f: order.append("fatigue") or real(model, st, None))
+    monkeypatch.setattr(
+        pipeline.fatigue_stage, "evaluate", lambda model, st, f: order.append("fatigue") or real(model, st, None)
+    )
 
     def hook(name, result):
         order.append(name)

@@ -4,6 +4,7 @@ bad input exits 2 with one line per problem and writes nothing.
 
 Paper values: DIGEST rows "ANSYS fatigue FOS / life" (manual axle 2.42, CVT axle 1.27) and
 "static FOS" (manual axle 6.2)."""
+
 from __future__ import annotations
 
 import json
@@ -26,8 +27,11 @@ MANUAL, CVT = LOADCASES / "manual_rear_axle.yaml", LOADCASES / "cvt_rear_axle.ya
 @pytest.fixture(scope="module")
 def ran(tmp_path_factory):
     out = tmp_path_factory.mktemp("cmp")
-    proc = subprocess.run([sys.executable, "-m", "shaftfem.cli", "compare", str(MANUAL), str(CVT), "--out", str(out),
-                           "--quiet"], capture_output=True, text=True)
+    proc = subprocess.run(
+        [sys.executable, "-m", "shaftfem.cli", "compare", str(MANUAL), str(CVT), "--out", str(out), "--quiet"],
+        capture_output=True,
+        text=True,
+    )
     return proc, out, json.loads((out / "compare.json").read_text())
 
 
@@ -46,11 +50,11 @@ def checked(checked_results):
 def test_compare_runs_and_writes_its_files(ran):
     proc, out, cmp = ran
     assert proc.returncode == 0, proc.stderr
-    assert proc.stderr == ""                       # --quiet: no progress, no warnings
+    assert proc.stderr == ""  # --quiet: no progress, no warnings
     for f in ("compare.json", "compare.pdf", "compare.png", "compare_moments.png"):
         assert (out / f).is_file(), f
     with Image.open(out / "compare.png") as im:
-        assert im.size == (2100, 1260)             # 7 x 4.2 in at 300 dpi
+        assert im.size == (2100, 1260)  # 7 x 4.2 in at 300 dpi
     assert len(PdfReader(out / "compare.pdf").pages) >= 2
     assert cmp["schema"] == "shaftfem-compare/1" and cmp["fe"] is False
 
@@ -74,18 +78,28 @@ def test_numbers_are_those_of_check(ran, checked):
         assert d["max_von_mises_MPa"] == r["static"]["sigma_von_mises_MPa"]
         assert d["max_deflection_case"] in r["cases"]
         assert d["max_deflection_mm"] == r["cases"][d["max_deflection_case"]]["max_deflection_mm"]
-        for k, rk in (("design_life", "design_life"), ("fatigue_governed_by", "governed_by"),
-                      ("fatigue_at_mm", "at_mm"), ("fatigue_method", "method"), ("rotating", "rotating"),
-                      ("Se_MPa", "Se_MPa")):
+        for k, rk in (
+            ("design_life", "design_life"),
+            ("fatigue_governed_by", "governed_by"),
+            ("fatigue_at_mm", "at_mm"),
+            ("fatigue_method", "method"),
+            ("rotating", "rotating"),
+            ("Se_MPa", "Se_MPa"),
+        ):
             assert d[k] == r["fatigue"][rk], k
         assert d["sn_kind"] == r["fatigue"]["sn"]["kind"]
-        assert d["required"] == {"static": r["checks"]["static"]["required"],
-                                 "fatigue": r["checks"]["fatigue"]["required"],
-                                 "key": next(v["required"] for k, v in r["checks"].items() if k.startswith("key "))}
+        assert d["required"] == {
+            "static": r["checks"]["static"]["required"],
+            "fatigue": r["checks"]["fatigue"]["required"],
+            "key": next(v["required"] for k, v in r["checks"].items() if k.startswith("key ")),
+        }
         ratio = {k: v["fos"] / v["required"] for k, v in r["checks"].items()}
         gov = min(ratio, key=ratio.get)
-        assert (d["governing_check"], d["governing_fos"], d["governing_ratio"]) == (gov, r["checks"][gov]["fos"],
-                                                                                    ratio[gov])
+        assert (d["governing_check"], d["governing_fos"], d["governing_ratio"]) == (
+            gov,
+            r["checks"][gov]["fos"],
+            ratio[gov],
+        )
         assert d["fe"] is False and d["fe_max_von_mises_MPa"] is None
 
 
@@ -112,7 +126,7 @@ def test_answers_the_papers_question(ran, checked):
     assert ans["fatigue_fos_ratio"] == pytest.approx(max(fm, fc) / min(fm, fc))
     pap = ans["paper"]
     assert pap["paper_fatigue_fos_ratio"] == pytest.approx(2.42 / 1.27)
-    assert pap["ranking_agrees"] == (fm > fc)     # the paper: manual 2.42 > CVT 1.27
+    assert pap["ranking_agrees"] == (fm > fc)  # the paper: manual 2.42 > CVT 1.27
     assert pap["shaftfem_fatigue_fos_ratio"] == pytest.approx(fm / fc)
     for s in ("2.42", "1.27", f"{fm:#.3g}", f"{fc:#.3g}"):
         assert s in pap["text"] and s in proc.stdout
@@ -174,7 +188,7 @@ def test_one_file_or_a_missing_file_is_a_usage_error(tmp_path, capsys):
 def test_paper_values_only_for_the_papers_own_load_cases(checked_results):
     from shaftfem.studies.compare import answer, paper_values, summarize
 
-    assert paper_values("CVT rear axle (paper shaft 3)")["fatigue_fos"] == 1.27        # DIGEST shaft 3
+    assert paper_values("CVT rear axle (paper shaft 3)")["fatigue_fos"] == 1.27  # DIGEST shaft 3
     assert paper_values("Manual-gearbox rear axle (paper shaft 1)")["fatigue_fos"] == 2.42
     # a variant with other loads only starts from the paper's shaft: the paper's results do not apply
     assert paper_values("CVT jackshaft (paper shaft 2), vehicle-derived loads with chain pull") is None

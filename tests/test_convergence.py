@@ -4,10 +4,12 @@ derived here, on a Lamé cylinder whose answer is exact, and `check --mesh conve
 Sources: Roache, Verification and Validation in Computational Science and Engineering (1998)
 and Celik et al., J. Fluids Eng. 130 (2008) 078001 (observed order, GCI with Fs = 1.25);
 Roache, J. Fluids Eng. 133 (2011) 115501 (no reasonable observed order: the formal order and
-Fs = 3); the half-range rule for oscillating levels is the project's (fe.convergence); Lamé's thick cylinder under internal
-pressure p with free ends (Timoshenko & Goodier, Theory of Elasticity, 3rd ed., §33): σθ(a) =
-p(b² + a²)/(b² − a²), σr(a) = −p, σz = 0, exact in 3D for a finite tube with free ends.
+Fs = 3); the half-range rule for oscillating levels is the project's (fe.convergence); Lamé's
+thick cylinder under internal pressure p with free ends (Timoshenko & Goodier, Theory of
+Elasticity, 3rd ed., §33): σθ(a) = p(b² + a²)/(b² − a²), σr(a) = −p, σz = 0, exact in 3D for a
+finite tube with free ends.
 """
+
 from __future__ import annotations
 
 import json
@@ -52,14 +54,14 @@ def test_oscillating_or_two_levels_give_the_finest_level_and_a_wide_band():
     assert not r.observed and r.trend == "oscillating"
     assert r.estimate == 2.33
     assert r.error == pytest.approx(0.09, abs=1e-12)
-    grow = richardson([100.0, 102.0, 106.0], R2)                 # steps grow: diverging
+    grow = richardson([100.0, 102.0, 106.0], R2)  # steps grow: diverging
     assert grow.trend == "diverging" and not grow.observed
     assert grow.estimate == 106.0 and grow.error == pytest.approx(3 * 4.0 / (R2**2 - 1), rel=1e-12)
-    quiet = richardson([114.0, 114.3, 115.2], R2)               # steps under 1 %: mesh noise
+    quiet = richardson([114.0, 114.3, 115.2], R2)  # steps under 1 %: mesh noise
     assert quiet.trend == "within noise" and quiet.estimate == 115.2
     two = richardson([1.0, 0.9], 2.0)
     assert not two.observed and two.order == 2.0
-    assert two.error == pytest.approx(max(1.5 * 0.1, 3 * 0.1 / 3), abs=1e-12)   # 3 x half-range, >= GCI
+    assert two.error == pytest.approx(max(1.5 * 0.1, 3 * 0.1 / 3), abs=1e-12)  # 3 x half-range, >= GCI
     with pytest.raises(ValueError):
         richardson([1.0], 2.0)
 
@@ -68,16 +70,17 @@ def _lame_peak(plain: float) -> tuple[float, int]:
     """The largest nodal von Mises stress on the bore / p of a 40/20 mm tube, 20 mm long, under
     internal pressure, meshed uniformly at ``plain`` × the wall."""
     a, b, L, p = 0.010, 0.020, 0.020, 1e6
-    sm = M.generate(Shaft("lame", (Segment(0.0, L, 2 * b, 2 * a),)),
-                    M.Preset(rung=0, budget=1e12, keyseat=1.0, plain=plain))
+    sm = M.generate(
+        Shaft("lame", (Segment(0.0, L, 2 * b, 2 * a),)), M.Preset(rung=0, budget=1e12, keyseat=1.0, plain=plain)
+    )
     fm = from_shaft_mesh(sm)
-    V = fm.nodes[fm.face_nodes(fm.boundary)[:, :3]]            # (nf, 3 vertices, xyz)
+    V = fm.nodes[fm.face_nodes(fm.boundary)[:, :3]]  # (nf, 3 vertices, xyz)
     on_bore = np.all(np.abs(np.hypot(V[..., 1], V[..., 2]) - a) < 1e-7, axis=1)
     q = facet_quad(fm, Faces(fm.boundary.tet[on_bore], fm.boundary.local[on_bore]))
-    F = load_vector(fm, q, -p * q.normals)[:, None]          # pressure: traction −p·n (n outward)
+    F = load_vector(fm, q, -p * q.normals)[:, None]  # pressure: traction −p·n (n outward)
     R = rigid_modes(fm.nodes)
-    assert np.abs(R.T @ F).max() < 1e-9 * p * q.area          # a closed ring of pressure: balanced
-    F -= R @ np.linalg.solve(R.T @ R, R.T @ F)                 # remove the round-off resultant
+    assert np.abs(R.T @ F).max() < 1e-9 * p * q.area  # a closed ring of pressure: balanced
+    F -= R @ np.linalg.solve(R.T @ R, R.T @ F)  # remove the round-off resultant
     sol = solve_constrained(stiffness(fm, 210e9, 0.3), F, None, fm.nodes)
     S = nodal_stress(fm, sol.U, 210e9, 0.3)[:, :, 0]
     on = np.abs(np.hypot(fm.nodes[:, 1], fm.nodes[:, 2]) - a) < 1e-7
@@ -93,11 +96,11 @@ def test_lame_cylinder_peak_is_bracketed():
     exact = 7.0 / 3.0
     vals, dofs = zip(*(_lame_peak(0.5 / R2**k) for k in range(4)))
     assert list(dofs) == sorted(dofs)
-    assert all(abs(v / exact - 1) < 0.03 for v in vals)        # P2 at h <= a/2: within 3 %
+    assert all(abs(v / exact - 1) < 0.03 for v in vals)  # P2 at h <= a/2: within 3 %
     for k in range(2):
-        r = richardson(vals[k:k + 3], R2)
+        r = richardson(vals[k : k + 3], R2)
         assert r.low <= exact <= r.high, (vals, r)
-        assert r.rel_error < 0.03                              # a band that says something
+        assert r.rel_error < 0.03  # a band that says something
 
 
 @pytest.mark.slow
@@ -107,8 +110,7 @@ def test_converged_check_reports_every_keyseat_per_level(tmp_path):
     the FE fatigue FOS likewise; the check's own results are the finest level's; the report
     has the convergence table and figure; peaks that do not converge are warned about."""
     out = tmp_path / "out"
-    code = main(["check", str(LOADCASES / "jackshaft.yaml"), "--mesh", "converged", "--quiet",
-                              "--out", str(out)])
+    code = main(["check", str(LOADCASES / "jackshaft.yaml"), "--mesh", "converged", "--quiet", "--out", str(out)])
     assert code in (0, 1)
     res = json.loads((out / "results.json").read_text())
     c = res["mesh"]["convergence"]
@@ -119,15 +121,16 @@ def test_converged_check_reports_every_keyseat_per_level(tmp_path):
     for ks, per in c["features"].items():
         for case, r in per.items():
             assert len(r["values_MPa"]) == 3 and r["error_MPa"] > 0
-            assert r["values_MPa"][-1] == pytest.approx(res["cases"][case]["fe"]["features"][ks]["max_von_mises_MPa"],
-                                                        rel=1e-9)
+            assert r["values_MPa"][-1] == pytest.approx(
+                res["cases"][case]["fe"]["features"][ks]["max_von_mises_MPa"], rel=1e-9
+            )
             if not r["order_observed"]:
                 assert r["estimate_MPa"] == r["values_MPa"][-1]
             if r["trend"] in ("oscillating", "diverging"):
                 assert any(f"keyseat {ks}, case {case}: peak not converged" in w for w in res["warnings"])
     ffos = c["fatigue_fos"]
-    assert ffos["values"][-1] == pytest.approx(res["fatigue"]["fe"]["fos"], abs=5e-5)   # JSON: 4 decimals
-    t = res["timings_s"]                                      # every level's time, summed
+    assert ffos["values"][-1] == pytest.approx(res["fatigue"]["fe"]["fos"], abs=5e-5)  # JSON: 4 decimals
+    t = res["timings_s"]  # every level's time, summed
     assert t["fe_total"] >= 0.95 * sum(lv["seconds"] for lv in c["levels"]) - t["fatigue"] - t["fe_postprocess"]
     text = pdf_text(out / "report.pdf")
     assert "Mesh convergence" in text and (out / "plots" / "convergence.pdf").is_file()

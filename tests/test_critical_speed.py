@@ -5,6 +5,7 @@ Bernoulli); a massless span with a central point mass ω = √(48EI/(m L³)); th
 of a simply supported beam under a central load θ = P·L²/(16EI). Tolerance 1 % (the issue) on the
 first mode; the FE is far tighter (Hermite cubics converge as h⁴), so 1e-4 is asserted too.
 """
+
 import math
 
 import pytest
@@ -110,16 +111,20 @@ def test_dynamics_check_of_the_cvt_axle():
     assert res.slope_limit == 0.052
     st = solve_statics(m)
     assert res.slopes["braking"]["bearing-right"] == pytest.approx(
-        st.cases["braking"].bearing_slopes(m.supports)["bearing-right"], rel=1e-12)
+        st.cases["braking"].bearing_slopes(m.supports)["bearing-right"], rel=1e-12
+    )
     out = dynamics_json(res)
     assert out["bearing_slope_ok"] is True and out["critical_speed_ok"] is True
 
 
 def test_slope_limit_sources():
     # Shigley 9th ed. Table 7-2: the upper end of each type's range
-    assert D.slope_limit(None, None) == (0.003, "Shigley 9th ed. Table 7-2, deep-groove ball 0.001-0.003 rad (the upper end)")
+    assert D.slope_limit(None, None) == (
+        0.003,
+        "Shigley 9th ed. Table 7-2, deep-groove ball 0.001-0.003 rad (the upper end)",
+    )
     assert D.slope_limit("tapered roller", None)[0] == 0.0012
-    assert D.slope_limit("Tapered-Roller", None)[0] == 0.0012       # the user's spelling
+    assert D.slope_limit("Tapered-Roller", None)[0] == 0.0012  # the user's spelling
     assert D.slope_limit("cylindrical roller", None)[0] == 0.0012
     assert D.slope_limit("spherical ball", None)[0] == 0.052
     assert D.slope_limit("tapered roller", 0.002) == (0.002, "given")

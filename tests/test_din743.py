@@ -19,6 +19,7 @@ Sources of the expected numbers:
 - Hand derivations written out here (statics of a simply supported shaft and the standard's
   formulas evaluated step by step), to 1e-9 relative: they repeat the arithmetic, not the code.
 """
+
 from __future__ import annotations
 
 import copy
@@ -49,6 +50,7 @@ def wb(d, di=0.0):
 
 # ------------------------------------------------------------------ published worked examples
 
+
 def test_beiblatt_5_2_shoulder_case_1():
     """DIN 743 Beiblatt 1 example 5.2: 34CrMo4, d 42 / D 50 mm, r 5 mm, Rz 5 µm, σ_bm 500, σ_ba 50,
     τ_tm 100, τ_ta 30 N/mm², d_eff = D = 50 mm, case 1: S_D 2.62, S_F 1.40."""
@@ -56,8 +58,9 @@ def test_beiblatt_5_2_shoulder_case_1():
     d, D, r = 0.042, 0.050, 0.005
     sS = din.K1(D, mat.cls, "S") * mat.sigma_S
     n = din.shoulder_notch(D, d, r, sS)
-    s = din.Stresses({"zd": 0, "b": 500e6, "t": 100e6}, {"zd": 0, "b": 50e6, "t": 30e6},
-                     {"zd": 0, "b": 550e6, "t": 130e6})
+    s = din.Stresses(
+        {"zd": 0, "b": 500e6, "t": 100e6}, {"zd": 0, "b": 50e6, "t": 30e6}, {"zd": 0, "b": 550e6, "t": 130e6}
+    )
     res = din.assess(mat, n, s, d, D, Rz=5e-6, case=1)
     tol = 0.004
     assert near(res.K1B, 0.871, tol) and near(res.K1S, 0.832, tol)
@@ -83,8 +86,11 @@ def test_beiblatt_5_3_keyway_case_1():
     sB = din.K1(d, mat.cls, "B") * mat.sigma_B
     n = din.keyway_notch(sB, d, 1)
     W = wb(d)
-    s = din.Stresses({"zd": 0, "b": 0, "t": 3000 / (2 * W)}, {"zd": 0, "b": 1200 / W, "t": 0},
-                     {"zd": 0, "b": 1800 / W, "t": 4500 / (2 * W)})
+    s = din.Stresses(
+        {"zd": 0, "b": 0, "t": 3000 / (2 * W)},
+        {"zd": 0, "b": 1200 / W, "t": 0},
+        {"zd": 0, "b": 1800 / W, "t": 4500 / (2 * W)},
+    )
     res = din.assess(mat, n, s, d, d, Rz=12.5e-6, case=1)
     tol = 0.004
     b_BK = 3.0 * (sB / MPA / 1000) ** 0.38
@@ -92,7 +98,9 @@ def test_beiblatt_5_3_keyway_case_1():
     assert near(n.beta["b"], 2.972, tol) and res.KF["b"] == 1.0 and near(res.K2["b"], 0.873, tol)
     assert near(res.K["b"], 3.404, tol)
     assert near(s.a["b"] / MPA, 97.8, tol) and near(s.m["t"] / MPA, 122.2, tol) and near(res.sigma_mv / MPA, 211.7, tol)
-    assert near(res.WK["b"] / MPA, 140.7, tol) and near(res.psi["b"], 0.0792, tol) and near(res.ADK["b"] / MPA, 123.9, tol)
+    assert (
+        near(res.WK["b"] / MPA, 140.7, tol) and near(res.psi["b"], 0.0792, tol) and near(res.ADK["b"] / MPA, 123.9, tol)
+    )
     assert near(res.FK["b"] / MPA, 898.6, tol) and near(res.FK["t"] / MPA, 518.8, tol)
     assert res.S_D == pytest.approx(1.27, abs=0.005) and res.S_F == pytest.approx(2.57, abs=0.005)
 
@@ -106,11 +114,14 @@ def test_exam_2024w_1_shoulder_axial_bending_torsion_case_1():
     n = din.shoulder_notch(D, d, 0.004, din.K1(D, mat.cls, "S") * mat.sigma_S)
     A, W = math.pi / 4 * d**2, wb(d)
     F, T = 443341.5553, 13965.25899
-    s = din.Stresses({"zd": F / A, "b": 23275.43165 / W, "t": T / (2 * W)}, {"zd": 0, "b": 2909.428956 / W, "t": 0},
-                     {"zd": F / A, "b": 26184.86061 / W, "t": T / (2 * W)})
+    s = din.Stresses(
+        {"zd": F / A, "b": 23275.43165 / W, "t": T / (2 * W)},
+        {"zd": 0, "b": 2909.428956 / W, "t": 0},
+        {"zd": F / A, "b": 26184.86061 / W, "t": T / (2 * W)},
+    )
     res = din.assess(mat, n, s, d, D, Rz=10e-6, case=1)
     assert res.S_D == pytest.approx(2.373, abs=5e-4) and res.S_F == pytest.approx(1.464, abs=5e-4)
-    assert res.gamma_F["b"] == 1.1       # α_σb 2.003 lies in Table 2's 2-3 range
+    assert res.gamma_F["b"] == 1.1  # α_σb 2.003 lies in Table 2's 2-3 range
 
 
 def test_exam_2024w_2_keyway_case_2_hard_surface():
@@ -121,13 +132,16 @@ def test_exam_2024w_2_keyway_case_2_hard_surface():
     d, d_eff = 0.060, 0.080
     n = din.keyway_notch(din.K1(d_eff, mat.cls, "B") * mat.sigma_B, d, 1)
     W = wb(d)
-    s = din.Stresses({"zd": 0, "b": 0, "t": 1336.902 / (2 * W)}, {"zd": 0, "b": 1402.294 / W, "t": 0},
-                     {"zd": 0, "b": 1.8 * 1402.294 / W, "t": 1.8 * 1336.902 / (2 * W)})
+    s = din.Stresses(
+        {"zd": 0, "b": 0, "t": 1336.902 / (2 * W)},
+        {"zd": 0, "b": 1402.294 / W, "t": 0},
+        {"zd": 0, "b": 1.8 * 1402.294 / W, "t": 1.8 * 1336.902 / (2 * W)},
+    )
     res = din.assess(mat, n, s, d, d_eff, Rz=25e-6, case=2, hard=True)
     assert res.S_D == pytest.approx(1.472, abs=5e-4) and res.S_F == pytest.approx(2.568, abs=5e-4)
-    assert res.K2F == {"zd": 1.0, "b": 1.0, "t": 1.0}                # hard surface layer: Table 3
+    assert res.K2F == {"zd": 1.0, "b": 1.0, "t": 1.0}  # hard surface layer: Table 3
     rough = din.assess(mat, din.Notch("keyway", n.beta), s, d, d_eff, Rz=25e-6, case=2, hard=True)
-    assert rough.S_D == pytest.approx(1.395, abs=5e-4)               # what K_F(Rz) would wrongly give
+    assert rough.S_D == pytest.approx(1.395, abs=5e-4)  # what K_F(Rz) would wrongly give
 
 
 def test_exam_2024w_4_static_S235():
@@ -135,8 +149,11 @@ def test_exam_2024w_4_static_S235():
     Its V-notch has β < 1.5, so γ_F = 1: the same S_F as a plain section (K1,S by eq. (11) 0.8965)."""
     mat = from_library("S235").din743
     d = 0.060
-    s = din.Stresses({"zd": 40000 / (math.pi / 4 * d**2), "b": 12666.667 / wb(d), "t": 0}, {"zd": 0, "b": 0, "t": 0},
-                     {"zd": 60000 / (math.pi / 4 * d**2), "b": 19000 / wb(d), "t": 0})
+    s = din.Stresses(
+        {"zd": 40000 / (math.pi / 4 * d**2), "b": 12666.667 / wb(d), "t": 0},
+        {"zd": 0, "b": 0, "t": 0},
+        {"zd": 60000 / (math.pi / 4 * d**2), "b": 19000 / wb(d), "t": 0},
+    )
     res = din.assess(mat, din.plain_notch(), s, d, 0.080)
     assert res.S_F == pytest.approx(0.2744, abs=5e-5)
     assert res.K1S == pytest.approx(1 - 0.26 * lg(80 / 32), rel=1e-12) and math.isinf(res.S_D)
@@ -144,10 +161,11 @@ def test_exam_2024w_4_static_S235():
 
 # ------------------------------------------------------------------ formulas where the cross-check slips
 
+
 def test_K3_above_150_mm_uses_the_decimal_log():
     """DIN 743-2 eq. (17) at d ≥ 150 mm: 1 − 0.2·lg α (hanslhansl/din743 takes ln: 0.861 for α = 2)."""
     assert din.K3(0.2, 2.0) == pytest.approx(1 - 0.2 * lg(2.0), rel=1e-12)
-    assert din.K3(0.1499, 2.0) == pytest.approx(din.K3(0.15, 2.0), abs=1e-4)      # continuous at 150 mm
+    assert din.K3(0.1499, 2.0) == pytest.approx(din.K3(0.15, 2.0), abs=1e-4)  # continuous at 150 mm
 
 
 def test_K1_laws_per_class():
@@ -159,7 +177,7 @@ def test_K1_laws_per_class():
     assert din.K1(d, "structural", "B") == 1.0 and din.K1(0.2, "structural", "B") == pytest.approx(1 - 0.23 * lg(2))
     assert din.K1(0.2, "nitriding", "S") == pytest.approx(1 - 0.23 * lg(2))
     assert din.K1(0.4, "quenched and tempered", "S") == 0.57 and din.K1(0.2, "case hardening", "B") == 0.6
-    assert din.K1(0.020, "structural", "S", d_B=0.010) == pytest.approx(1.0)     # 2·d_B = 20 mm
+    assert din.K1(0.020, "structural", "S", d_B=0.010) == pytest.approx(1.0)  # 2·d_B = 20 mm
     assert din.K2(0.005, "b") == 1.0 and din.K3(0.005, 3.0) == 1.0
 
 
@@ -172,7 +190,7 @@ def test_case_2_yield_branch_and_zero_amplitude():
     """Case 2 (eqs. (15)-(19)): past the limit ratio the amplitude is FK/(1 + mv/a); an amplitude of 0
     adds nothing to S_D (eq. (2))."""
     WK, FK, psi = 100e6, 300e6, 0.1
-    limit = (FK - WK) / (WK - FK * psi)           # 2.857
+    limit = (FK - WK) / (WK - FK * psi)  # 2.857
     v, how = din.amplitude_strength(2, WK, FK, psi, 4.0 * 10e6, 10e6)
     assert how == "yield limit" and v == pytest.approx(FK / 5) and 4.0 > limit
     v, how = din.amplitude_strength(2, WK, FK, psi, 2.0 * 10e6, 10e6)
@@ -185,13 +203,21 @@ def test_case_2_yield_branch_and_zero_amplitude():
 
 HAND = {
     "name": "DIN 743 hand case",
-    "shaft": {"segments": [{"length": 200, "od": 50}, {"length": 200, "od": 40, "fillet": 2}],
-              "keyseats": [{"name": "gear", "x": 300, "length": 40, "width": 12, "depth": 5, "fillet": 0.4}]},
+    "shaft": {
+        "segments": [{"length": 200, "od": 50}, {"length": 200, "od": 40, "fillet": 2}],
+        "keyseats": [{"name": "gear", "x": 300, "length": 40, "width": 12, "depth": 5, "fillet": 0.4}],
+    },
     "material": "C45",
     "surface": "machined",
     "supports": [{"name": "A", "x": 20, "width": 20}, {"name": "B", "x": 380, "width": 20, "axial": True}],
-    "cases": {"run": {"loads": [{"name": "gear", "x": 300, "width": 40, "force": [-4000, 0], "torque": 300},
-                                {"name": "pulley", "x": 100, "width": 40, "torque": -300}]}},
+    "cases": {
+        "run": {
+            "loads": [
+                {"name": "gear", "x": 300, "width": 40, "force": [-4000, 0], "torque": 300},
+                {"name": "pulley", "x": 100, "width": 40, "torque": -300},
+            ]
+        }
+    },
     "fatigue": {"rotating": True, "standards": ["shigley", "din743"]},
     "din743": {"press_fits": ["pulley"]},
 }
@@ -218,10 +244,10 @@ def test_hand_derived_rows_per_notch_type(hand):
     notch type's factors and S_D, S_F by hand. C45 (σ_B 700, σ_S 490 N/mm² at 16 mm), d_eff 50 mm."""
     d = hand.din743
     assert d.d_eff == pytest.approx(0.050)
-    K1B, K1S = 1 - 0.26 * lg(50 / 16), 1 - 0.34 * lg(50 / 16)          # eqs. (12), (14)
+    K1B, K1S = 1 - 0.26 * lg(50 / 16), 1 - 0.34 * lg(50 / 16)  # eqs. (12), (14)
     sB, sS = 700e6 * K1B, 490e6 * K1S
     RA = 4000 * (380 - 300) / 360
-    KF = 1 - 0.22 * lg(25) * (lg(sB / 1e6 / 20) - 1)                  # machined: Rz 25 µm
+    KF = 1 - 0.22 * lg(25) * (lg(sB / 1e6 / 20) - 1)  # machined: Rz 25 µm
     KFt = 0.575 * KF + 0.425
 
     def K2(dmm):
@@ -257,14 +283,14 @@ def test_hand_derived_rows_per_notch_type(hand):
     def K3(dmm, al):
         return 1 - 0.2 * lg(al) * lg(dmm / 7.5) / lg(20)
 
-    bs, bt = bs0 * K3(40, bs0) / K3(40, bs0), bt0 * K3(40, bt0) / K3(40, bt0)    # d = d_BK = 40 mm
+    bs, bt = bs0 * K3(40, bs0) / K3(40, bs0), bt0 * K3(40, bt0) / K3(40, bt0)  # d = d_BK = 40 mm
     assert r.notch.beta["b"] == pytest.approx(bs, rel=1e-12) and r.notch.beta["t"] == pytest.approx(bt, rel=1e-12)
     M = RA * 0.260
     sba = M / wb(0.04)
     FKb = K1S * 1.2 * 1.0 * 490e6
     WK, psi, ADK = _hand_case2(350e6, bs / K2(40), K1B, sB, FKb, math.sqrt(3) * tm, sba)
     assert r.S_D == pytest.approx(ADK / sba, rel=1e-9) and r.valid
-    assert "1.3 times lower" not in " ".join(r.notes)           # a mean torque passes this end
+    assert "1.3 times lower" not in " ".join(r.notes)  # a mean torque passes this end
 
     # press fit: the pulley seat's right edge x = 120 mm on the 50 mm section (T passes it)
     r = row("press fit pulley", 120)
@@ -303,11 +329,13 @@ def test_rz_given_per_surface(tmp_path):
 
 # ------------------------------------------------------------------ the paper's tubes: validity
 
+
 @pytest.fixture(scope="module")
 def shipped():
     """The paper's three shafts, closed form (one check each for every test here)."""
-    return {s: shaftfem.check(LOADCASES / f"{s}.yaml", fe=False)
-            for s in ("cvt_rear_axle", "manual_rear_axle", "jackshaft")}
+    return {
+        s: shaftfem.check(LOADCASES / f"{s}.yaml", fe=False) for s in ("cvt_rear_axle", "manual_rear_axle", "jackshaft")
+    }
 
 
 @pytest.fixture(scope="module")
@@ -319,11 +347,13 @@ def test_cvt_axle_keyseats_not_valid_and_never_govern(cvt):
     d = cvt.din743
     keyseats = [r for r in d.sections if r.feature.startswith("keyseat")]
     assert keyseats and all(not r.valid for r in keyseats)
-    assert all("ligament under the keyseat (1 mm to the bore) is thinner than its depth t1 2.5 mm" in r.reasons[0]
-               for r in keyseats)
+    assert all(
+        "ligament under the keyseat (1 mm to the bore) is thinner than its depth t1 2.5 mm" in r.reasons[0]
+        for r in keyseats
+    )
     valid = [r for r in d.sections if r.valid]
     assert valid and all(r.feature == "plain" for r in valid)
-    assert d.S_D == min(r.S_D for r in valid) > min(r.S_D for r in keyseats)   # the invalid rows would govern
+    assert d.S_D == min(r.S_D for r in valid) > min(r.S_D for r in keyseats)  # the invalid rows would govern
     assert d.governed_by == "plain section"
     # what to rely on instead: the Shigley check at that keyseat (closed form here: its thin-wall estimate)
     disc = next(r for r in keyseats if r.feature == "keyseat disc-a")
@@ -340,7 +370,7 @@ def test_cvt_disc_keyseat_hand_derived(cvt):
     K_F from Rz 25 µm, which DIN 743-2 Table 1 sets to 1 for keyways (the C50 exam above)."""
     r = next(x for x in cvt.din743.sections if x.feature == "keyseat disc-a" and abs(x.x - 0.7025) < 1e-9)
     assert r.cycle == ("acceleration", "braking")
-    sB = 394.72e6                                   # structural, d_eff 32 mm: K1 = 1 (eqs. (10), (11))
+    sB = 394.72e6  # structural, d_eff 32 mm: K1 = 1 (eqs. (10), (11))
     b0 = 3.0 * (sB / 1e9) ** 0.38
     bt0 = 0.56 * b0 + 0.1
 
@@ -377,16 +407,20 @@ def _variant(tmp_path, **edit):
 
 def test_validity_rules_shoulder_press_fit_keyways(tmp_path):
     # a tube whose wall under the shoulder (1.5 mm) is thinner than the 5 mm step, and a sharp fillet
-    d = _variant(tmp_path, shaft={"segments": [{"length": 200, "od": 50, "id": 37}, {"length": 200, "od": 40, "id": 37,
-                                                                                    "fillet": 0.1}]},
-                 din743={"press_fits": ["pulley"]})
+    d = _variant(
+        tmp_path,
+        shaft={"segments": [{"length": 200, "od": 50, "id": 37}, {"length": 200, "od": 40, "id": 37, "fillet": 0.1}]},
+        din743={"press_fits": ["pulley"]},
+    )
     sh = next(r for r in d.sections if r.feature == "shoulder")
     assert not sh.valid and any("r/t = 0.02 < 0.03" in q for q in sh.reasons)
     assert any("wall under the shoulder (1.5 mm) is thinner than the step t 5 mm" in q for q in sh.reasons)
     pf = [r for r in d.sections if r.feature == "press fit pulley"]
     assert pf and all(not r.valid and "d_i/d 0.74 > 0.5" in r.reasons[0] for r in pf)
-    assert pf[0].fallback == ("nothing else checks a press fit: treat this seat as unverified (a solid shaft, or "
-                              "a test)", None)
+    assert pf[0].fallback == (
+        "nothing else checks a press fit: treat this seat as unverified (a solid shaft, or a test)",
+        None,
+    )
     # three keyways at one section: Table 1 gives one or two
     ks = [{"name": f"k{i}", "x": 300, "length": 40, "width": 8, "depth": 4, "angle": 120 * i} for i in range(3)]
     d = _variant(tmp_path, shaft={"segments": HAND["shaft"]["segments"], "keyseats": ks})
@@ -399,6 +433,7 @@ def test_rotating_bending_without_mean_torque_note(hand):
 
 
 # ------------------------------------------------------------------ DIN 743 first: it governs the verdict
+
 
 def test_din743_first_governs_the_verdict(tmp_path):
     doc = yaml.safe_load((LOADCASES / "cvt_rear_axle.yaml").read_text())
@@ -419,9 +454,29 @@ def test_din743_first_governs_the_verdict(tmp_path):
 
 # ------------------------------------------------------------------ results, report, compare, sweep
 
-CONTRACT_ROW = {"x_mm", "feature", "beta_sigma", "beta_tau", "K1", "K2", "KF_sigma", "KF_tau", "K_sigma", "K_tau",
-                "sigma_WK_MPa", "tau_WK_MPa", "psi_sigma", "psi_tau", "sigma_a_MPa", "tau_a_MPa", "sigma_mv_MPa",
-                "S_D", "S_F", "valid", "notes"}
+CONTRACT_ROW = {
+    "x_mm",
+    "feature",
+    "beta_sigma",
+    "beta_tau",
+    "K1",
+    "K2",
+    "KF_sigma",
+    "KF_tau",
+    "K_sigma",
+    "K_tau",
+    "sigma_WK_MPa",
+    "tau_WK_MPa",
+    "psi_sigma",
+    "psi_tau",
+    "sigma_a_MPa",
+    "tau_a_MPa",
+    "sigma_mv_MPa",
+    "S_D",
+    "S_F",
+    "valid",
+    "notes",
+}
 
 
 def test_results_keys(cvt, tmp_path):
@@ -434,7 +489,7 @@ def test_results_keys(cvt, tmp_path):
     assert all(not s["valid"] and s["rely_on"]["fos"] is not None for s in d["sections"] if s["feature"] != "plain")
     assert d["material"]["class"] == "structural" and d["material"]["sigma_S_MPa"] == 294.74
     assert js["model"]["material"]["din743"]["d_B_mm"] == 16.0
-    json.dumps(js)          # serialisable
+    json.dumps(js)  # serialisable
     # a file without din743 in its standards has no din743 block
     case = copy.deepcopy(HAND)
     case["fatigue"] = {"rotating": True}
@@ -444,8 +499,9 @@ def test_results_keys(cvt, tmp_path):
 
 def test_report_has_the_din743_table(cvt, tmp_path):
     from pdftools import pdf_text
+
     shaftfem.report(cvt, tmp_path / "rep")
-    text = " ".join(pdf_text(tmp_path / "rep" / "report.pdf").split())      # table cells wrap
+    text = " ".join(pdf_text(tmp_path / "rep" / "report.pdf").split())  # table cells wrap
     assert "DIN 743-1/-2/-3, beside Shigley" in text and "Shigley FOS" in text
     assert "Where DIN 743 does not apply" in text and "DIN 743 does not apply at keyseat disc-a" in text
 
@@ -460,12 +516,14 @@ def test_compare_and_sweep_rows_carry_S_D_S_F(tmp_path, capsys, shipped):
     cmp = json.loads((tmp_path / "cmp" / "compare.json").read_text())
     for dsg, f in zip(cmp["designs"], ("cvt_rear_axle", "manual_rear_axle")):
         res = shipped[f].to_dict()["din743"]
-        assert dsg["din743"]["S_D"] == pytest.approx(res["S_D"], abs=5e-5)   # 6 digits against 4 decimals
+        assert dsg["din743"]["S_D"] == pytest.approx(res["S_D"], abs=5e-5)  # 6 digits against 4 decimals
         assert dsg["din743"]["S_F"] == pytest.approx(res["S_F"], abs=5e-5)
         assert sorted(dsg["din743"]["not_valid"]) == sorted(
-            "keyseat " + k for k in ("sprocket-a", "sprocket-b", "disc-a", "disc-b"))
+            "keyseat " + k for k in ("sprocket-a", "sprocket-b", "disc-a", "disc-b")
+        )
     from shaftfem.io.sweepdoc import design_hash, resolved
     from shaftfem.studies.sweep import run_design
+
     doc = resolved(cvt)
     row = run_design(doc, str(cvt), {}, False, "default", design_hash(doc, False, "default"))
     want = shipped["cvt_rear_axle"].to_dict()["din743"]
@@ -474,20 +532,44 @@ def test_compare_and_sweep_rows_carry_S_D_S_F(tmp_path, capsys, shipped):
 
 # ------------------------------------------------------------------ the README's DIN 743 numbers
 
-@pytest.mark.parametrize("stem, S_D, S_F, rows", [
-    ("cvt_rear_axle", 2.46, 4.21, {"keyseat sprocket-a": (222.5, 1.90, 4.73), "keyseat disc-a": (702.5, 1.52, 4.23),
-                                   "plain": (755.0, 2.46, 4.21)}),
-    ("manual_rear_axle", 3.47, 4.97, {"keyseat disc-a": (222.5, 2.14, 5.00), "keyseat sprocket-a": (622.5, 2.18, 5.02),
-                                      "plain": (125.0, 3.47, 4.97)}),
-    ("jackshaft", 4.18, 4.85, {"keyseat cvt-a": (35.0, 4.21, 4.85), "keyseat sprocket-a": (100.0, 4.18, 4.85)}),
-])
+
+@pytest.mark.parametrize(
+    "stem, S_D, S_F, rows",
+    [
+        (
+            "cvt_rear_axle",
+            2.46,
+            4.21,
+            {
+                "keyseat sprocket-a": (222.5, 1.90, 4.73),
+                "keyseat disc-a": (702.5, 1.52, 4.23),
+                "plain": (755.0, 2.46, 4.21),
+            },
+        ),
+        (
+            "manual_rear_axle",
+            3.47,
+            4.97,
+            {
+                "keyseat disc-a": (222.5, 2.14, 5.00),
+                "keyseat sprocket-a": (622.5, 2.18, 5.02),
+                "plain": (125.0, 3.47, 4.97),
+            },
+        ),
+        ("jackshaft", 4.18, 4.85, {"keyseat cvt-a": (35.0, 4.21, 4.85), "keyseat sprocket-a": (100.0, 4.18, 4.85)}),
+    ],
+)
 def test_readme_table(shipped, stem, S_D, S_F, rows):
     """README "DIN 743 beside Shigley": S_D, S_F and each feature's row of smallest S_D (3 digits as printed)."""
     d = shipped[stem].din743
     assert d.S_D == pytest.approx(S_D, abs=5e-3) and d.S_F == pytest.approx(S_F, abs=5e-3)
     for feature, (x, sd, sf) in rows.items():
         r = min((s for s in d.sections if s.feature == feature), key=lambda s: s.S_D)
-        assert r.x * 1e3 == pytest.approx(x) and r.S_D == pytest.approx(sd, abs=5e-3) and r.S_F == pytest.approx(sf, abs=5e-3)
+        assert (
+            r.x * 1e3 == pytest.approx(x)
+            and r.S_D == pytest.approx(sd, abs=5e-3)
+            and r.S_F == pytest.approx(sf, abs=5e-3)
+        )
 
 
 def test_readme_jackshaft_yield_line_and_case_1(tmp_path, shipped):
@@ -517,8 +599,9 @@ def test_S_F_over_every_case_even_outside_the_cycle(tmp_path):
     (half the run case's at every row: the stresses are linear in the loads)."""
     case = copy.deepcopy(HAND)
     run = case["cases"]["run"]["loads"]
-    case["cases"]["overload"] = {"loads": [{**ld, "force": [2 * f for f in ld.get("force", [0, 0])],
-                                            "torque": 2 * ld["torque"]} for ld in run]}
+    case["cases"]["overload"] = {
+        "loads": [{**ld, "force": [2 * f for f in ld.get("force", [0, 0])], "torque": 2 * ld["torque"]} for ld in run]
+    }
     case["fatigue"]["cycle"] = ["run"]
     d = shaftfem.check(write_case(tmp_path, case), fe=False).din743
     base = shaftfem.check(write_case(tmp_path, HAND, "base.yaml"), fe=False).din743

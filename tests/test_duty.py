@@ -4,6 +4,7 @@ Sources: ASTM E1049-85 (reapproved 2017), §5.4.4 and its Fig. 6 example history
 eqs. 6-13 to 6-16 (the S-N line); Miner's rule and Haibach's modification (slope 2k - 1 below
 the knee, FKM Guideline 6th ed. §2.4.3). Every expected number is derived in the test.
 """
+
 from __future__ import annotations
 
 import math
@@ -48,7 +49,7 @@ def test_repeated_block_closes_every_cycle():
     # the example as a repeated block, started at its maximum (§5.4.4 for repeated histories):
     # reversals 5 -1 3 -4 4 -2 1 -3 5; by hand (three-point rule): (-1, 3) range 4 closes when -4
     # comes, (-2, 1) range 3 when -3 comes, (4, -3) range 7 and (5, -4) range 9 when 5 closes the block
-    s = np.array(ASTM[:-1], float)                 # the block; its last -2 meets the next block's first
+    s = np.array(ASTM[:-1], float)  # the block; its last -2 meets the next block's first
     counted: dict = {}
     for i, j, c in D.block_cycles(s):
         counted[abs(s[i] - s[j])] = counted.get(abs(s[i] - s[j]), 0.0) + c
@@ -67,7 +68,7 @@ def test_in_event_shortcut_equals_counting_the_expanded_history(seed):
     for a, m, n in zip(amp, mean, revs):
         full += [m + a, m - a] * int(n)
     top = int(np.argmax(full))
-    full = full[top:] + full[:top] + [full[top]]          # repeated: start and close at the maximum
+    full = full[top:] + full[:top] + [full[top]]  # repeated: start and close at the maximum
     ref: dict = {}
     for rng_, c in rainflow.count_cycles(full):
         ref[round(rng_, 9)] = ref.get(round(rng_, 9), 0.0) + c
@@ -93,8 +94,18 @@ def two_level(miner: str, F1=4000.0, F2=1200.0, n1=200, n2=800) -> Model:
     sup = (Support("A", 0.050, 0.020), Support("B", 0.550, 0.020, axial=True))
     cases = {name: Case(name, (Load("hub", 0.300, 0.030, Fy=-F),)) for name, F in (("high", F1), ("low", F2))}
     duty = Duty("block", (DutyEvent("high", n1), DutyEvent("low", n2)), miner=miner, distance=1000.0, duration=60.0)
-    return Model("two-level", Path("two.yaml"), shaft, STEEL, Finish.everywhere("ground"), 0.5, sup, cases,
-                 fatigue=FatigueSettings(rotating=True), duty=duty)
+    return Model(
+        "two-level",
+        Path("two.yaml"),
+        shaft,
+        STEEL,
+        Finish.everywhere("ground"),
+        0.5,
+        sup,
+        cases,
+        fatigue=FatigueSettings(rotating=True),
+        duty=duty,
+    )
 
 
 @pytest.mark.parametrize("miner", ["elementary", "haibach"])
@@ -109,7 +120,7 @@ def test_two_level_rotating_bending_damage_by_hand(miner):
     f = a.fatigue.curve.f
     A, b = (f * STEEL.Sut) ** 2 / Se, -math.log10(f * STEEL.Sut / Se) / 3
     sig = [32 * F * 0.5 / 4 * OD / (math.pi * (OD**4 - ID**4)) for F in (4000.0, 1200.0)]
-    assert sig[0] > Se > sig[1]              # one level above the knee, one below
+    assert sig[0] > Se > sig[1]  # one level above the knee, one below
 
     def N(s):
         if s >= Se:
@@ -119,8 +130,8 @@ def test_two_level_rotating_bending_damage_by_hand(miner):
     expect = 200 / N(sig[0]) + 800 / N(sig[1])
     assert a.duty.damage_per_block == pytest.approx(expect, rel=1e-9)
     assert a.duty.life_blocks == pytest.approx(1 / expect, rel=1e-9)
-    assert a.duty.life_km == pytest.approx(1 / expect, rel=1e-9)            # 1 km per block
-    assert a.duty.life_hours == pytest.approx(1 / expect / 60, rel=1e-9)    # 1 min per block
+    assert a.duty.life_km == pytest.approx(1 / expect, rel=1e-9)  # 1 km per block
+    assert a.duty.life_hours == pytest.approx(1 / expect / 60, rel=1e-9)  # 1 min per block
     assert a.duty.at_x == pytest.approx(0.300)
     dmg = {c: d for c, _, d in a.duty.events}
     assert sum(dmg.values()) == pytest.approx(expect, rel=1e-9)
@@ -129,6 +140,7 @@ def test_two_level_rotating_bending_damage_by_hand(miner):
 
 
 # ---------------------------------------------------------------- properties on the CVT axle
+
 
 def _cvt(events, **kw) -> Model:
     m = load_model(LOADCASES / "cvt_rear_axle.yaml")
@@ -182,13 +194,21 @@ def test_contract_keys(tmp_path):
     assert js["miner"] == "haibach"
 
 
-@pytest.mark.parametrize("duty, where", [
-    ({"block": "lap", "events": [{"case": "acceleration", "revolutions": 10}, {"case": "brakes", "revolutions": 5}]},
-     "duty.events[1].case"),
-    ({"block": "lap", "events": [{"case": "acceleration", "revolutions": -3}]}, "duty.events[0].revolutions"),
-    ({"block": "lap", "events": [{"case": "acceleration", "revolutions": 3}], "miner": "palmgren"}, "duty.miner"),
-    ({"block": "lap", "series": "missing.csv"}, "duty.series"),
-])
+@pytest.mark.parametrize(
+    "duty, where",
+    [
+        (
+            {
+                "block": "lap",
+                "events": [{"case": "acceleration", "revolutions": 10}, {"case": "brakes", "revolutions": 5}],
+            },
+            "duty.events[1].case",
+        ),
+        ({"block": "lap", "events": [{"case": "acceleration", "revolutions": -3}]}, "duty.events[0].revolutions"),
+        ({"block": "lap", "events": [{"case": "acceleration", "revolutions": 3}], "miner": "palmgren"}, "duty.miner"),
+        ({"block": "lap", "series": "missing.csv"}, "duty.series"),
+    ],
+)
 def test_bad_duty_input_is_one_line_with_its_key_path(tmp_path, capsys, duty, where):
     src = LOADCASES / "cvt_rear_axle.yaml"
     d = yaml.safe_load(src.read_text())
@@ -249,7 +269,7 @@ def test_fe_history_reproduces_the_closed_form_on_a_plain_shaft():
         if near.any():
             assert D_cf[near].max() > 0 and fe_max == pytest.approx(D_cf[near].max(), rel=0.01), x
             compared += 1
-    assert compared >= 1                        # the hub's section (x = 0.2) is a closed-form location
+    assert compared >= 1  # the hub's section (x = 0.2) is a closed-form location
 
 
 def test_unique_rows_is_numpys_row_unique():
@@ -259,7 +279,7 @@ def test_unique_rows_is_numpys_row_unique():
     column, and past the 63-bit limit (m = 17, numpy's own path)."""
     rng = np.random.default_rng(4)
     for n, m in ((20000, 12), (1, 5), (300, 1), (500, 17), (4000, 3)):
-        v = np.round(rng.standard_normal((n, m)) * 2) + np.arange(m)   # few distinct orders
+        v = np.round(rng.standard_normal((n, m)) * 2) + np.arange(m)  # few distinct orders
         ranks = np.argsort(np.argsort(v, axis=1, kind="stable"), axis=1)
         p_ref, inv_ref = np.unique(ranks, axis=0, return_inverse=True)
         p, inv = D.unique_rows(ranks)

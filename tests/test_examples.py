@@ -1,4 +1,5 @@
 """examples/paper_axles.py runs and says what `shaftfem check --no-fe` says of the paper's shafts."""
+
 import runpy
 
 from conftest import LOADCASES

@@ -5,6 +5,7 @@ Sources: Shigley 8th ed. Problem 7-1 (solutions manual: d = 1.016 / 1.012 / 1.09
 for DE-Gerber / DE-elliptic / DE-Soderberg / DE-Goodman); Shigley Problem 6-13 figures
 (σ'a 69, σ'm 239, Se 276, Sut 551, Sy 413 MPa -> Goodman 1.46, Gerber 1.73, ASME-elliptic 1.59).
 """
+
 import math
 
 import pytest
@@ -17,11 +18,12 @@ from shaftfem.strength import criteria, keys, section, sn
 
 KPSI = sn.KPSI
 IN = 0.0254
-LBF_IN = 4.4482216152605 * IN          # N·m per lbf·in
+LBF_IN = 4.4482216152605 * IN  # N·m per lbf·in
 
 
-@pytest.mark.parametrize("criterion,d_in", [("gerber", 1.016), ("asme-elliptic", 1.012),
-                                             ("soderberg", 1.090), ("goodman", 1.073)])
+@pytest.mark.parametrize(
+    "criterion,d_in", [("gerber", 1.016), ("asme-elliptic", 1.012), ("soderberg", 1.090), ("goodman", 1.073)]
+)
 def test_shigley_problem_7_1_diameters(criterion, d_in):
     # Kf 2.2, Kfs 1.8, Ma 600, Ta 400, Mm 500, Tm 300 lbf·in, Se 30, Sut 100, Sy 80 kpsi, n = 2:
     # solve the DE equation for the solid diameter and compare to the printed digits
@@ -73,10 +75,12 @@ def test_de_stresses_hollow_and_axial():
     den = math.pi * (Do**4 - Di**4)
     sa, sm = section.de_stresses(Do, Di, 50.0, 20.0, 30.0, 40.0, 2.0, 1.5, Fa=1000.0, Fm=500.0)
     A = math.pi / 4 * (Do**2 - Di**2)
-    assert sa == pytest.approx(math.hypot(2 * 32 * 50 * Do / den + 2 * 1000 / A / 0.85,
-                                          math.sqrt(3) * 1.5 * 16 * 30 * Do / den))
-    assert sm == pytest.approx(math.hypot(2 * 32 * 20 * Do / den + 2 * 500 / A,
-                                          math.sqrt(3) * 1.5 * 16 * 40 * Do / den))
+    assert sa == pytest.approx(
+        math.hypot(2 * 32 * 50 * Do / den + 2 * 1000 / A / 0.85, math.sqrt(3) * 1.5 * 16 * 30 * Do / den)
+    )
+    assert sm == pytest.approx(
+        math.hypot(2 * 32 * 20 * Do / den + 2 * 500 / A, math.sqrt(3) * 1.5 * 16 * 40 * Do / den)
+    )
     smax = section.de_max_stress(Do, Di, 50.0, 20.0, 30.0, 40.0, 2.0, 1.5)
     assert smax == pytest.approx(math.hypot(2 * 32 * 70 * Do / den, math.sqrt(3) * 1.5 * 16 * 70 * Do / den))
 
@@ -85,8 +89,13 @@ positive = st.floats(1e5, 1e9)
 
 
 @settings(max_examples=150, deadline=None)
-@given(sa=positive, sm=positive, Se=st.floats(50e6, 500e6), k=st.floats(1.001, 10.0),
-       crit=st.sampled_from(criteria.CRITERIA))
+@given(
+    sa=positive,
+    sm=positive,
+    Se=st.floats(50e6, 500e6),
+    k=st.floats(1.001, 10.0),
+    crit=st.sampled_from(criteria.CRITERIA),
+)
 def test_fos_monotone_in_load(sa, sm, Se, k, crit):
     Sut, Sy = 2.5 * Se, 1.8 * Se
     n0 = criteria.criterion_fos(sa, sm, Se, Sut, Sy, crit)
@@ -124,14 +133,13 @@ def test_life_infinite_iff_below_se_at_zero_mean(S):
 def test_key_fatigue_torsional_endurance():
     # SS 304-like key: Sut 515, Sy 205 MPa, cold-drawn, 50 % reliability, kb = 1 (see docstring)
     m = Material(name="k", E=193e9, nu=0.29, Sut=515e6, Sy=205e6, density=8000.0)
-    Sse = sn.surface_factor(515e6, "cold-drawn") * 0.59 * 0.5 * 515e6       # kc 0.59 torsion (eq. 6-26)
+    Sse = sn.surface_factor(515e6, "cold-drawn") * 0.59 * 0.5 * 515e6  # kc 0.59 torsion (eq. 6-26)
     kf = keys.key_fatigue(20e6, 0.0, m)
     assert kf.Sse == pytest.approx(Sse, rel=1e-12)
     assert kf.fos == pytest.approx(Sse / 20e6, rel=1e-12)
     # Goodman in shear with Ssu = 0.67 Sut; Soderberg with Ssy = 0.577 Sy
     assert keys.key_fatigue_fos(20e6, 30e6, m) == pytest.approx(1 / (20e6 / Sse + 30e6 / (0.67 * 515e6)))
-    assert keys.key_fatigue_fos(20e6, 30e6, m, "soderberg") == pytest.approx(
-        1 / (20e6 / Sse + 30e6 / (0.577 * 205e6)))
+    assert keys.key_fatigue_fos(20e6, 30e6, m, "soderberg") == pytest.approx(1 / (20e6 / Sse + 30e6 / (0.577 * 205e6)))
     assert kf.fos_yield == pytest.approx(0.577 * 205e6 / 20e6)
     # reliability lowers the endurance by ke (Table 6-5: 99 % -> 0.814)
     assert keys.key_fatigue(20e6, 0.0, m, reliability=0.99).Sse == pytest.approx(0.814 * Sse, rel=1e-3)

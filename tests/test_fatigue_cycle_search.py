@@ -7,6 +7,7 @@ leaves out acceleration, whose 128.8 N·m runs through the whole disc keyseat; a
 braking gives the closed-form FOS 0.710 and life 9.3e4 (against 0.876 and 3.4e5). The test
 derives the same by evaluating every candidate cycle on its own.
 """
+
 from dataclasses import replace
 
 import pytest
@@ -26,7 +27,7 @@ def _alone(model, st, states):
 
 
 def test_cvt_axle_search_names_acceleration_braking():
-    model = load_model(LOADCASES / "cvt_rear_axle.yaml")   # cycle: all, the default
+    model = load_model(LOADCASES / "cvt_rear_axle.yaml")  # cycle: all, the default
     assert model.fatigue.cycle is None
     st = solve_statics(model)
     res = fatigue.evaluate(model, st)
@@ -36,8 +37,8 @@ def test_cvt_axle_search_names_acceleration_braking():
     gov = min(res.sections, key=lambda s: s.fos)
     assert gov.nominal.startswith("net section") and gov.full_section is not None
     fos_charts, life_charts = min(s.full_section for s in res.sections if s.full_section)
-    assert fos_charts == pytest.approx(0.710, abs=0.0005)      # the review's 0.710
-    assert life_charts == pytest.approx(9.3e4, rel=0.01)        # and its 9.3e4
+    assert fos_charts == pytest.approx(0.710, abs=0.0005)  # the review's 0.710
+    assert life_charts == pytest.approx(9.3e4, rel=0.01)  # and its 9.3e4
     assert res.fos < fos_charts <= 0.876
     # the search is the minimum over the candidates evaluated one by one
     cands = fatigue.candidate_cycles(tuple(model.cases))
@@ -53,8 +54,8 @@ def test_listed_states_narrow_the_search():
     res = fatigue.evaluate(model, solve_statics(model))
     assert res.states == ("top-speed", "braking") and set(res.cycle) <= {"top-speed", "braking"}
     charts = min(s.full_section for s in res.sections if s.full_section)[0]
-    assert charts == pytest.approx(0.876, abs=0.0005)      # the README's value for this cycle (charts, full section)
-    assert res.fos < charts                                # the thin-wall estimate governs
+    assert charts == pytest.approx(0.876, abs=0.0005)  # the README's value for this cycle (charts, full section)
+    assert res.fos < charts  # the thin-wall estimate governs
 
 
 def test_every_section_names_its_own_worst_cycle():
@@ -84,7 +85,7 @@ def test_fe_pair_pruning_is_exact(monkeypatch):
     full = fatigue.evaluate(model, FakeStatics(model), field).fe
     assert fast.fos == pytest.approx(full.fos, rel=1e-12) and fast.cycle == full.cycle
     assert fast.life == pytest.approx(full.life, rel=1e-12)
-    assert fast.sigma_max == pytest.approx(full.sigma_max, rel=1e-3)   # yield bound: grid vs chord ends
+    assert fast.sigma_max == pytest.approx(full.sigma_max, rel=1e-3)  # yield bound: grid vs chord ends
 
 
 def test_verdict_without_fe_is_provisional_where_the_charts_do_not_apply():
@@ -96,4 +97,6 @@ def test_verdict_without_fe_is_provisional_where_the_charts_do_not_apply():
     assert "the 3D FE check is needed to confirm" in r.provisional
     assert r.to_dict()["verdict_provisional"] == r.provisional
     assert all(not s.out_of_range for s in r.fatigue.sections if s.feature == "plain")
-    assert {s.feature for s in r.fatigue.sections if s.out_of_range} == {f"keyseat {k.name}" for k in r.model.shaft.keyseats}
+    assert {s.feature for s in r.fatigue.sections if s.out_of_range} == {
+        f"keyseat {k.name}" for k in r.model.shaft.keyseats
+    }

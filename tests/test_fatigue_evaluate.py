@@ -10,6 +10,7 @@ equals the chart value there, so the FE Neuber treatment must reproduce the clos
 keyseat check. Tolerance 1 % (issue 4): the closed form sits exactly at a load point, the
 FE stations 0.1 mm beside it, and node angles are 5° apart.
 """
+
 import json
 import math
 from dataclasses import dataclass, replace
@@ -33,18 +34,20 @@ def FatigueSettings(**kw) -> Settings:  # noqa: N802 - stands in for the model's
     tests/test_local_strain.py)."""
     return Settings(**{"life": "stress-life", **kw})
 
+
 DO, DI, L = 0.032, 0.025, 0.88
 I = math.pi / 64 * (DO**4 - DI**4)
 J = 2 * I
 A = math.pi / 4 * (DO**2 - DI**2)
 MAT = Material(name="AISI 1020 as rolled", E=205e9, nu=0.29, Sut=394.72e6, Sy=294.74e6, density=7870.0)
 SUPPORTS = (Support("bearing-left", 0.125), Support("bearing-right", 0.755, axial=True))
-KEYSEAT = Keyseat(name="hub-a", x=0.2, length=0.03, width=0.004, depth=0.0025, fillet=0.2e-3)   # 1 mm ligament
+KEYSEAT = Keyseat(name="hub-a", x=0.2, length=0.03, width=0.004, depth=0.0025, fillet=0.2e-3)  # 1 mm ligament
 # within the charts: r/d 0.4/32 = 0.0125 inside both fits' ranges, ligament 2.5 mm > depth 1 mm
 SHALLOW = Keyseat(name="hub-a", x=0.2, length=0.03, width=0.004, depth=0.001, fillet=0.4e-3)
 
 
 # ---------------------------------------------------------------- fake statics
+
 
 @dataclass
 class Sec:
@@ -72,8 +75,12 @@ def _points(loads, supports):
 def _internal(pts, x, side=+1):
     """Internal loads on the left part at x: Mz = Σ(x - xi)Fy, My = -Σ(x - xi)Fz, T = -ΣTi."""
     left = [p for p in pts if p[0] < x or (p[0] == x and side > 0)]
-    return Sec(My=-sum((x - p[0]) * p[2] for p in left), Mz=sum((x - p[0]) * p[1] for p in left),
-               T=-sum(p[4] for p in left), Fx=-sum(p[3] for p in left))
+    return Sec(
+        My=-sum((x - p[0]) * p[2] for p in left),
+        Mz=sum((x - p[0]) * p[1] for p in left),
+        T=-sum(p[4] for p in left),
+        Fx=-sum(p[3] for p in left),
+    )
 
 
 class FakeCase:
@@ -91,6 +98,7 @@ class FakeStatics:
 
 
 # ---------------------------------------------------------------- synthetic FE field
+
 
 def _beam_stress(sec, y, z):
     s = np.zeros((y.size, 6))
@@ -115,8 +123,12 @@ def synthetic_field(model, stations, n_phi=72, notch_k=None):
     names = {ld.name: ld for c in model.cases.values() for ld in c.loads}
     for name, ld in names.items():
         for comp in ("Fx", "Fy", "Fz", "T"):
-            one = Load(name, ld.x, ld.width, **{"Fx": 0.0, "Fy": 0.0, "Fz": 0.0, "torque": 0.0,
-                                                 {"T": "torque"}.get(comp, comp): 1.0})
+            one = Load(
+                name,
+                ld.x,
+                ld.width,
+                **{"Fx": 0.0, "Fy": 0.0, "Fz": 0.0, "torque": 0.0, {"T": "torque"}.get(comp, comp): 1.0},
+            )
             pts = _points([one], model.supports)
             s = np.zeros((X.size, 6))
             for x in np.unique(X):
@@ -128,23 +140,40 @@ def synthetic_field(model, stations, n_phi=72, notch_k=None):
                 s[inside] *= kts if comp == "T" else kt
             unit[(name, comp)] = s
     regions = {}
-    if notch_k is not None:     # the nodes inside the keyseat's length stand for its floor and fillets
+    if notch_k is not None:  # the nodes inside the keyseat's length stand for its floor and fillets
         regions["keyseat:" + notch_k[0].name] = np.nonzero((X >= notch_k[0].x0) & (X <= notch_k[0].x1))[0]
     return FEField(nodes=nodes, surface=np.arange(X.size), unit_stress=unit, regions=regions)
 
 
 # ---------------------------------------------------------------- model
 
+
 def make_model(t1=50.0, t2=-150.0, fy2=None, fatigue_settings=None, keyseats=(), scale=1.0):
     """Paper-like tube on two bearings; two states with the same transverse loads (unless
     fy2 is given) and hub/disc torques t1 -> t2."""
+
     def case(name, t, fy):
-        return Case(name, (Load("hub", 0.2, 0.03, Fy=scale * fy, Fz=scale * 300.0, torque=scale * t),
-                           Load("disc", 0.68, 0.03, Fy=scale * -200.0, torque=-scale * t)))
+        return Case(
+            name,
+            (
+                Load("hub", 0.2, 0.03, Fy=scale * fy, Fz=scale * 300.0, torque=scale * t),
+                Load("disc", 0.68, 0.03, Fy=scale * -200.0, torque=-scale * t),
+            ),
+        )
+
     cases = {"s1": case("s1", t1, -900.0), "s2": case("s2", t2, -900.0 if fy2 is None else fy2)}
     shaft = Shaft("tube", (Segment(0.0, L, DO, DI),), tuple(keyseats))
-    return Model(name="t", source=Path("t.yaml"), shaft=shaft, material=MAT, finish=Finish.everywhere("machined"),
-                 reliability=0.99, supports=SUPPORTS, cases=cases, fatigue=fatigue_settings)
+    return Model(
+        name="t",
+        source=Path("t.yaml"),
+        shaft=shaft,
+        material=MAT,
+        finish=Finish.everywhere("machined"),
+        reliability=0.99,
+        supports=SUPPORTS,
+        cases=cases,
+        fatigue=fatigue_settings,
+    )
 
 
 STATIONS = np.unique(np.concatenate([np.linspace(0.0, L, 89), [0.2001, 0.1999, 0.6801, 0.186, 0.214]]))
@@ -163,12 +192,19 @@ def hand_de_goodman(model, x, side, Kf=1.0, Kfs=1.0, rotating=True, moduli=None)
     cb, ct = moduli or (32 * DO / den, 16 * DO / den)
     sa = math.hypot(Kf * cb * Ma, math.sqrt(3) * Kfs * ct * Ta)
     sm = math.hypot(Kf * cb * Mm, math.sqrt(3) * Kfs * ct * Tm)
-    Se = (sn.surface_factor(MAT.Sut, "machined") * 1.24 * (DO * 1e3) ** -0.107
-          * sn.reliability_factor(0.99) * 0.5 * MAT.Sut)
+    Se = (
+        sn.surface_factor(MAT.Sut, "machined")
+        * 1.24
+        * (DO * 1e3) ** -0.107
+        * sn.reliability_factor(0.99)
+        * 0.5
+        * MAT.Sut
+    )
     return 1 / (sa / Se + sm / MAT.Sut)
 
 
 # ---------------------------------------------------------------- closed form
+
 
 def test_closed_form_plain_section_matches_hand_de_goodman():
     model = make_model(fatigue_settings=FatigueSettings(cycle=("s1", "s2")))
@@ -195,8 +231,9 @@ def test_closed_form_keyseat_uses_kf_from_notch():
     assert ks[1].fos == pytest.approx(hand_de_goodman(model, 0.2, +1, Kf, Kfs), rel=1e-9)
     assert res.governed_by == "keyseat hub-a" and res.fos == pytest.approx(ks[1].fos)
     # notch = full: q = 1, Kf = Kt, lower safety factor
-    full = fatigue.evaluate(replace(model, fatigue=FatigueSettings(cycle=("s1", "s2"), notch="full")),
-                            FakeStatics(model))
+    full = fatigue.evaluate(
+        replace(model, fatigue=FatigueSettings(cycle=("s1", "s2"), notch="full")), FakeStatics(model)
+    )
     assert full.fos == pytest.approx(hand_de_goodman(model, 0.2, +1, Kt, Kts), rel=1e-9) and full.fos < res.fos
 
 
@@ -207,8 +244,7 @@ def test_thin_ligament_takes_the_thin_wall_estimate_without_fe():
     σ_net), max(Kfs·τ_full, τ_net) with the net section's weakest bending modulus and Bredt's
     torsion of the ligament, derived here from strength.section.net_section; the charts on the full
     section are kept beside it, and the method says the FE must confirm."""
-    from shaftfem.strength.section import net_section
-    from shaftfem.strength.section import section_moduli
+    from shaftfem.strength.section import net_section, section_moduli
 
     model = make_model(fatigue_settings=FatigueSettings(cycle=("s1", "s2")), keyseats=(KEYSEAT,))
     res = fatigue.evaluate(model, FakeStatics(model))
@@ -220,16 +256,18 @@ def test_thin_ligament_takes_the_thin_wall_estimate_without_fe():
     assert "ligament" in centre.out_of_range and centre.nominal.startswith("net section")
     cb, ct, _ = section_moduli(DO, DI)
     moduli = (max(cb, 1 / (ns.Z_min * Kf)), max(ct, ns.torsion_stress(1.0) / Kfs))
-    assert moduli[1] == ns.torsion_stress(1.0) / Kfs       # the 1 mm ligament: Bredt's τ beats Kfs·τ_full
+    assert moduli[1] == ns.torsion_stress(1.0) / Kfs  # the 1 mm ligament: Bredt's τ beats Kfs·τ_full
     net = hand_de_goodman(model, 0.2, +1, Kf, Kfs, moduli=moduli)
     assert centre.fos == pytest.approx(net, rel=1e-9)
     assert centre.full_section[0] == pytest.approx(hand_de_goodman(model, 0.2, +1, Kf, Kfs), rel=1e-9)
-    assert centre.fos < centre.full_section[0]               # the net section only raises the stress
+    assert centre.fos < centre.full_section[0]  # the net section only raises the stress
     assert res.fos == pytest.approx(net, rel=1e-9)
     assert "thin-wall estimate" in res.method and "confirm" in res.method_note
     js = fatigue_json(res, model)
     row = [s for s in js["sections"] if s["where"] == "centre"][0]
-    assert row["nominal"].startswith("net section") and row["fos_full_section"] == pytest.approx(centre.full_section[0], abs=1e-4)
+    assert row["nominal"].startswith("net section") and row["fos_full_section"] == pytest.approx(
+        centre.full_section[0], abs=1e-4
+    )
 
 
 def test_rotating_is_worse_than_non_rotating_closed_form():
@@ -257,7 +295,7 @@ def test_contract_json_and_infinite_life():
     big = make_model(fatigue_settings=FatigueSettings(cycle=("s1", "s2")), keyseats=(SHALLOW,), scale=3.0)
     out = fatigue_json(fatigue.evaluate(big, FakeStatics(big)), big)
     assert out["fos"] < 1 and isinstance(out["life_cycles"], float) and out["life_cycles"] < 1e6
-    json.dumps(out, allow_nan=False)          # strict JSON: no NaN/Infinity leaks
+    json.dumps(out, allow_nan=False)  # strict JSON: no NaN/Infinity leaks
 
 
 def test_shoulder_checked_on_the_small_diameter():
@@ -274,13 +312,14 @@ def test_shoulder_checked_on_the_small_diameter():
 
 
 def test_ansys_preset_rerun_setting():
-    st = FatigueSettings(cycle=("s1", "s2"), rotating=False, sn="ansys-structural-steel",
-                         sn_curve=preset("ansys-structural-steel"))
+    st = FatigueSettings(
+        cycle=("s1", "s2"), rotating=False, sn="ansys-structural-steel", sn_curve=preset("ansys-structural-steel")
+    )
     model = make_model(fatigue_settings=st)
     res = fatigue.evaluate(model, FakeStatics(model))
     out = fatigue_json(res, model)
     assert out["Se_MPa"] == pytest.approx(86.2) and out["Sf_MPa"] == pytest.approx(86.2)
-    assert "nothing" in out["marin"]["applied_to"]           # tables carry no Marin factors
+    assert "nothing" in out["marin"]["applied_to"]  # tables carry no Marin factors
     assert "1e+06" in out["life_note"] and "not a computed life" in out["life_note"]
     gov = min(res.sections, key=lambda s: s.fos)
     assert res.fos == pytest.approx(1 / (gov.sigma_a / 86.2e6 + gov.sigma_m / MAT.Sut))
@@ -292,8 +331,10 @@ def test_no_fatigue_block_searches_every_cycle():
     res = fatigue.evaluate(model, FakeStatics(model))
     out = fatigue_json(res, model)
     assert "no fatigue block" in out["assumed"] and out["cycle_states"] == ["s1", "s2"]
-    alone = [fatigue.evaluate(replace(model, fatigue=FatigueSettings(cycle=(c,))), FakeStatics(model)).fos
-             for c in ("s1", "s2")]
+    alone = [
+        fatigue.evaluate(replace(model, fatigue=FatigueSettings(cycle=(c,))), FakeStatics(model)).fos
+        for c in ("s1", "s2")
+    ]
     both = fatigue.evaluate(replace(model, fatigue=FatigueSettings(cycle=("s1", "s2"))), FakeStatics(model))
     assert res.fos == pytest.approx(both.fos, rel=1e-12) and res.fos <= min(alone) + 1e-12
     assert tuple(out["cycle"]) in {("s1",), ("s2",), ("s1", "s2")}
@@ -303,6 +344,7 @@ def test_no_fatigue_block_searches_every_cycle():
 
 # ---------------------------------------------------------------- FE field
 
+
 @pytest.mark.parametrize("rotating", [True, False])
 def test_fe_plain_shaft_matches_closed_form_de_goodman(rotating):
     model = make_model(fatigue_settings=FatigueSettings(cycle=("s1", "s2"), rotating=rotating))
@@ -310,7 +352,7 @@ def test_fe_plain_shaft_matches_closed_form_de_goodman(rotating):
     res = fatigue.evaluate(model, statics, synthetic_field(model, STATIONS))
     cf = min(s.fos for s in res.sections)
     assert res.fe.min_fos == pytest.approx(cf, rel=0.01)
-    assert res.fe.coords[res.fe.imin][0] == pytest.approx(0.2, abs=2e-4)   # at or just right of the hub
+    assert res.fe.coords[res.fe.imin][0] == pytest.approx(0.2, abs=2e-4)  # at or just right of the hub
     assert res.fe.zone[res.fe.imin] == "plain section"
     nf = res.node_fields
     assert set(nf) == {"fatigue_fos", "fatigue_life_log10", "fatigue_sigma_a_MPa", "fatigue_sigma_m_MPa"}
@@ -339,10 +381,12 @@ def test_fe_exact_rotation_single_state():
     for i, x in enumerate(stations):
         rows = slice(24 * i, 24 * (i + 1))
         sec = cs.at(x)
-        assert res.fe.sigma_a[rows] == pytest.approx(np.full(24, 32 * sec.M * DO / (math.pi * (DO**4 - DI**4))),
-                                                      rel=1e-9)
+        assert res.fe.sigma_a[rows] == pytest.approx(
+            np.full(24, 32 * sec.M * DO / (math.pi * (DO**4 - DI**4))), rel=1e-9
+        )
         assert res.fe.sigma_m[rows] == pytest.approx(
-            np.full(24, math.sqrt(3) * 16 * abs(sec.T) * DO / (math.pi * (DO**4 - DI**4))), rel=1e-9, abs=1e-3)
+            np.full(24, math.sqrt(3) * 16 * abs(sec.T) * DO / (math.pi * (DO**4 - DI**4))), rel=1e-9, abs=1e-3
+        )
 
 
 def test_fe_non_proportional_history_amplitude():
@@ -352,8 +396,9 @@ def test_fe_non_proportional_history_amplitude():
     # σ'a = max(σ1, σ2, √(((σ1+σ2)/2)² + 3τa²)); the DE formula would give √(max σ² + 3τa²)
     st = FatigueSettings(cycle=("s1", "s2"))
     model = make_model(fatigue_settings=st, fy2=-300.0)
-    model = replace(model, cases={k: Case(k, tuple(replace(ld, Fz=0.0) for ld in c.loads))
-                                  for k, c in model.cases.items()})
+    model = replace(
+        model, cases={k: Case(k, tuple(replace(ld, Fz=0.0) for ld in c.loads)) for k, c in model.cases.items()}
+    )
     stations = np.array([0.2001, 0.3, 0.5])
     res = fatigue.evaluate(model, FakeStatics(model), synthetic_field(model, stations, n_phi=12))
     den = math.pi * (DO**4 - DI**4)
@@ -363,7 +408,7 @@ def test_fe_non_proportional_history_amplitude():
         t1, t2 = 16 * s1.T * DO / den, 16 * s2.T * DO / den
         ta = abs(t1 - t2) / 2
         expect = max(a1, a2, math.hypot((a1 + a2) / 2, math.sqrt(3) * ta))
-        got = res.fe.sigma_a[12 * i:12 * (i + 1)]
+        got = res.fe.sigma_a[12 * i : 12 * (i + 1)]
         assert got == pytest.approx(np.full(12, expect), rel=1e-6)
     # the closed form (max |M| with the torque range, conservative) is never above the FE
     assert res.fe.min_fos >= min(s.fos for s in res.sections) * (1 - 1e-9)
@@ -386,8 +431,8 @@ def test_fe_keyseat_neuber_acts_on_the_excess_over_the_net_section():
     full = replace(model, fatigue=replace(st, notch="full"))
     rf = fatigue.evaluate(full, FakeStatics(full), field)
     cf_full = min(s.full_section[0] for s in rf.sections if s.feature == "keyseat hub-a")
-    assert rf.fe.min_fos == pytest.approx(cf_full, rel=0.01)            # q = 1: FE and chart agree
-    assert rf.fe.min_fos < res.fe.min_fos <= cf * 1.01                   # sampling: 1 %
+    assert rf.fe.min_fos == pytest.approx(cf_full, rel=0.01)  # q = 1: FE and chart agree
+    assert rf.fe.min_fos < res.fe.min_fos <= cf * 1.01  # sampling: 1 %
 
 
 def test_fe_membrane_stress_of_the_ligament_is_not_reduced():

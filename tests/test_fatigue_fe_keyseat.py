@@ -6,6 +6,7 @@ transverse loads on a rotating shaft: bending fully reversed, no mean. With q = 
 (notch.keyseat_factors), the FE with its own peak. They must agree within the Kt tolerance of
 the FE issue (10 %, FE Kt vs Peterson's chart).
 """
+
 import dataclasses
 
 import numpy as np
@@ -23,8 +24,11 @@ def bending(peterson_default):
     """The bending case alone, on the suite's Peterson field (its unit loads are per load: the
     torsion case's seats are 75 mm from the keyseat and its loads do not enter)."""
     m, field = peterson_default
-    m = dataclasses.replace(m, cases={"bending": m.cases["bending"]},
-                            fatigue=FatigueSettings(cycle=("bending",), rotating=True, notch="full"))
+    m = dataclasses.replace(
+        m,
+        cases={"bending": m.cases["bending"]},
+        fatigue=FatigueSettings(cycle=("bending",), rotating=True, notch="full"),
+    )
     return m, field
 
 
@@ -48,8 +52,9 @@ def test_gradient_support_divides_the_notch_stress_by_fkm_n(bending):
     m, field = bending
     st = solve_statics(m)
     full = fatigue.evaluate(m, st, field).fe
-    grad = fatigue.evaluate(dataclasses.replace(m, fatigue=dataclasses.replace(m.fatigue, notch="gradient")),
-                            st, field).fe
+    grad = fatigue.evaluate(
+        dataclasses.replace(m, fatigue=dataclasses.replace(m.fatigue, notch="gradient")), st, field
+    ).fe
     rec = grad.support["bending"]
     on = np.isfinite(rec["n"])
     assert on.sum() > 100 and np.all(rec["n"][on] >= 1.0)
@@ -57,6 +62,7 @@ def test_gradient_support_divides_the_notch_stress_by_fkm_n(bending):
     assert grad.fos[on] == pytest.approx(full.fos[on] * rec["n"][on], rel=1e-9)
     assert grad.fos[~on] == pytest.approx(full.fos[~on], rel=1e-12)
     assert grad.min_fos > full.min_fos
-    js = fatigue_json(fatigue.evaluate(dataclasses.replace(m, fatigue=dataclasses.replace(m.fatigue, notch="gradient")),
-                                       st, field), m)
+    js = fatigue_json(
+        fatigue.evaluate(dataclasses.replace(m, fatigue=dataclasses.replace(m.fatigue, notch="gradient")), st, field), m
+    )
     assert js["notch"] == "gradient" and js["fe"]["support"]["n"]["bending"] >= 1.0

@@ -4,6 +4,7 @@ Checked against brute force (a dense 1440-angle grid, i.e. 0.25° steps, whose c
 falls short of the true maximum by at most 1 - cos(π/1440) ≈ 2.4e-6: tolerance 5e-6), and
 against the closed forms a single ellipse has (its major axis).
 """
+
 import math
 
 import numpy as np
@@ -15,8 +16,9 @@ from shaftfem.fe.field import von_mises, von_mises_coordinates
 
 def brute_chord(a, b, c, n=1440):
     th = 2 * np.pi * np.arange(n) / n
-    P = (a[:, None, :] + b[:, None, :] * np.cos(th)[None, :, None]
-         + c[:, None, :] * np.sin(th)[None, :, None]).reshape(-1, a.shape[-1])
+    P = (a[:, None, :] + b[:, None, :] * np.cos(th)[None, :, None] + c[:, None, :] * np.sin(th)[None, :, None]).reshape(
+        -1, a.shape[-1]
+    )
     sq = (P * P).sum(1)
     d2 = sq[:, None] + sq[None, :] - 2 * P @ P.T
     return math.sqrt(d2.max()), math.sqrt(sq.max())
@@ -34,7 +36,7 @@ def test_chord_matches_brute_force(k):
         ref, ref_max = brute_chord(a[m], b[m], c[m])
         # never longer than a real chord, and within the brute force's own grid error
         assert got[m] == pytest.approx(ref, rel=5e-6)
-        assert vmax[m] >= ref_max * (1 - 1e-2)        # point-norm max is sampled at 10°: ≥ cos(5°)
+        assert vmax[m] >= ref_max * (1 - 1e-2)  # point-norm max is sampled at 10°: ≥ cos(5°)
 
 
 def test_single_ellipse_major_axis():

@@ -35,6 +35,7 @@ every mid-edge node by up to 3 % of its edge, so the elements are curved (isopar
 on the shaft's surface - intorder 2 is then not exact, but the claim is about the same
 quadrature on both sides. The helper asserts that no element is inverted (signed Jacobian).
 """
+
 from __future__ import annotations
 
 import inspect
@@ -50,7 +51,7 @@ from shaftfem.fe.assembly import INTORDER, FEMesh, fe_mesh, full_from_upper, lam
 from shaftfem.fe.linsolve import blocks_of, pardiso_available, pinned, solve_constrained
 
 E, NU = 210e9, 0.3  # arbitrary (steel-like); the comparison holds for any E, nu
-RTOL = 1e-12        # relative to max|K| and ||K||_F; see the module docstring
+RTOL = 1e-12  # relative to max|K| and ||K||_F; see the module docstring
 assert INTORDER == inspect.signature(stiffness).parameters["intorder"].default == 2  # shaftfem's
 
 
@@ -120,17 +121,20 @@ def _compare(m2: MeshTet2) -> dict:
     B.sort_indices()
     rows = np.repeat(np.arange(fm.N), np.diff(B.indptr))
     up = B.indices >= rows
-    Bu = sp.bsr_matrix((B.data[up], B.indices[up], np.concatenate([[0], np.cumsum(np.bincount(rows[up], minlength=fm.N))])),
-                       shape=B.shape)
+    Bu = sp.bsr_matrix(
+        (B.data[up], B.indices[up], np.concatenate([[0], np.cumsum(np.bincount(rows[up], minlength=fm.N))])),
+        shape=B.shape,
+    )
     assert Ku.blocksize == (3, 3)
     rel_upper = abs(Ku.tocsr() - Bu.tocsr()).max() / kmax
-    return {"ndofs": fm.ndofs, "nel": m2.t.shape[1], "rel_max": rel_max, "rel_fro": rel_fro,
-            "rel_upper": rel_upper}
+    return {"ndofs": fm.ndofs, "nel": m2.t.shape[1], "rel_max": rel_max, "rel_fro": rel_fro, "rel_upper": rel_upper}
 
 
 def _check(r: dict) -> None:
-    msg = (f"{r['ndofs']} DOFs: max|dK|/max|K| = {r['rel_max']:.3g}, ||dK||_F/||K||_F = "
-           f"{r['rel_fro']:.3g}, upper triangle {r['rel_upper']:.3g}")
+    msg = (
+        f"{r['ndofs']} DOFs: max|dK|/max|K| = {r['rel_max']:.3g}, ||dK||_F/||K||_F = "
+        f"{r['rel_fro']:.3g}, upper triangle {r['rel_upper']:.3g}"
+    )
     print(msg)
     assert r["rel_max"] <= RTOL, msg
     assert r["rel_fro"] <= RTOL, msg
@@ -148,7 +152,7 @@ def test_stiffness_equals_skfem_linear_elasticity_small():
 @pytest.mark.parametrize("curve", [0.0, 0.03], ids=["straight", "curved"])
 def test_stiffness_equals_skfem_linear_elasticity_graded_box(curve):
     """A graded, elongated box (shaft-like aspect), 1 152 P2 tets, 6 075 DOFs."""
-    x = 0.1 * np.linspace(0, 1, 13) ** 1.3        # 100 mm long, graded along the axis
+    x = 0.1 * np.linspace(0, 1, 13) ** 1.3  # 100 mm long, graded along the axis
     y = z = 0.02 * np.array([-1.0, -0.25, 0.0, 0.25, 1.0])  # 40 mm square, 4:1 finer in the middle
     m1 = MeshTet1.init_tensor(x, y, z)
     m2 = _p2_mesh(m1, seed=2, jitter=0.1, curve=curve)
@@ -165,7 +169,7 @@ def _box_system(seed: int, nrhs: int):
     fm = _shaftfem_mesh(_p2_mesh(MeshTet1.init_tensor(x, y, z), seed=2, jitter=0.1, curve=0.03))
     R = rigid_modes(fm.nodes)
     F = np.random.default_rng(seed).normal(size=(fm.ndofs, nrhs))
-    F -= R @ np.linalg.solve(R.T @ R, R.T @ F)                    # self-equilibrated
+    F -= R @ np.linalg.solve(R.T @ R, R.T @ F)  # self-equilibrated
     return fm, stiffness(fm, E, NU), R, F
 
 
@@ -185,7 +189,7 @@ def test_pardiso_on_node_blocks_solves_as_scipy_superlu():
     K = full_from_upper(Ku).tocsc()
     U = np.zeros_like(F)
     U[free] = spla.splu(K[free][:, free].tocsc()).solve(F[free])
-    U -= R @ np.linalg.lstsq(R.T @ R, R.T @ U, rcond=None)[0]   # the same rigid-body part removed
+    U -= R @ np.linalg.lstsq(R.T @ R, R.T @ U, rcond=None)[0]  # the same rigid-body part removed
     assert np.abs(sol.U - U).max() <= 1e-9 * np.abs(U).max()
     Kb = blocks_of(Ku)
     assert Kb[0].shape[1:] == (3, 3) and np.all(Kb[2] >= np.repeat(np.arange(len(Kb[1]) - 1), np.diff(Kb[1])))
@@ -223,7 +227,7 @@ def test_node_gradients_are_scikit_fems_isoparametric_ones():
     m2 = _p2_mesh(MeshTet().refined(1), seed=5, jitter=0.15, curve=0.03)
     fm = _shaftfem_mesh(m2)
     nb = Basis(m2, ElementTetP2(), quadrature=(ElementTetP2.doflocs.T, np.full(10, 1 / 60)))
-    ref = np.stack([nb.basis[i][0].grad for i in range(10)]).transpose(2, 3, 1, 0)   # (nel, q, d, a)
+    ref = np.stack([nb.basis[i][0].grad for i in range(10)]).transpose(2, 3, 1, 0)  # (nel, q, d, a)
     ours = shape_gradients(fm.nodes[nb.element_dofs].transpose(1, 0, 2), node_reference_gradients())
     assert ours.shape == ref.shape
     assert np.abs(ours - ref).max() <= 1e-9 * np.abs(ref).max()
@@ -282,8 +286,16 @@ def _stress_states(rng, n=20000):
     or the tensor degenerate: uniaxial compression (σ1 = σ2 = 0), equibiaxial tension, pure
     shear, hydrostatic, zero, rotated copies of them."""
     s = rng.normal(size=(n, 6)) * 100e6
-    special = np.array([[-100e6, 0, 0, 0, 0, 0], [0, 100e6, 100e6, 0, 0, 0], [0, 0, 0, 50e6, 0, 0],
-                        [80e6, 80e6, 80e6, 0, 0, 0], [0, 0, 0, 0, 0, 0], [100e6, 100e6, -50e6, 0, 0, 0]])
+    special = np.array(
+        [
+            [-100e6, 0, 0, 0, 0, 0],
+            [0, 100e6, 100e6, 0, 0, 0],
+            [0, 0, 0, 50e6, 0, 0],
+            [80e6, 80e6, 80e6, 0, 0, 0],
+            [0, 0, 0, 0, 0, 0],
+            [100e6, 100e6, -50e6, 0, 0, 0],
+        ]
+    )
     rot = []
     for t in special:
         A = np.array([[t[0], t[3], t[5]], [t[3], t[1], t[4]], [t[5], t[4], t[2]]])
@@ -315,8 +327,13 @@ def test_largest_principal_is_argmax_of_eigvalsh():
 
     rng = np.random.default_rng(11)
     s, special = _stress_states(rng, 5000)
-    for arr in (s, special, np.vstack([s[:100], s[:100]]), np.vstack([special, -np.abs(s[:50])]),
-                s[:300].reshape(10, 30, 6)):
+    for arr in (
+        s,
+        special,
+        np.vstack([s[:100], s[:100]]),
+        np.vstack([special, -np.abs(s[:50])]),
+        s[:300].reshape(10, 30, 6),
+    ):
         ref = principal(arr)[..., 0].ravel()
         k = int(np.argmax(ref))
         assert largest_principal(arr) == (k, float(ref[k]))
@@ -332,13 +349,13 @@ def test_inverse_3x3_is_lapacks_inverse_and_determinant():
 
     m2 = _p2_mesh(MeshTet().refined(1), seed=5, jitter=0.15, curve=0.03)
     fm = _shaftfem_mesh(m2)
-    Xe = fm.nodes[fm.tets]                                                  # (nel, 10, 3)
+    Xe = fm.nodes[fm.tets]  # (nel, 10, 3)
     J_tets = np.matmul(Xe.transpose(0, 2, 1)[:, None], node_reference_gradients()[None])
     rng = np.random.default_rng(3)
     Q1, _ = np.linalg.qr(rng.standard_normal((2000, 3, 3)))
     Q2, _ = np.linalg.qr(rng.standard_normal((2000, 3, 3)))
     sv = 10.0 ** rng.uniform(-2, 2, (2000, 3))
-    J_rand = (Q1 * sv[:, None, :]) @ Q2                                     # condition <= 1e4
+    J_rand = (Q1 * sv[:, None, :]) @ Q2  # condition <= 1e4
     for J in (J_tets, J_rand):
         inv, det = inverse_3x3(J)
         cond = np.linalg.cond(J).max()
@@ -377,7 +394,7 @@ def test_distinct_nodes_is_numpys_unique():
     from shaftfem.fe.mesh import distinct_nodes
 
     rng = np.random.default_rng(11)
-    for shape, top in (((980, 10), 1800), ((5, 6), 10 ** 6), ((1,), 1), ((400,), 3)):
+    for shape, top in (((980, 10), 1800), ((5, 6), 10**6), ((1,), 1), ((400,), 3)):
         idx = rng.integers(0, top, size=shape)
         got = distinct_nodes(idx)
         assert np.array_equal(got, np.unique(idx)) and got.dtype == np.unique(idx).dtype

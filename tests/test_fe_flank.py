@@ -18,6 +18,7 @@ transverse force 500 N (bending too).
    "rev" is the mirror image of "fwd": on the other flank, the same magnitude to the default
    preset's stated peak tolerance of 5 % (the mesh is not mirror-symmetric; measured 2.6 %).
 """
+
 from __future__ import annotations
 
 import math
@@ -41,15 +42,19 @@ STEEL = Material("steel", E=205e9, nu=0.29, Sut=400e6, Sy=300e6, density=7850)
 
 
 def keyed_model(sharing: int = 1, keyseats=("k",)) -> Model:
-    ks = tuple(Keyseat(n, 0.100, 0.045, 0.004, 0.002, a, "end-milled", 0.4e-3)
-               for n, a in zip(keyseats, (0.0, math.pi)))
+    ks = tuple(
+        Keyseat(n, 0.100, 0.045, 0.004, 0.002, a, "end-milled", 0.4e-3) for n, a in zip(keyseats, (0.0, math.pi))
+    )
     shaft = Shaft("keyed tube", (Segment(0.0, 0.300, OD, ID),), ks)
     sup = (Support("A", 0.020, 0.020), Support("B", 0.280, 0.020, axial=True))
     key = Key("drive key", tuple(keyseats), 0.004, STEEL, sharing=sharing)
-    cases = {n: Case(n, (Load("drive", 0.100, 0.030, torque=s * TQ),
-                         Load("out", 0.230, 0.030, Fy=-500.0, torque=-s * TQ)))
-             for n, s in (("fwd", 1.0), ("rev", -1.0))}
-    return Model("keyed", Path("keyed.yaml"), shaft, STEEL, Finish.everywhere("machined"), 0.99, sup, cases, keys=(key,))
+    cases = {
+        n: Case(n, (Load("drive", 0.100, 0.030, torque=s * TQ), Load("out", 0.230, 0.030, Fy=-500.0, torque=-s * TQ)))
+        for n, s in (("fwd", 1.0), ("rev", -1.0))
+    }
+    return Model(
+        "keyed", Path("keyed.yaml"), shaft, STEEL, Finish.everywhere("machined"), 0.99, sup, cases, keys=(key,)
+    )
 
 
 def test_key_shares_follow_the_key_checks():
@@ -86,7 +91,7 @@ def test_fe_torque_through_every_section_equals_the_statics(solved):
     st = solve_statics(m)
     for cname, case in m.cases.items():
         S = field.stress(case)
-        for x in (0.050, 0.130, 0.160, 0.190, 0.260):      # beyond the seats [85, 115] and [215, 245] mm
+        for x in (0.050, 0.130, 0.160, 0.190, 0.260):  # beyond the seats [85, 115] and [215, 245] mm
             T_fe = section_resultants(field, S, x, OD, ID)[3]
             T_st = st.cases[cname].at(x, +1).T
             assert abs(T_fe - T_st) <= 0.01 * TQ, (cname, x, T_fe, T_st)
@@ -106,7 +111,7 @@ def test_the_sense_of_the_torque_picks_the_flank(solved):
         i = int(np.argmax(v))
         peaks[cname] = (v[i], X[i, 2])
     assert peaks["fwd"][0] == pytest.approx(peaks["rev"][0], rel=0.05)
-    assert peaks["fwd"][1] * peaks["rev"][1] < 0          # on opposite flanks (z of the peak)
+    assert peaks["fwd"][1] * peaks["rev"][1] < 0  # on opposite flanks (z of the peak)
 
 
 @pytest.mark.slow
@@ -124,13 +129,15 @@ def test_kts_fe_stays_petersons_when_the_torque_enters_through_the_flank(solved)
 
 # --------------------------------------------------------------------------- the contact key load (issue 28)
 
-HUB = Hub(0.050, 0.030, 0.0)   # the hub on "drive": od 50 mm, the seat's 30 mm
+HUB = Hub(0.050, 0.030, 0.0)  # the hub on "drive": od 50 mm, the seat's 30 mm
 
 
 def contact_model() -> Model:
     m = keyed_model()
-    cases = {n: Case(c.name, tuple(replace(ld, hub=HUB) if ld.name == "drive" else ld for ld in c.loads))
-             for n, c in m.cases.items()}
+    cases = {
+        n: Case(c.name, tuple(replace(ld, hub=HUB) if ld.name == "drive" else ld for ld in c.loads))
+        for n, c in m.cases.items()
+    }
     return replace(m, cases=cases)
 
 

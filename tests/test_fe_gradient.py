@@ -12,6 +12,7 @@
    nodal stress is an average); the median over a band of nodes is held to 5 % at the outer
    surface and 10 % at the bore, whose curvature is twice as coarse in h/R (measured +3 %, -6 %).
 """
+
 from __future__ import annotations
 
 import numpy as np
@@ -33,14 +34,14 @@ def tube_mesh():
 
 def _middle(nodes, surface):
     x = nodes[surface, 0]
-    return surface[(x > 0.26) & (x < 0.34)]     # plain tube, 2 D from every seat
+    return surface[(x > 0.26) & (x < 0.34)]  # plain tube, 2 D from every seat
 
 
 def test_linear_field_is_differentiated_exactly(tube_mesh):
     nodes, cells, surface, h = tube_mesh
     s = np.zeros((len(nodes), 6))
-    s[:, 0] = nodes[:, 1]                        # σxx = y (Pa, per unit load)
-    s[:, 3] = 2.0 * nodes[:, 0] - nodes[:, 2]    # σxy = 2x - z
+    s[:, 0] = nodes[:, 1]  # σxx = y (Pa, per unit load)
+    s[:, 3] = 2.0 * nodes[:, 0] - nodes[:, 2]  # σxy = 2x - z
     field = FEField(nodes=nodes, surface=surface, unit_stress={("u", "T"): s}, cells=cells)
     ng = normal_gradient(field, surface)
     d, n = ng.unit[("u", "T")], ng.normal
@@ -50,7 +51,7 @@ def test_linear_field_is_differentiated_exactly(tube_mesh):
     X = nodes[ng.nodes[mid]]
     r = np.hypot(X[:, 1], X[:, 2])
     radial = np.column_stack([np.zeros(len(X)), X[:, 1] / r, X[:, 2] / r])
-    sign = np.where(r > (OD + ID) / 4, 1.0, -1.0)            # outward: away from the axis at od, towards it at id
+    sign = np.where(r > (OD + ID) / 4, 1.0, -1.0)  # outward: away from the axis at od, towards it at id
     angle = np.arccos(np.clip((n[mid] * radial).sum(1) * sign, -1.0, 1.0))
     assert angle.max() < (h / (ID / 2)) ** 2 / 2 and np.median(angle) < 1e-3
 

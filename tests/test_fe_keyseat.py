@@ -15,6 +15,7 @@ default → fine must move each peak by less than 2 %. (For Peterson's proportio
 default preset reaches the ladder's rung 1; the preset's stated 5 % covers fillets
 hundreds of radii long, which its budget meshes coarser - mesh.PRESETS.)
 """
+
 from __future__ import annotations
 
 import math
@@ -96,21 +97,24 @@ def test_kt_fe_and_kts_fe_are_petersons_definitions(fields):
     field = f["fine"]
     feats = {c: fc.features["k"] for c, fc in crosscheck.fe_case_results(m, solve_statics(m), field).items()}
     reg = field.regions["keyseat:k"]
-    s1 = max(principal(field.stress(m.cases["bending"], rot, parts=("Fy", "Fz"))[reg])[:, 0].max()
-             for rot in (0.0, math.pi))
+    s1 = max(
+        principal(field.stress(m.cases["bending"], rot, parts=("Fy", "Fz"))[reg])[:, 0].max() for rot in (0.0, math.pi)
+    )
     kt_s1 = s1 / (32 * F * ARM / (math.pi * D**3))
     kts_s1 = principal(field.stress(m.cases["torsion"])[reg])[:, 0].max() / (16 * T / (math.pi * D**3))
     # the results' search covers the keyseat's surroundings and 72 orientations: never below,
     # and within 2 % of, the peak on the keyseat itself at the two principal orientations
     assert kt_s1 <= feats["bending"].kt_fe * (1 + 1e-9) and feats["bending"].kt_fe == pytest.approx(kt_s1, rel=0.02)
     assert feats["torsion"].kts_fe == pytest.approx(kts_s1, rel=0.02)
-    assert feats["bending"].kts_fe is None and feats["torsion"].kt_fe is None   # no torque / no bending there
+    assert feats["bending"].kts_fe is None and feats["torsion"].kt_fe is None  # no torque / no bending there
     # where it sits (issue 10): in bending above Shigley's Table 7-1 first estimate 2.14 (the review's
     # converged FE: about 2.33 on σx and 2.5 on σ1); in torsion near the chart's 3.0
     assert feats["bending"].kt_fe > 2.14
     assert feats["torsion"].kts_fe == pytest.approx(3.0, rel=0.10)
-    print(f"Peterson keyseat, fine mesh: kt_fe (σ1) {feats['bending'].kt_fe:.3f}, |σx| {factors(field, m)[0]:.3f}, "
-          f"kts_fe {feats['torsion'].kts_fe:.3f}")
+    print(
+        f"Peterson keyseat, fine mesh: kt_fe (σ1) {feats['bending'].kt_fe:.3f}, |σx| {factors(field, m)[0]:.3f}, "
+        f"kts_fe {feats['torsion'].kts_fe:.3f}"
+    )
 
 
 def _gradient_at_peak(field, model, case, parts, rotate=0.0):

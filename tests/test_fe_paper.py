@@ -8,6 +8,7 @@ closed form, which is bracketed by leaving the transverse shear out and by addin
 Jourawski's, the keyseats raise the stress (k_fe > 1), and the VTU and STL files are
 complete.
 """
+
 from __future__ import annotations
 
 import json
@@ -24,11 +25,23 @@ SHAFTS = [("cvt_rear_axle", "default"), ("manual_rear_axle", "coarse"), ("jacksh
 @pytest.fixture(scope="module", params=SHAFTS, ids=[s for s, _ in SHAFTS])
 def checked(request, tmp_path_factory):
     stem, mesh = request.param
-    if stem == "cvt_rear_axle":                 # the suite's CVT run (tests/conftest.py)
+    if stem == "cvt_rear_axle":  # the suite's CVT run (tests/conftest.py)
         return request.getfixturevalue("cvt_default_results")
     out = tmp_path_factory.mktemp(stem)
-    rc = run_cli(["check", LOADCASES / f"{stem}.yaml", "--mesh", mesh, "--out", out, "--json", out / "r.json",
-                  "--no-report", "--quiet"])
+    rc = run_cli(
+        [
+            "check",
+            LOADCASES / f"{stem}.yaml",
+            "--mesh",
+            mesh,
+            "--out",
+            out,
+            "--json",
+            out / "r.json",
+            "--no-report",
+            "--quiet",
+        ]
+    )
     return rc, json.loads((out / "r.json").read_text()), out
 
 
@@ -67,11 +80,16 @@ def test_fe_keys_and_reactions(checked):
             elif abs(cc["rel_error_with_shear"]) >= 0.01:
                 # issue 11: the jackshaft's keyed hubs (a single key's lateral force, balanced on its seat)
                 # leave no section 2 D clear; its one station is then flagged, with its distance
-                assert [w for w in res["warnings"] if w.startswith("cross-check outside") and
-                        f"x = {cc['x_mm']:.1f} mm" in w], (name, cc)
-    if all(cc["distance_diameters"] >= 2.0 - 1e-9 for case in res["cases"].values() for cc in case["fe"]["cross_check"]):
+                assert [
+                    w
+                    for w in res["warnings"]
+                    if w.startswith("cross-check outside") and f"x = {cc['x_mm']:.1f} mm" in w
+                ], (name, cc)
+    if all(
+        cc["distance_diameters"] >= 2.0 - 1e-9 for case in res["cases"].values() for cc in case["fe"]["cross_check"]
+    ):
         assert not [w for w in res["warnings"] if w.startswith("cross-check outside")]
-    assert res["verdict_provisional"] is None        # the FE check ran: nothing left to confirm
+    assert res["verdict_provisional"] is None  # the FE check ran: nothing left to confirm
 
 
 @pytest.mark.slow
@@ -81,7 +99,8 @@ def test_vtu_and_stl_written(checked):
     assert vtu.cells[0].type == "tetra10" and len(vtu.points) == res["mesh"]["nodes"]
     for name in res["cases"]:
         assert vtu.point_data[f"{name}/von_mises_MPa"].max() == pytest.approx(
-            res["cases"][name]["fe"]["max_von_mises_MPa"], rel=1e-5)
+            res["cases"][name]["fe"]["max_von_mises_MPa"], rel=1e-5
+        )
     stl = trimesh.load(out / "shaft.stl")
     assert stl.is_watertight and stl.is_winding_consistent
 
@@ -124,13 +143,13 @@ def test_life_past_yield_on_the_paper_axles(checked):
     _, res, _ = checked
     f = res["fatigue"]
     lsj = f["local_strain"]
-    assert lsj["from"] == "fe" and f["fe"]["local_strain_nodes"] > 0   # some fillet roots yield on every axle
+    assert lsj["from"] == "fe" and f["fe"]["local_strain_nodes"] > 0  # some fillet roots yield on every axle
     assert lsj["elastic_notch_max_MPa"] > lsj["cyclic"]["cyclic_yield_MPa"]
-    assert lsj["sigma_max_MPa"] < lsj["elastic_notch_max_MPa"]          # the root yielded
-    assert f["life_cycles"] >= 1e3                    # never a stress-life line below 1e3 cycles
-    assert f["life_method"] == f["fe"]["life_method"] or f["method"] != "fe"   # one node's life, one method
+    assert lsj["sigma_max_MPa"] < lsj["elastic_notch_max_MPa"]  # the root yielded
+    assert f["life_cycles"] >= 1e3  # never a stress-life line below 1e3 cycles
+    assert f["life_method"] == f["fe"]["life_method"] or f["method"] != "fe"  # one node's life, one method
     if f["life_method"] == "stress-life":
-        assert f["life_cycles"] >= 1e4 and lsj["life_cycles"] >= f["life_cycles"]   # auto's switching rule
+        assert f["life_cycles"] >= 1e4 and lsj["life_cycles"] >= f["life_cycles"]  # auto's switching rule
     else:
         assert lsj["life_cycles"] == f["life_cycles"]
     if res["name"].startswith("CVT rear axle"):

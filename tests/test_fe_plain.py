@@ -4,6 +4,7 @@ Model: the paper's 35/28 mm tube (shaft 1), 500 mm long, on two bearings at 20 a
 200 mm; an overhung hub at 490 mm carries Fy = -600 N, Fz = +300 N (bending in two
 planes) and T = 80 N·m, balanced by -80 N·m at a hub at 110 mm.
 """
+
 from __future__ import annotations
 
 import math
@@ -29,7 +30,9 @@ def plain_model() -> Model:
     shaft = Shaft("plain tube", (Segment(0.0, L, OD, ID),))
     sup = (Support("A", XA, 0.020), Support("B", XB, 0.020, axial=True))
     loads = (Load("tip", XP, 0.020, Fy=FY, Fz=FZ, torque=TQ), Load("drive", XT, 0.020, torque=-TQ))
-    return Model("plain", Path("plain.yaml"), shaft, STEEL, Finish.everywhere("machined"), 0.99, sup, {"c": Case("c", loads)})
+    return Model(
+        "plain", Path("plain.yaml"), shaft, STEEL, Finish.everywhere("machined"), 0.99, sup, {"c": Case("c", loads)}
+    )
 
 
 @pytest.fixture(scope="module")
@@ -199,8 +202,10 @@ def test_cross_check_sections_are_the_largest_closed_form_sections(name):
 
     def vm(cs, x):
         seg = sh.segment_at(x)
-        return max(section_stresses(seg.od, seg.id, s.M, s.T, getattr(s, "Fx", 0.0)).sigma_vm
-                   for s in (cs.at(x, -1), cs.at(x, +1)))
+        return max(
+            section_stresses(seg.od, seg.id, s.M, s.T, getattr(s, "Fx", 0.0)).sigma_vm
+            for s in (cs.at(x, -1), cs.at(x, +1))
+        )
 
     for cs in r.statics.cases.values():
         peak = max(vm(cs, float(x)) for x in np.unique(cs.x))

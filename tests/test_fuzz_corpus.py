@@ -9,6 +9,7 @@ InputError whose every problem is one line naming the file and a key path (or a 
 problem); no other exception. The seed and the counts (valid, and rejected by the key path of
 their first problem) are printed on the terminal (past pytest's capture).
 """
+
 from __future__ import annotations
 
 import collections
@@ -64,16 +65,21 @@ def test_a_seeded_corpus_of_10000_documents_gives_results_or_key_paths(capsys):
     valid = sum(v for (k, _), v in tally.items() if k == "valid")
     rejected = collections.Counter({key: v for (k, key), v in tally.items() if k == "rejected"})
     with capsys.disabled():
-        print(f"\nfuzz corpus: seed {SEED}, {N_DOCS} documents: {valid} valid "
-              f"({', '.join(f'{v} {k}' for (kk, k), v in sorted(tally.items()) if kk == 'valid')}), "
-              f"{sum(rejected.values())} rejected, {len(failures)} unexpected exceptions; rejected by key path:")
+        print(
+            f"\nfuzz corpus: seed {SEED}, {N_DOCS} documents: {valid} valid "
+            f"({', '.join(f'{v} {k}' for (kk, k), v in sorted(tally.items()) if kk == 'valid')}), "
+            f"{sum(rejected.values())} rejected, {len(failures)} unexpected exceptions; rejected by key path:"
+        )
         top = rejected.most_common(30)
         rest = sum(rejected.values()) - sum(v for _, v in top)
-        print("  " + ", ".join(f"{key} {v}" for key, v in top)
-              + (f", and {rest} at {len(rejected) - len(top)} other key paths" if rest else ""))
+        print(
+            "  "
+            + ", ".join(f"{key} {v}" for key, v in top)
+            + (f", and {rest} at {len(rejected) - len(top)} other key paths" if rest else "")
+        )
     assert sum(tally.values()) + len(failures) == N_DOCS
     assert not failures, "\n".join(f"document {i} (seed {SEED}): {msg}\n{tb}" for i, msg, tb in failures[:5])
-    assert valid > 0.03 * N_DOCS and len(rejected) > 20     # the corpus reaches both outcomes, widely
+    assert valid > 0.03 * N_DOCS and len(rejected) > 20  # the corpus reaches both outcomes, widely
 
 
 @pytest.mark.slow
@@ -96,12 +102,15 @@ def test_300_corpus_documents_through_the_command_line(tmp_path, capsys):
         assert "Traceback" not in err, (i, err)
         if rc == 2:
             lines = [ln for ln in err.splitlines() if ln.strip()]
-            assert lines and all(ln.startswith(str(case.parent)) or "case.yaml" in ln or "geom.yaml" in ln
-                                 for ln in lines), (i, err)
+            assert lines and all(
+                ln.startswith(str(case.parent)) or "case.yaml" in ln or "geom.yaml" in ln for ln in lines
+            ), (i, err)
             assert not (out / "results.json").exists()
         else:
             res = json.loads((out / "results.json").read_text())
             assert res["verdict"] == ("pass" if rc == 0 else "fail") and "run" in res
     with capsys.disabled():
-        print(f"\nfuzz corpus through the CLI: seed {SEED}, {N_CLI} documents: exit codes {dict(sorted(codes.items()))}")
+        print(
+            f"\nfuzz corpus through the CLI: seed {SEED}, {N_CLI} documents: exit codes {dict(sorted(codes.items()))}"
+        )
     assert codes[2] and (codes[0] + codes[1])

@@ -4,6 +4,7 @@ The test shaft has everything the geometry builds: a step up and a step down wit
 shoulder fillets, a hollow and a solid part, an end-milled and a sled-runner keyseat at
 arbitrary angles, each with a floor-corner fillet, and seats clipped by the shaft ends.
 """
+
 from __future__ import annotations
 
 import math
@@ -31,8 +32,11 @@ def shaft() -> Shaft:
 
 def model() -> Model:
     sup = (Support("A", 0.0, 0.016), Support("B", 0.170, 0.020, axial=True))
-    loads = (Load("hub", 0.100, 0.050, Fy=-100.0), Load("end", 0.200, 0.030, torque=10.0),
-             Load("drive", 0.030, 0.020, torque=-10.0))
+    loads = (
+        Load("hub", 0.100, 0.050, Fy=-100.0),
+        Load("end", 0.200, 0.030, torque=10.0),
+        Load("drive", 0.030, 0.020, torque=-10.0),
+    )
     return Model("t", Path("t.yaml"), shaft(), STEEL, Finish.everywhere("machined"), 0.99, sup, {"c": Case("c", loads)})
 
 
@@ -75,8 +79,9 @@ def sled_runner_removed(ks: Keyseat, R: float) -> float:
     def cap(h):  # area of a circle segment of height h
         return Rc**2 * math.acos((Rc - h) / Rc) - (Rc - h) * math.sqrt(2 * Rc * h - h * h)
 
-    area = quad(lambda z: ks.length * (math.sqrt(R**2 - z**2) - yf) + cap(math.sqrt(R**2 - z**2) - yf),
-                -b / 2, b / 2)[0]
+    area = quad(lambda z: ks.length * (math.sqrt(R**2 - z**2) - yf) + cap(math.sqrt(R**2 - z**2) - yf), -b / 2, b / 2)[
+        0
+    ]
     A, d = spandrel(r)
     ys = math.sqrt(R**2 - (b / 2) ** 2)  # the surface along the walls
     phi = math.acos((yf + Rc - ys) / Rc)  # run-out arc angle from the floor to the surface
@@ -125,8 +130,9 @@ def test_groups_are_the_seats_and_keyseats():
     with G.gmsh_session() as gmsh:
         geo = G.build(gmsh, m.shaft, G.seats(m))
         area = {k: sum(gmsh.model.occ.getMass(2, f) for f in v) for k, v in geo.groups.items()}
-        centre = {k: np.mean([gmsh.model.occ.getCenterOfMass(2, f) for f in v], axis=0)
-                  for k, v in geo.groups.items() if v}
+        centre = {
+            k: np.mean([gmsh.model.occ.getCenterOfMass(2, f) for f in v], axis=0) for k, v in geo.groups.items() if v
+        }
     # the hub seat [75, 125] mm on the 40 mm segment minus the end-milled keyseat's opening
     ks_open = area["hub:hub"]
     assert ks_open < math.pi * 0.040 * 0.050 and ks_open > math.pi * 0.040 * 0.050 - 0.040 * 0.011

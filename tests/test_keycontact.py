@@ -22,6 +22,7 @@ What is checked, and where the numbers come from:
    10 % (the issue's "Done when"; measured −2.6 % frictionless and −5.9 % with μ 0.15 against h =
    r/20... r/10 meshes).
 """
+
 from __future__ import annotations
 
 import numpy as np
@@ -29,10 +30,23 @@ import pytest
 
 from shaftfem.fe import keycontact as KC
 
-T_PER_M = 153.58 / 0.041          # N·m per m: the disc hub's braking torque over the bearing length
-SEC = KC.KeySection(od=0.032, id=0.025, width=0.004, depth=0.0025, fillet=0.0002, height=0.004,
-                    hub_od=0.056, hub_depth=0.0015, E=207e9, nu=0.292, E_key=193e9, nu_key=0.29,
-                    E_hub=207e9, nu_hub=0.292)
+T_PER_M = 153.58 / 0.041  # N·m per m: the disc hub's braking torque over the bearing length
+SEC = KC.KeySection(
+    od=0.032,
+    id=0.025,
+    width=0.004,
+    depth=0.0025,
+    fillet=0.0002,
+    height=0.004,
+    hub_od=0.056,
+    hub_depth=0.0015,
+    E=207e9,
+    nu=0.292,
+    E_key=193e9,
+    nu_key=0.29,
+    E_hub=207e9,
+    nu_hub=0.292,
+)
 
 
 def _setup(h_fillet):
@@ -62,12 +76,12 @@ def test_section_loads_and_contact_equilibrium(coarse):
     assert names == {"shaft-key", "key-hub", "shaft-hub"}
     assert {"flank+", "flank-", "floor", "fillet+", "fillet-", "outer", "bore"} <= set(m.shaft_edges)
     cp = sol.cp
-    fc = cp.G.T @ (cp.w * sol.p)                       # the contact forces on every DOF
+    fc = cp.G.T @ (cp.w * sol.p)  # the contact forces on every DOF
     d = KC.shaft_dofs(m)
     on = np.zeros(2 * m.n)
     on[d] = fc[d]
     M, Fx, Fy = _moment(m, on)
-    assert M == pytest.approx(T_PER_M, rel=1e-6)        # the key and the hub put t into the shaft
+    assert M == pytest.approx(T_PER_M, rel=1e-6)  # the key and the hub put t into the shaft
     assert abs(Fx) + abs(Fy) < 1e-6 * T_PER_M / (SEC.od / 2)
     g = cp.G @ sol.u
     assert np.all(sol.p >= 0) and -g.min() < 1e-3 * np.abs(sol.u).max()
@@ -88,7 +102,7 @@ def test_uniform_flank_is_about_twice_the_contact_peak(coarse):
     m, K, f, sol = coarse
     contact = KC.fillet_peak(m, sol.u, +1)[0]
     uniform = KC.fillet_peak(m, KC.solve_shaft(m, KC.uniform_flank_load(m, T_PER_M), K), +1)[0]
-    assert 1.8 < uniform / contact < 2.4                                    # the issue's 1748/852 = 2.05
+    assert 1.8 < uniform / contact < 2.4  # the issue's 1748/852 = 2.05
     # the unloaded flank's fillet carries nothing of either
     assert KC.fillet_peak(m, sol.u, -1)[0] < 0.01 * contact
 
@@ -104,10 +118,11 @@ def test_contact_key_load_reproduces_the_contact_peak(coarse):
     assert got == pytest.approx(ref, rel=0.10)
     # the mirrored pattern loads the other flank: the same peak on the other fillet
     assert pat.traction(np.array([-SEC.width / 2]), np.array([0.0155]), "flank-", -1)[0, 0] == pytest.approx(
-        -pat.traction(np.array([SEC.width / 2]), np.array([0.0155]), "flank+", +1)[0, 0])
+        -pat.traction(np.array([SEC.width / 2]), np.array([0.0155]), "flank+", +1)[0, 0]
+    )
 
 
-LEVELS = (5, 10, 20, 40)   # h = r / level at the fillets
+LEVELS = (5, 10, 20, 40)  # h = r / level at the fillets
 
 
 @pytest.fixture(scope="module")

@@ -1,4 +1,5 @@
 """Key checks against Shigley's Example 7-6 (9th ed.) and DIN 6892 method C, derived here."""
+
 import math
 
 import pytest
@@ -17,7 +18,17 @@ def model_with_key(d, b, h, L, T, Sy_key, n_keys=1, profile="end-milled", depth=
     smat = Material("shaft", 207e9, 0.3, 600e6, 500e6, 7800)
     case = Case("c", (Load("hub", 0.2, L, torque=T), Load("out", 0.4, 0.02, torque=-T)))
     key = Key("key", tuple(s.name for s in seats), h, kmat, sharing=sharing, form=form)
-    return Model("m", None, shaft, smat, Finish.everywhere("machined"), 0.99, (Support("A", 0.05), Support("B", 0.35)), {"c": case}, (key,))
+    return Model(
+        "m",
+        None,
+        shaft,
+        smat,
+        Finish.everywhere("machined"),
+        0.99,
+        (Support("A", 0.05), Support("B", 0.35)),
+        {"c": case},
+        (key,),
+    )
 
 
 def test_shigley_example_7_6():
@@ -77,7 +88,8 @@ def test_key_fatigue_where_the_torque_alternates(tmp_path):
     rc, res = check_json(LOADCASES / "jackshaft.yaml", tmp_path / "j")
     d, b, L = 0.019, 0.0254 * 3 / 32, 0.030
     assert res["keys"]["cvt keys"]["fatigue"]["tau_a_MPa"] == pytest.approx(
-        (41.106 - 10.013) / (d * b * L) / 1e6, rel=1e-5)
+        (41.106 - 10.013) / (d * b * L) / 1e6, rel=1e-5
+    )
 
 
 def test_crushing_on_the_hub_side_of_the_cvt_disc_keys():
@@ -86,7 +98,7 @@ def test_crushing_on_the_hub_side_of_the_cvt_disc_keys():
     2T/(d·1.5·l) = 142 MPa on the full length and 156 MPa on a form-A key's l - b = 41 mm."""
     T, d, b, h, L, t1 = 153.58, 0.032, 0.004, 0.004, 0.045, 0.0025
     full = model_with_key(d, b, h, L, T, 205e6, depth=t1, form="B")
-    a = model_with_key(d, b, h, L, T, 205e6, depth=t1)            # end-milled keyseat: form A
+    a = model_with_key(d, b, h, L, T, 205e6, depth=t1)  # end-milled keyseat: form A
     rb, ra = check_key(full, full.keys[0]), check_key(a, a.keys[0])
     assert rb.worst.crushing_hub == pytest.approx(2 * T / (d * 0.0015 * L), rel=1e-12)
     assert rb.worst.crushing_hub / 1e6 == pytest.approx(142.2, abs=0.05)
@@ -105,17 +117,20 @@ def test_din6885_standard_fills_the_key_and_checks_the_keyseat(tmp_path):
 
     import shaftfem
 
-    d = base_case()   # 600 mm 30/24 tube with a 4 x 2 keyseat
+    d = base_case()  # 600 mm 30/24 tube with a 4 x 2 keyseat
     d["shaft"]["segments"] = [{"length": 600, "od": 30, "id": 0}]
     d["shaft"]["keyseats"][0].update(width=8, depth=4)
     d["keys"][0] = {"name": "hub key", "keyseats": ["hub-a"], "standard": "DIN 6885 A", "material": "SS 304"}
     k = shaftfem.load(write_case(tmp_path, d)).keys[0]
     assert (k.height, k.t1, k.form) == (0.007, 0.004, "A")
     d["shaft"]["keyseats"][0].update(width=6)
-    with pytest.raises(shaftfem.InputError, match=r"keys\[0\]\.standard: keyseat 'hub-a' is 6 mm wide, the key 8 mm "
-                                                   r"\(DIN 6885-1 for d 30 mm: 8 × 7, t1 4 mm\)"):
+    with pytest.raises(
+        shaftfem.InputError,
+        match=r"keys\[0\]\.standard: keyseat 'hub-a' is 6 mm wide, the key 8 mm "
+        r"\(DIN 6885-1 for d 30 mm: 8 × 7, t1 4 mm\)",
+    ):
         shaftfem.load(write_case(tmp_path, d, "b.yaml"))
-    d["keys"][0]["width"] = 6                                   # a non-standard width, declared
+    d["keys"][0]["width"] = 6  # a non-standard width, declared
     assert shaftfem.load(write_case(tmp_path, d, "c.yaml")).keys[0].height == 0.007
 
 

@@ -6,6 +6,7 @@
 - no ``except ImportError`` (a guarded sibling import that carries on would hide a broken stage);
 - no private name (``_x``) imported from another shaftfem module.
 """
+
 import ast
 import subprocess
 import sys
@@ -103,8 +104,11 @@ def test_no_private_names_across_modules():
     for p, tree in _sources():
         for node in ast.walk(tree):
             if isinstance(node, ast.ImportFrom) and (node.module or "").startswith("shaftfem"):
-                bad += [f"{p.relative_to(SRC)}:{node.lineno} {a.name}" for a in node.names
-                        if a.name.startswith("_") and a.name != "__version__"]
+                bad += [
+                    f"{p.relative_to(SRC)}:{node.lineno} {a.name}"
+                    for a in node.names
+                    if a.name.startswith("_") and a.name != "__version__"
+                ]
             if isinstance(node, ast.Attribute) and node.attr.startswith("_") and not node.attr.startswith("__"):
                 if isinstance(node.value, ast.Name) and node.value.id in _module_aliases(tree):
                     bad.append(f"{p.relative_to(SRC)}:{node.lineno} {node.value.id}.{node.attr}")
@@ -118,7 +122,8 @@ def _module_aliases(tree) -> set:
         if isinstance(node, ast.ImportFrom) and (node.module or "").startswith("shaftfem"):
             for a in node.names:
                 full = f"{node.module}.{a.name}"
-                if (SRC.parent / (full.replace(".", "/") + ".py")).exists() or \
-                        (SRC.parent / full.replace(".", "/")).is_dir():
+                if (SRC.parent / (full.replace(".", "/") + ".py")).exists() or (
+                    SRC.parent / full.replace(".", "/")
+                ).is_dir():
                     out.add(a.asname or a.name)
     return out

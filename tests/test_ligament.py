@@ -13,6 +13,7 @@ over the flank height −3 % to +4 %, two-key split −27 %, torque on the hub s
 points of percentage), the FE's own torque-passing FOS (the seat model) for the thin-wall estimate
 (within 15 %, the issue), and the closed forms of assess.static for the net section.
 """
+
 from __future__ import annotations
 
 import math
@@ -53,29 +54,31 @@ def test_linearized_ligament_and_shakedown_in_the_reviews_range(study):
     u = res["uniform"]
     lin, sd = _disc(u, "linearized ligament"), _disc(u, "shakedown")
     assert lin.case == "braking"
-    assert lin.line.sigma_m == pytest.approx(190e6, rel=0.15)                 # measured 176 MPa
-    assert lin.line.sigma_mb == pytest.approx(190e6 + 550e6, rel=0.15)        # measured 657 MPa
+    assert lin.line.sigma_m == pytest.approx(190e6, rel=0.15)  # measured 176 MPa
+    assert lin.line.sigma_mb == pytest.approx(190e6 + 550e6, rel=0.15)  # measured 657 MPa
     assert lin.fos == pytest.approx(min(Sy / lin.line.sigma_m, 1.5 * Sy / lin.line.sigma_mb), rel=1e-12)
-    assert sd.line.range == pytest.approx(740e6, rel=0.15) and sd.fos < 1     # 694 MPa > 2·Sy: no shakedown
+    assert sd.line.range == pytest.approx(740e6, rel=0.15) and sd.fos < 1  # 694 MPa > 2·Sy: no shakedown
     assert set(sd.line.states) == {"acceleration", "braking"}
     din = _disc(res["uniform, DIN"], "shakedown")
-    assert din.line.range == pytest.approx(515e6, rel=0.15) and din.fos > 1   # 527 MPa < 2·Sy: shakes down
+    assert din.line.range == pytest.approx(515e6, rel=0.15) and din.fos > 1  # 527 MPa < 2·Sy: shakes down
     # the contact model bears where the key and the hub push back: far less bending, shakedown holds
     c = res["contact"]
     assert _disc(c, "linearized ligament").line.sigma_mb < 0.5 * lin.line.sigma_mb
     assert _disc(c, "shakedown").fos > 1
     # every keyseat of a hollow segment has both checks, and static.fos takes the smallest
-    assert {ch.feature for ch in c.static if ch.method == "shakedown"} == {f"keyseat {k.name}" for k in model.shaft.keyseats}
+    assert {ch.feature for ch in c.static if ch.method == "shakedown"} == {
+        f"keyseat {k.name}" for k in model.shaft.keyseats
+    }
 
 
 def test_flank_model_sensitivities(study):
     _, res = study
     base = res["uniform"].peak("disc-a", "braking")
-    for label in ("surface", "floor"):                     # the review: -3 % to +4 %
+    for label in ("surface", "floor"):  # the review: -3 % to +4 %
         assert abs(res[label].peak("disc-a", "braking") / base - 1) < 0.05
     assert res["uniform, DIN"].peak("disc-a", "braking") / base - 1 == pytest.approx(-0.27, abs=0.05)
     assert res["seat"].peak("disc-a", "braking") / base - 1 == pytest.approx(-0.83, abs=0.05)
-    assert res["contact"].peak("disc-a", "braking") < base                  # uniform flank above contact here
+    assert res["contact"].peak("disc-a", "braking") < base  # uniform flank above contact here
     assert res["contact"].torque_input["disc"].startswith("contact: keyseat disc-a (disc keys, 100% of the torque")
     assert res["uniform"].torque_input["disc"].startswith("uniform flank: keyseat disc-a")
     assert res["seat"].torque_input["disc"].startswith("seat: ")
@@ -85,9 +88,9 @@ def test_thin_wall_estimate_within_15_percent_of_the_fe_torque_passing_fos(study
     model, res = study
     closed = shaftfem.check(model, fe=False).fatigue
     assert "thin-wall" in closed.method
-    fe_seat = res["seat"].fatigue.fos                      # the torque through the seat passes the keyseats
+    fe_seat = res["seat"].fatigue.fos  # the torque through the seat passes the keyseats
     assert closed.fos == pytest.approx(fe_seat, rel=0.15)  # measured 0.608 against 0.686
-    assert closed.fos <= fe_seat                           # and on the safe side
+    assert closed.fos <= fe_seat  # and on the safe side
 
 
 def test_net_section_with_the_key_hoop_membrane_bounds_the_fe_membrane(study):
@@ -99,8 +102,10 @@ def test_net_section_with_the_key_hoop_membrane_bounds_the_fe_membrane(study):
     ks = model.shaft.keyseat("disc-a")
     lines = [ln for ln in keyseat_lines(model.shaft, ks) if ln.where == "floor centre"]
     op = line_operator(u.field.nodes, u.field.cells, lines)
-    fe_m = max(float(equivalents(op.apply(u.field.stress(model.cases["braking"], a)))[0].max())
-               for a in np.linspace(0, 2 * math.pi, 36, endpoint=False))
+    fe_m = max(
+        float(equivalents(op.apply(u.field.stress(model.cases["braking"], a)))[0].max())
+        for a in np.linspace(0, 2 * math.pi, 36, endpoint=False)
+    )
     net = next(c for c in u.static if c.method == "net section, first yield" and c.feature == "keyseat disc-a")
     estimate = model.material.Sy / net.fos
     assert fe_m < estimate < 1.15 * fe_m
@@ -115,7 +120,7 @@ def test_life_past_yield_on_the_reviews_model_and_the_contact_default(study):
     for r in (uni, con):
         assert r.fatigue.life_method == "local-strain" and r.duty.life_method == "local-strain"
         assert r.fatigue.governed_by.startswith("keyseat disc")
-    assert 1.4e3 <= uni.fatigue.life_cycles <= 4.4e3          # inside the review's own band
+    assert 1.4e3 <= uni.fatigue.life_cycles <= 4.4e3  # inside the review's own band
     assert 160 <= uni.duty.life_blocks <= 550
     # the contact key load (the default where the hub is given) lowers the fillet peak (852.9 against 1204.7
     # MPa, benchmarks/README.md), so the life can only rise, staying within the issue's band (7.18e3, 897 laps)

@@ -13,8 +13,10 @@
    from the patches (Saint-Venant), σxx = N/(w·t) + M·(t/2 − s)·12/(w·t³) with the sagging moment
    M = P/2 · 40 mm: membrane N/(w·t), bending 6M/(w·t²) at the bottom (s = 0). P2 represents the
    linear field exactly, so what is left is the patches' decayed disturbance: within 1 %, measured
-   0.17 % of the membrane (0.04 MPa of 25) and 0.006 % of the bending. Shear and the through-thickness normal stress have no bending (ASME 5-A.4.1.2(c)).
+   0.17 % of the membrane (0.04 MPa of 25) and 0.006 % of the bending. Shear and the
+   through-thickness normal stress have no bending (ASME 5-A.4.1.2(c)).
 """
+
 from __future__ import annotations
 
 import numpy as np
@@ -39,8 +41,9 @@ def _solve(fm, F):
 
 def test_lame_tube_membrane_and_bending():
     a, b, L, p = 0.010, 0.015, 0.005, 100e6
-    sm = M.generate(Shaft("lame", (Segment(0.0, L, 2 * b, 2 * a),)),
-                    M.Preset(rung=1, budget=1e9, keyseat=1.0, plain=0.18))
+    sm = M.generate(
+        Shaft("lame", (Segment(0.0, L, 2 * b, 2 * a),)), M.Preset(rung=1, budget=1e9, keyseat=1.0, plain=0.18)
+    )
     fm = fe.from_shaft_mesh(sm)
     q = fe.facet_quad(fm, fm.groups["bore"])
     S = _solve(fm, fe.load_vector(fm, q, -p * q.normals))
@@ -54,12 +57,12 @@ def test_lame_tube_membrane_and_bending():
     hoop_b = 6 / t**2 * np.trapezoid((A + B / r**2) * (t / 2 - s), r)
     radial_m = np.trapezoid(A - B / r**2, r) / t
     assert hoop_m == pytest.approx(p * a / t, rel=1e-9) and radial_m == pytest.approx(-p * a / (a + b), rel=1e-9)
-    m, bend = lin["membrane"], lin["bending"]                   # frame (n = radial, t = hoop, x)
+    m, bend = lin["membrane"], lin["bending"]  # frame (n = radial, t = hoop, x)
     assert np.abs(m[:, 1] / hoop_m - 1).max() < 0.01
     assert np.abs(bend[:, 1] / hoop_b - 1).max() < 0.01
     assert np.abs(m[:, 0] / radial_m - 1).max() < 0.01
-    assert np.abs(m[:, 2]).max() < 0.005 * p                    # open ends: no axial membrane
-    assert np.all(bend[:, [0, 3, 4, 5]] == 0.0)                 # ASME: no bending of σnn and the shears
+    assert np.abs(m[:, 2]).max() < 0.005 * p  # open ends: no axial membrane
+    assert np.all(bend[:, [0, 3, 4, 5]] == 0.0)  # ASME: no bending of σnn and the shears
     pm, pmb, end = equivalents(lin)
     # von Mises of the membrane tensor, and of membrane + bending at the bore (the larger end)
     assert pm == pytest.approx(von_mises_voigt(m))
@@ -70,8 +73,7 @@ def _box_mesh(L, w, t, nx, ny, nz):
     """A structured P2 tetrahedral mesh of [0, L] × [0, w] × [−t/2, t/2] (scikit-fem's node order)."""
     from skfem import Basis, ElementTetP2, MeshTet
 
-    mesh = MeshTet.init_tensor(np.linspace(0, L, nx + 1), np.linspace(0, w, ny + 1),
-                               np.linspace(-t / 2, t / 2, nz + 1))
+    mesh = MeshTet.init_tensor(np.linspace(0, L, nx + 1), np.linspace(0, w, ny + 1), np.linspace(-t / 2, t / 2, nz + 1))
     basis = Basis(mesh, ElementTetP2())
     return fe.fe_mesh(basis.doflocs.T.copy(), basis.element_dofs.T.copy())
 
@@ -92,8 +94,8 @@ def test_plate_strip_in_bending_with_an_axial_pull():
     for x_end, sense in ((0.0, -1.0), (L, 1.0)):
         q = fe.facet_quad(fm, _faces(fm, lambda x, y, z, xe=x_end: np.abs(x - xe) < tol))
         tr = np.zeros_like(q.x)
-        tr[2] = P / 2 / (w * t)                               # end shear up
-        tr[0] = sense * N / (w * t)                           # the pull
+        tr[2] = P / 2 / (w * t)  # end shear up
+        tr[0] = sense * N / (w * t)  # the pull
         F += fe.load_vector(fm, q, tr)
     for xp in (0.040, 0.080):
         q = fe.facet_quad(fm, _faces(fm, lambda x, y, z, xp=xp: (np.abs(z - t / 2) < tol) & (np.abs(x - xp) < 0.002)))
@@ -105,10 +107,10 @@ def test_plate_strip_in_bending_with_an_axial_pull():
     lines = [Line((0.060, y, -t / 2), (0.060, y, t / 2)) for y in (0.003, 0.010, 0.017)]
     lin = line_operator(fm.nodes, fm.tets, lines).apply(S)
     M_sag = P / 2 * 0.040
-    m, bend = lin["membrane"], lin["bending"]                   # frame (n = z, t = y, x)
+    m, bend = lin["membrane"], lin["bending"]  # frame (n = z, t = y, x)
     assert m[:, 2] == pytest.approx(N / (w * t), rel=0.01)
     assert bend[:, 2] == pytest.approx(6 * M_sag / (w * t**2), rel=0.01)
     assert np.abs(m[:, [0, 1, 3, 4, 5]]).max() < 0.01 * 6 * M_sag / (w * t**2)
     pm, pmb, end = equivalents(lin)
-    assert np.all(end == 0)                                     # tension + bending: the bottom
+    assert np.all(end == 0)  # tension + bending: the bottom
     assert pmb == pytest.approx(N / (w * t) + 6 * M_sag / (w * t**2), rel=0.01)

@@ -1,5 +1,6 @@
 """Life past yield (issue 23): notch rules, strain-life damage, HCM memory, and the local strain
 approach on the paper's CVT axle. Every fixture names its source; the tolerances say why."""
+
 from __future__ import annotations
 
 import dataclasses
@@ -45,6 +46,7 @@ HR1020 = CyclicCurve(E=203e9, K_prime=772e6, n_prime=0.18, sigma_f=896e6, b=-0.1
 
 # ---------------------------------------------------------------- notch rules
 
+
 def test_neuber_sae1005_notched_plate():
     # Lee et al. 2005 ch. 5: local stress 182 MPa, eps_a 0.00170, 2N_f 1.08e5 reversals (the book's rounding;
     # the repository's tolerances: 1 MPa, 2e-5, 5 %). Fully reversed: the loop's amplitude is the first
@@ -71,7 +73,8 @@ def test_extended_neuber_fkm_example():
     assert float(deps) == pytest.approx(0.4051e-2, rel=2e-3)
     # with L/K_p elastic the rule is Neuber's (the limit-load curve's strain is then L/E)
     assert float(notch_stress(100e6, FKM, "extended-neuber", KP)) == pytest.approx(
-        float(notch_stress(100e6, FKM, "neuber")), rel=1e-3)
+        float(notch_stress(100e6, FKM, "neuber")), rel=1e-3
+    )
 
 
 def test_glinka_satisfies_the_energy_balance_and_lies_below_neuber():
@@ -109,6 +112,7 @@ def test_newton_kernel_matches_scipy_find_root():
 
 # ---------------------------------------------------------------- damage parameters and material law
 
+
 def test_swt_and_morrow_invert_their_curves():
     # at a chosen life the strain-life equations give (eps_a, sigma_max); inverting must return that life
     c = HR1020
@@ -121,7 +125,7 @@ def test_swt_and_morrow_invert_their_curves():
     # Morrow: a tensile mean shortens, a compressive one lengthens the life
     ea = 0.002
     assert morrow_life(ea, 100e6, c) < morrow_life(ea, 0.0, c) < morrow_life(ea, -100e6, c)
-    assert float(swt_life(-10e6, ea, c)) == math.inf     # no tensile peak: no SWT damage
+    assert float(swt_life(-10e6, ea, c)) == math.inf  # no tensile peak: no SWT damage
 
 
 def test_uniform_material_law_constants():
@@ -129,7 +133,8 @@ def test_uniform_material_law_constants():
     # sigma_f' 750, b -0.087, eps_f' 0.59, c -0.58, K' 825, n' 0.15; Su 1000: psi = 1.375 - 125*0.005 = 0.75
     c = uniform_material_law(500e6, 200e9)
     assert (c.sigma_f / MPA, c.b, c.eps_f, c.c, c.K_prime / MPA, c.n_prime) == pytest.approx(
-        (750, -0.087, 0.59, -0.58, 825, 0.15))
+        (750, -0.087, 0.59, -0.58, 825, 0.15)
+    )
     assert uniform_material_law(1000e6, 200e9).eps_f == pytest.approx(0.59 * 0.75)
 
 
@@ -148,6 +153,7 @@ def test_component_curve_passes_through_the_sn_knee():
 
 
 # ---------------------------------------------------------------- memory (HCM)
+
 
 def test_hcm_cycles_are_rainflows():
     # the closed loops of the stabilised path are the rainflow cycles of the block rotated to its largest
@@ -171,16 +177,22 @@ def test_hcm_reproduces_fkm_nonlinear_example_2_7_1():
     # 1/100 of the maximum): 0.1 % covers that.
     L = np.array([100, -200, 100, -250, 200, 0, 200, -200]) * 1.43696e6
     lp = local_loops(L[None, :], FKM, "extended-neuber", KP)
-    got = sorted((round(L[i] / MPA, 2), round(L[j] / MPA, 2), smin / MPA, smax / MPA)
-                 for (i, j), smin, smax in zip(lp.points[0], lp.sigma_min[0], lp.sigma_max[0]))
-    want = [(-287.39, 143.7, -256.454, 156.913), (-287.39, 143.7, -256.454, 156.913),
-            (-359.24, 287.39, -299.686, 261.297), (0.0, 287.39, -23.629, 261.297)]
+    got = sorted(
+        (round(L[i] / MPA, 2), round(L[j] / MPA, 2), smin / MPA, smax / MPA)
+        for (i, j), smin, smax in zip(lp.points[0], lp.sigma_min[0], lp.sigma_max[0])
+    )
+    want = [
+        (-287.39, 143.7, -256.454, 156.913),
+        (-287.39, 143.7, -256.454, 156.913),
+        (-359.24, 287.39, -299.686, 261.297),
+        (0.0, 287.39, -23.629, 261.297),
+    ]
     got_n = sorted((min(a, b), max(a, b), lo, hi) for a, b, lo, hi in got)
     for g, w in zip(got_n, sorted(want)):
         assert g[:2] == pytest.approx(w[:2], abs=0.01)
         assert g[2:] == pytest.approx(w[2:], rel=1e-3, abs=0.05)
     sig, eps, parent, loops = local_path(L, FKM, "extended-neuber", KP)
-    assert eps[3] == pytest.approx(-0.002099, rel=2e-3)        # table 2.24: eps_min of the -359.24 loop
+    assert eps[3] == pytest.approx(-0.002099, rel=2e-3)  # table 2.24: eps_min of the -359.24 loop
 
 
 def test_two_step_history_relaxed_mean_by_hand():
@@ -194,7 +206,7 @@ def test_two_step_history_relaxed_mean_by_hand():
         return math.sqrt(c.E * sig * float(c.strain(sig)))
 
     s1, ds = s_of(300e6), 2 * s_of(20e6)
-    block = np.array([s1, s1 - ds, s1, 0.0])          # the small cycle once, then unload
+    block = np.array([s1, s1 - ds, s1, 0.0])  # the small cycle once, then unload
     lp = local_loops(block[None, :], c)
     small = [k for k, (i, j) in enumerate(lp.points[0]) if i >= 0 and abs(abs(block[i] - block[j]) - ds) < 1e-3]
     assert len(small) == 1
@@ -204,13 +216,14 @@ def test_two_step_history_relaxed_mean_by_hand():
     ea = float(c.strain(20e6))
     assert lp.eps_a[0, k] == pytest.approx(ea, rel=1e-9)
     relaxed = float(swt_life(300e6, ea, c))
-    elastic_mean = float(swt_life(s1, ds / 2 / c.E, c))   # the elastic reading: tip at s1, elastic amplitude
+    elastic_mean = float(swt_life(s1, ds / 2 / c.E, c))  # the elastic reading: tip at s1, elastic amplitude
     assert float(swt_life(lp.sigma_max[0, k], lp.eps_a[0, k], c)) == pytest.approx(relaxed, rel=1e-9)
     # the elastic mean overstates sigma_max by s1/300 MPa (2.3x here) and shortens the life
     assert s1 / 300e6 > 2.0 and elastic_mean < relaxed / 10
 
 
 # ---------------------------------------------------------------- safety factor and switching
+
 
 def test_fos_is_the_load_factor_at_the_design_life():
     # Neuber + SWT on a fully reversed cycle: sigma_max*eps_a*E = s_a^2 exactly (both branches conserve
@@ -227,7 +240,7 @@ def test_fos_is_the_load_factor_at_the_design_life():
 
 def test_switching_rule():
     c = HR1020
-    sy = c.cyclic_yield                       # K' 0.002^n' = 252.2 MPa
+    sy = c.cyclic_yield  # K' 0.002^n' = 252.2 MPa
     assert sy / MPA == pytest.approx(772 * 0.002**0.18, rel=1e-12)
     assert list(ls.applies("auto", [0.9 * sy, 1.1 * sy, 0.5 * sy], [1e6, 1e6, 5e3], c)) == [False, True, True]
     assert list(ls.applies("stress-life", [2 * sy], [10.0], c)) == [False]
@@ -236,6 +249,7 @@ def test_switching_rule():
 
 
 # ---------------------------------------------------------------- the paper's CVT axle (closed form)
+
 
 def test_cvt_axle_life_past_yield_closed_form(tmp_path):
     # The review's band (issue 23) for the FE run is in test_fe_paper. Here the closed form's thin-wall
@@ -254,7 +268,7 @@ def test_cvt_axle_life_past_yield_closed_form(tmp_path):
     lsj = f["local_strain"]
     assert lsj["method"] == "neuber" and lsj["damage_parameter"] == "swt"
     assert lsj["elastic_notch_max_MPa"] > lsj["cyclic"]["cyclic_yield_MPa"]
-    assert lsj["sigma_max_MPa"] < lsj["elastic_notch_max_MPa"]           # the root yielded
+    assert lsj["sigma_max_MPa"] < lsj["elastic_notch_max_MPa"]  # the root yielded
     assert "SAE J1099" in lsj["material_source"] and lsj["estimated"] is False
     du = f["duty"]
     assert du["life_method"] == "local-strain" and 1000 <= du["life_blocks"] <= 10000
@@ -265,8 +279,8 @@ def test_cvt_axle_life_past_yield_closed_form(tmp_path):
 def test_stress_life_mode_never_reads_the_line_below_1e3(tmp_path):
     d = base_case()
     d["fatigue"]["life"] = "stress-life"
-    d["cases"]["drive"]["loads"][0]["torque"] = 1000    # a hub torque that yields the keyseat root (the local
-    d["cases"]["drive"]["loads"][1]["torque"] = -1000   # strain life below 1e3: 755 cycles since issue 28's thin wall)
+    d["cases"]["drive"]["loads"][0]["torque"] = 1000  # a hub torque that yields the keyseat root (the local
+    d["cases"]["drive"]["loads"][1]["torque"] = -1000  # strain life below 1e3: 755 cycles since issue 28's thin wall)
     rc, res = check_json(write_case(tmp_path, d), tmp_path)
     f = res["fatigue"]
     assert f["life_method"] == "stress-life" and f["life_cycles"] == 1000
@@ -288,8 +302,15 @@ def test_material_without_cyclic_constants_is_estimated_and_says_so(tmp_path):
 
 
 def test_inline_cyclic_block_is_used(tmp_path):
-    inline = {"name": "1020 HR", "E": 203000, "nu": 0.29, "Sut": 441, "Sy": 262, "density": 7850,
-              "cyclic": {"K_prime": 772, "n_prime": 0.18, "sigma_f": 896, "b": -0.12, "eps_f": 0.41, "c": -0.51}}
+    inline = {
+        "name": "1020 HR",
+        "E": 203000,
+        "nu": 0.29,
+        "Sut": 441,
+        "Sy": 262,
+        "density": 7850,
+        "cyclic": {"K_prime": 772, "n_prime": 0.18, "sigma_f": 896, "b": -0.12, "eps_f": 0.41, "c": -0.51},
+    }
     m = shaftfem.load(write_case(tmp_path, base_case(material=inline)))
     assert m.material.cyclic.K_prime == 772e6 and m.material.cyclic.source == "given inline in the load-case file"
     curve, est = ls.material_curve(m.material)
@@ -323,9 +344,10 @@ def test_duty_counts_local_loops_with_memory(tmp_path):
     assert big.count == pytest.approx(8.0)
     inner = [c for c in d.cycles if c.events[0] == c.events[1] and c.count > 1]
     assert inner and all(c.sigma_max_local < big.sigma_max_local * 1.0001 for c in inner)
-    assert sum(c.damage for c in inner) < 0.25 * big.damage       # relaxed: the small cycles count less (0.21)
-    forced = shaftfem.check(dataclasses.replace(m, fatigue=dataclasses.replace(m.fatigue, life="stress-life")),
-                            fe=False)
+    assert sum(c.damage for c in inner) < 0.25 * big.damage  # relaxed: the small cycles count less (0.21)
+    forced = shaftfem.check(
+        dataclasses.replace(m, fatigue=dataclasses.replace(m.fatigue, life="stress-life")), fe=False
+    )
     assert forced.duty.life_method == "stress-life"
     assert forced.duty.life_blocks < d.life_blocks / 10
 
@@ -337,7 +359,7 @@ def test_extended_neuber_option_takes_kp_from_the_limit_load(tmp_path):
 
     d = yaml.safe_load((LOADCASES / "cvt_rear_axle.yaml").read_text())
     d["shaft"] = str(LOADCASES.parent / "geometry" / "cvt_rear_axle.yaml")
-    d["fatigue"]["notch"] = "full"              # the closed form's root yields (issue 28's thin-wall estimate)
+    d["fatigue"]["notch"] = "full"  # the closed form's root yields (issue 28's thin-wall estimate)
     lives = {}
     for rule in ("neuber", "extended-neuber"):
         d["fatigue"]["notch_rule"] = rule
@@ -352,7 +374,12 @@ def test_extended_neuber_option_takes_kp_from_the_limit_load(tmp_path):
     from shaftfem.assess.local_strain import plastic_limit_factor, plastic_notch_factor
 
     lam = float(plastic_limit_factor(100.0, 50.0, 0.032, 0.025, 294.74e6))
-    assert lam == pytest.approx(1 / math.hypot(100 / (294.74e6 * (0.032**3 - 0.025**3) / 6),
-                                               50 / (2 * math.pi / 3 * 294.74e6 / math.sqrt(3)
-                                                     * (0.016**3 - 0.0125**3))), rel=1e-12)
+    assert lam == pytest.approx(
+        1
+        / math.hypot(
+            100 / (294.74e6 * (0.032**3 - 0.025**3) / 6),
+            50 / (2 * math.pi / 3 * 294.74e6 / math.sqrt(3) * (0.016**3 - 0.0125**3)),
+        ),
+        rel=1e-12,
+    )
     assert float(plastic_notch_factor(lam, 294.74e6 / lam * 2.0, 294.74e6)) == pytest.approx(2.0)

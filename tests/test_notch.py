@@ -6,6 +6,7 @@ shared/notes/FATIGUE-NOTES.md (±0.05); Gere, Mechanics of Materials, Prob. 3.11
 (readings of its Fig. 3-48, torsion of a stepped shaft with a full quarter-circular fillet;
 edition not confirmed). Chart-read values get the ±0.05 reading tolerance.
 """
+
 import math
 
 import pytest
@@ -34,7 +35,7 @@ def test_neuber_q_shigley_ex_6_6():
 
 def test_neuber_q_limits():
     assert notch.neuber_q(690e6, 0.0) == 0.0
-    assert notch.neuber_q(690e6, 1.0) > 0.98           # large radius: fully sensitive
+    assert notch.neuber_q(690e6, 1.0) > 0.98  # large radius: fully sensitive
     # torsion fit gives a smaller √a than bending at the same Sut (Shigley Figs. 6-20/6-21: qs > q)
     assert notch.neuber_q(690e6, 1 * MM, "torsion") > notch.neuber_q(690e6, 1 * MM, "bending")
     with pytest.raises(ValueError):
@@ -48,9 +49,17 @@ def test_shoulder_bending_shigley_ex_6_6():
     assert 1.0 < kts < kt
 
 
-@pytest.mark.parametrize("D,d,r,kts", [
-    (1.0, 0.7, 0.15, 1.20), (1.0, 0.8, 0.10, 1.29), (1.0, 0.9, 0.05, 1.41),
-    (1.5, 1.30, 0.100, 1.38), (1.5, 1.35, 0.075, 1.41), (1.5, 1.40, 0.050, 1.46)])
+@pytest.mark.parametrize(
+    "D,d,r,kts",
+    [
+        (1.0, 0.7, 0.15, 1.20),
+        (1.0, 0.8, 0.10, 1.29),
+        (1.0, 0.9, 0.05, 1.41),
+        (1.5, 1.30, 0.100, 1.38),
+        (1.5, 1.35, 0.075, 1.41),
+        (1.5, 1.40, 0.050, 1.46),
+    ],
+)
 def test_shoulder_torsion_gere_chart_readings(D, d, r, kts):
     # Gere Prob. 3.11-3/3.11-5 solutions, full quarter-circular fillet (D = d + 2r), inches
     assert notch.shoulder_factors(r, D, d)[1] == pytest.approx(kts, abs=0.05)
@@ -58,7 +67,7 @@ def test_shoulder_torsion_gere_chart_readings(D, d, r, kts):
 
 def test_shoulder_sharp_and_notes():
     nf = notch.shoulder_notch(0.0, 40 * MM, 32 * MM)
-    assert nf.r == pytest.approx(0.02 * 32 * MM)                 # Table 7-1 "sharp": r/d = 0.02
+    assert nf.r == pytest.approx(0.02 * 32 * MM)  # Table 7-1 "sharp": r/d = 0.02
     assert any("sharp" in n for n in nf.notes)
     assert nf.Kt > notch.shoulder_factors(3 * MM, 40 * MM, 32 * MM)[0]
     # argument order of D, d does not matter; no step -> 1
@@ -97,7 +106,7 @@ def test_keyseat_factors_profiles_and_overrides():
     assert kt == pytest.approx(notch.keyseat_kt_bending(0.2 / 32))
     assert kts == pytest.approx(notch.keyseat_kts_torsion(0.2 / 32))
     s2, k2 = shaft(fillet=0.2 * MM, profile="sled-runner")
-    assert notch.keyseat_factors(k2, s2) == (pytest.approx(1.7), pytest.approx(kts))   # Table 7-1 Kt 1.7
+    assert notch.keyseat_factors(k2, s2) == (pytest.approx(1.7), pytest.approx(kts))  # Table 7-1 Kt 1.7
     s3, k3 = shaft(fillet=0.2 * MM, kt=2.5, kts=2.9)
     assert notch.keyseat_factors(k3, s3) == (2.5, 2.9)
     with pytest.raises(ValueError):

@@ -4,6 +4,7 @@ Every expected number is a DIGEST row ("check" column: the formula re-evaluated 
 inputs). Tolerance 0.5 % (issue 2): the paper's own rounding (e.g. its 48 MPa for 47.10) is
 reported beside ours, not matched.
 """
+
 import pytest
 from conftest import LOADCASES
 from helpers import check_json

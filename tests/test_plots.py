@@ -3,6 +3,7 @@
 print), and the drawn data are the Result's numbers. Closed forms used for the criterion
 lines and the S-N curve are derived in the tests from Shigley 9th ed. (eqs. 6-13 to 6-17,
 6-45 to 6-48)."""
+
 from __future__ import annotations
 
 import dataclasses
@@ -29,9 +30,13 @@ def paper_results() -> dict:
 
 def _all_figures(result) -> dict:
     first = next(iter(result.model.cases))
-    figs = {"shaft": plots.fig_shaft(result), "haigh": plots.fig_haigh(result), "sn": plots.fig_sn(result),
-            "fe3d": plots.fig_fe_3d(result, None, first),
-            "fe_unrolled": plots.fig_fe_unrolled(result, None, first)}
+    figs = {
+        "shaft": plots.fig_shaft(result),
+        "haigh": plots.fig_haigh(result),
+        "sn": plots.fig_sn(result),
+        "fe3d": plots.fig_fe_3d(result, None, first),
+        "fe_unrolled": plots.fig_fe_unrolled(result, None, first),
+    }
     for c in result.model.cases:
         figs[f"diagrams_{c}"] = plots.fig_diagrams(result, c)
         figs[f"stress_{c}"] = plots.fig_stress(result, c)
@@ -78,7 +83,7 @@ def test_axes_carry_si_units_and_greyscale_distinct_lines(paper_results, case):
         figs = _all_figures(result)
     for stem, fig in figs.items():
         if stem in ("fe3d", "fe_unrolled"):
-            continue          # "not run" panels have no axes to label
+            continue  # "not run" panels have no axes to label
         for ax in fig.axes:
             if not ax.axison:
                 continue
@@ -87,8 +92,11 @@ def test_axes_carry_si_units_and_greyscale_distinct_lines(paper_results, case):
             if ax.get_xlabel():
                 assert UNIT.search(ax.get_xlabel()), f"{stem}: x label {ax.get_xlabel()!r} has no unit"
             # data curves (more than 2 points) must differ by dash pattern or width, not colour only
-            styles = [(str(ln.get_linestyle()), ln.get_linewidth()) for ln in ax.get_lines()
-                      if len(ln.get_xdata()) > 2 and ln.get_label() and not ln.get_label().startswith("_")]
+            styles = [
+                (str(ln.get_linestyle()), ln.get_linewidth())
+                for ln in ax.get_lines()
+                if len(ln.get_xdata()) > 2 and ln.get_label() and not ln.get_label().startswith("_")
+            ]
             assert len(styles) == len(set(styles)), f"{stem}: two curves share a dash pattern: {styles}"
 
 
@@ -102,8 +110,8 @@ def test_diagrams_draw_the_results_arrays_and_mark_the_critical_sections(paper_r
             fig = plots.fig_diagrams(result, case)
         ax_m = fig.axes[1]
         lines = {ln.get_label(): ln for ln in ax_m.get_lines()}
-        np.testing.assert_array_equal(lines["|M| resultant"].get_ydata(), cs.M)           # N·m
-        np.testing.assert_array_equal(lines["Mz (x-y plane)"].get_xdata(), cs.x * 1e3)   # m -> mm
+        np.testing.assert_array_equal(lines["|M| resultant"].get_ydata(), cs.M)  # N·m
+        np.testing.assert_array_equal(lines["Mz (x-y plane)"].get_xdata(), cs.x * 1e3)  # m -> mm
         marks = [ln.get_xdata()[0] for ln in fig.axes[0].get_lines() if ln.get_label().startswith("A:")]
         assert marks == [crit.x * 1e3]
         # the printed stress is the results file's, at the printed precision
@@ -128,7 +136,7 @@ def test_sn_curve_follows_the_stage_parameters(paper_results):
     curve, Sut = f.curve, result.model.material.Sut / 1e6
     assert curve.kind == "shigley"
     S = plots.sn_curve(curve, np.array([1.0, 1e3 * (1 - 1e-12), 1e3, 1e6, 1e7]))
-    assert S[0] == pytest.approx(Sut)                      # eq. 6-17 at N = 1: Sut
+    assert S[0] == pytest.approx(Sut)  # eq. 6-17 at N = 1: Sut
     assert S[1] == pytest.approx(curve.f * Sut, rel=1e-9)  # eq. 6-17 just below 10³: f·Sut
     # from 10³ on, the Basquin line a·N^b meets f·Sut: the curve is continuous at 10³
     assert S[2] == pytest.approx(curve.f * Sut, rel=1e-9)
@@ -160,17 +168,17 @@ def test_sn_curve_follows_the_stage_parameters(paper_results):
 
 def test_sn_table_is_log_log_flat_beyond_its_end_and_extended_below_its_start():
     curve = TableCurve(cycles=(1e3, 1e6), amplitude=(400e6, 100e6))
-    S = plots.sn_curve(curve, np.array([10.0, 1e3, 10 ** 4.5, 1e6, 1e8]))
+    S = plots.sn_curve(curve, np.array([10.0, 1e3, 10**4.5, 1e6, 1e8]))
     assert S[1] == pytest.approx(400) and S[3] == pytest.approx(100) and S[4] == pytest.approx(100)
-    assert S[2] == pytest.approx(200)                          # log-log midpoint of 400 and 100
-    assert S[0] == pytest.approx(400 * 4 ** (2 / 3))           # the first segment, two decades on
+    assert S[2] == pytest.approx(200)  # log-log midpoint of 400 and 100
+    assert S[0] == pytest.approx(400 * 4 ** (2 / 3))  # the first segment, two decades on
 
 
 def test_haigh_points_are_the_results_sections_with_twins_merged(paper_results):
     result = paper_results["cvt_rear_axle"]
     pts = plots.governing_points(result)
     assert pts[0].fos == result.fatigue.fos
-    assert pts[0].label == "keyseat disc-a/b"        # disc-a and disc-b (180° apart) coincide
+    assert pts[0].label == "keyseat disc-a/b"  # disc-a and disc-b (180° apart) coincide
     assert pts[0].names == ["keyseat disc-a", "keyseat disc-b"]
     with plots.style():
         fig = plots.fig_haigh(result)
@@ -215,9 +223,9 @@ def test_surface_of_the_result_is_the_stress_vtu_surface(tmp_path, jackshaft_coa
     names = {f"{c}/von_mises_MPa" for c in result.model.cases}
     assert names | set(result.fatigue.node_fields) == set(s.data)
     on = np.unique(s.fine)
-    for k, v in s.data.items():                 # the file holds float32
+    for k, v in s.data.items():  # the file holds float32
         finite = np.isfinite(v[on])
-        assert np.array_equal(finite, np.isfinite(f.data[k][on]))     # NaN (no value) at the same nodes
+        assert np.array_equal(finite, np.isfinite(f.data[k][on]))  # NaN (no value) at the same nodes
         scale = np.abs(v[on][finite]).max() if finite.any() else 0.0
         np.testing.assert_allclose(v[on], f.data[k][on], rtol=1e-6, atol=1e-5 * scale)
     for k in names:
@@ -225,6 +233,7 @@ def test_surface_of_the_result_is_the_stress_vtu_surface(tmp_path, jackshaft_coa
     fe = result.fe_cases
     case = max(fe, key=lambda c: fe[c].max_von_mises)
     assert np.nanmax(s.data[f"{case}/von_mises_MPa"][np.unique(s.fine)]) == pytest.approx(
-        fe[case].max_von_mises / 1e6, rel=1e-9)
+        fe[case].max_von_mises / 1e6, rel=1e-9
+    )
     xs, L = s.points[s.tris, 0], result.model.shaft.length * 1e3
-    assert not np.any(np.isclose(xs, 0.0).all(1) | np.isclose(xs, L).all(1))     # no end faces
+    assert not np.any(np.isclose(xs, 0.0).all(1) | np.isclose(xs, L).all(1))  # no end faces

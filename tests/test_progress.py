@@ -1,5 +1,6 @@
 """CLI progress (issue 13, "Progress"): one line per stage with the elapsed time on a terminal, a bar
 for a sweep's designs, nothing under --quiet or when stderr is not a terminal."""
+
 import io
 import re
 
@@ -79,7 +80,7 @@ def test_background_wait_leaves_the_child_to_finish(tmp_path):
     waiter.start()
     waiter.join(10)
     assert got == [True] and (tmp_path / "a.txt").read_text() == "child"
-    job.args = (tmp_path / "a.txt", "here", 0.0)   # what a rerun here would write
+    job.args = (tmp_path / "a.txt", "here", 0.0)  # what a rerun here would write
     job.finish()
     assert (tmp_path / "a.txt").read_text() == "child" and job.proc.exitcode == 0
 
@@ -104,7 +105,7 @@ def test_warmup_waits_for_the_child_it_follows(tmp_path, monkeypatch):
     style = plots.style
 
     @contextlib.contextmanager
-    def spy():   # the drawing starts here: is the child's file there yet?
+    def spy():  # the drawing starts here: is the child's file there yet?
         seen.append((tmp_path / "stl.txt").exists())
         with style():
             yield
@@ -113,7 +114,7 @@ def test_warmup_waits_for_the_child_it_follows(tmp_path, monkeypatch):
     job = Background(_write_late, tmp_path / "stl.txt", "done", 0.5)
     w = Warmup(after=job)
     assert job.wait()
-    for _ in range(200):     # the thread sees the child's end within its 50 ms poll
+    for _ in range(200):  # the thread sees the child's end within its 50 ms poll
         if seen:
             break
         time.sleep(0.05)

@@ -1,4 +1,5 @@
 """Property tests: equilibrium on random valid shafts, no traceback on random malformed input of any kind."""
+
 import copy
 import math
 import os
@@ -34,11 +35,23 @@ def valid_models(draw):
     supports = [{"name": f"S{i}", "x": x} for i, x in enumerate(sup_x)]
     nload = draw(st.integers(1, 5))
     force = st.floats(-5000, 5000)
-    loads = [{"name": f"L{i}", "x": draw(xs), "force": [draw(force), draw(force)],
-              "torque": draw(st.floats(-500, 500)), "axial": draw(st.floats(-1000, 1000))} for i in range(nload)]
+    loads = [
+        {
+            "name": f"L{i}",
+            "x": draw(xs),
+            "force": [draw(force), draw(force)],
+            "torque": draw(st.floats(-500, 500)),
+            "axial": draw(st.floats(-1000, 1000)),
+        }
+        for i in range(nload)
+    ]
     loads.append({"name": "react", "x": draw(xs), "torque": -sum(ld["torque"] for ld in loads)})
-    return {"shaft": {"segments": segs}, "material": "AISI 1045 CD", "supports": supports,
-            "cases": {"c": {"loads": loads}}}
+    return {
+        "shaft": {"segments": segs},
+        "material": "AISI 1045 CD",
+        "supports": supports,
+        "cases": {"c": {"loads": loads}},
+    }
 
 
 @settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
@@ -59,9 +72,15 @@ def test_equilibrium(data):
     assert all(math.isfinite(v) for v in cs.deflection_y)
 
 
-LEAVES = st.one_of(st.none(), st.booleans(), st.integers(-10**6, 10**6), st.floats(allow_nan=True),
-                   st.text(max_size=12), st.lists(st.integers(), max_size=3), st.dictionaries(st.text(max_size=5),
-                                                                                             st.integers(), max_size=2))
+LEAVES = st.one_of(
+    st.none(),
+    st.booleans(),
+    st.integers(-(10**6), 10**6),
+    st.floats(allow_nan=True),
+    st.text(max_size=12),
+    st.lists(st.integers(), max_size=3),
+    st.dictionaries(st.text(max_size=5), st.integers(), max_size=2),
+)
 
 
 def _paths(node, prefix=()):
@@ -90,7 +109,9 @@ def malformed(draw):
     return d
 
 
-@settings(max_examples=int(os.environ.get("SHAFTFEM_FUZZ", 300)), deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@settings(
+    max_examples=int(os.environ.get("SHAFTFEM_FUZZ", 300)), deadline=None, suppress_health_check=[HealthCheck.too_slow]
+)
 @given(malformed())
 def test_malformed_input_never_crashes(data):
     try:
@@ -246,8 +267,13 @@ def test_the_yaml_limits_answer_quickly(tmp_path):
 
     from shaftfem.io.yamlfile import MAX_BYTES
 
-    cases = {"bomb.yaml": fuzz.BOMB, "self.yaml": "a: &a [1, *a]\n", "deep.yaml": "a: " + "[" * 200 + "]" * 200,
-             "tag.yaml": "a: !!python/object/apply:os.system ['true']\n", "int.yaml": "a: " + "9" * 5000 + "\n"}
+    cases = {
+        "bomb.yaml": fuzz.BOMB,
+        "self.yaml": "a: &a [1, *a]\n",
+        "deep.yaml": "a: " + "[" * 200 + "]" * 200,
+        "tag.yaml": "a: !!python/object/apply:os.system ['true']\n",
+        "int.yaml": "a: " + "9" * 5000 + "\n",
+    }
     for name, text in cases.items():
         (tmp_path / name).write_text(text)
     with open(tmp_path / "big.yaml", "wb") as fh:

@@ -5,6 +5,7 @@ The quick-start paragraph is parsed (its wording is part of what is checked: a r
 number fails here and must be followed by this test). Numbers are compared as the README prints
 them: the results value formatted to the README's digits.
 """
+
 from __future__ import annotations
 
 import re
@@ -74,5 +75,5 @@ def test_quick_start_fe_numbers_are_what_check_prints(cvt_default_results):
 def test_the_readme_test_command_is_what_ci_runs():
     command = README.split("this is what CI runs):", 1)[1].split("```bash\n", 1)[1].split("\n", 1)[0]
     ci = (ROOT / ".ci" / "run").read_text(encoding="utf-8")
-    assert command.startswith("pip install -e \".[test]\"") and "pytest --runslow" in command
+    assert command.startswith('pip install -e ".[test]"') and "pytest --runslow" in command
     assert command.replace("pip install -e", "pip install -q -e") in ci

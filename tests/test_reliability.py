@@ -8,6 +8,7 @@ that SIGINT and SIGTERM end check, compare, size and sweep with 130 / 143 and on
 that the memory guard stops a mesh that will not fit (SHAFTFEM_MAX_MEMORY_GB makes the memory
 small). Closed-form checks (--no-fe) keep them fast; the FE ones are marked slow.
 """
+
 from __future__ import annotations
 
 import hashlib
@@ -57,12 +58,18 @@ def visible(folder: Path) -> dict:
 def start(args, tmp_path: Path, pause: str | None = None, **env) -> subprocess.Popen:
     """``python -m shaftfem ARGS`` in its own session (a process group of its own), holding at
     ``pause`` (model.hooks)."""
-    e = {**os.environ, "PYTHONPATH": str(ROOT / "src"), "SHAFTFEM_TEST_PAUSE_FILE": str(tmp_path / "pause.txt"),
-         **env}
+    e = {**os.environ, "PYTHONPATH": str(ROOT / "src"), "SHAFTFEM_TEST_PAUSE_FILE": str(tmp_path / "pause.txt"), **env}
     if pause:
         e["SHAFTFEM_TEST_PAUSE"] = pause
-    return subprocess.Popen([sys.executable, "-m", "shaftfem", *map(str, args)], cwd=ROOT, env=e,
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, start_new_session=True)
+    return subprocess.Popen(
+        [sys.executable, "-m", "shaftfem", *map(str, args)],
+        cwd=ROOT,
+        env=e,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+        start_new_session=True,
+    )
 
 
 def wait_for(proc: subprocess.Popen, tmp_path: Path, name: str, count: int = 1, timeout: float = 180.0) -> list:
@@ -136,8 +143,10 @@ def test_a_run_without_report_removes_the_previous_report(set_a, tmp_path):
     """A --no-report results.json beside the previous run's report would disagree with it: the
     files the previous record listed and this run does not write are removed."""
     out, _ = fresh(set_a, tmp_path)
-    assert run_cli(["check", case_file(tmp_path, "variant B"), "--no-fe", "--no-report", "--quiet",
-                    "--out", out]) in (0, 1)
+    assert run_cli(["check", case_file(tmp_path, "variant B"), "--no-fe", "--no-report", "--quiet", "--out", out]) in (
+        0,
+        1,
+    )
     assert set(visible(out)) == {"results.json"} and not (out / "plots").exists()
     assert verify(out) == []
 
@@ -196,8 +205,9 @@ def test_a_second_run_on_a_locked_folder_is_refused(set_a, tmp_path, capsys):
     the same --out is refused at once: exit 3, one line naming the folder and the first run's
     pid, nothing changed; the first run then completes."""
     out, before = fresh(set_a, tmp_path)
-    first = start(["check", case_file(tmp_path, "variant B"), "--no-fe", "--quiet", "--out", out], tmp_path,
-                  pause="report:jobs")
+    first = start(
+        ["check", case_file(tmp_path, "variant B"), "--no-fe", "--quiet", "--out", out], tmp_path, pause="report:jobs"
+    )
     try:
         wait_for(first, tmp_path, "report:jobs")
         rc = run_cli(["check", case_file(tmp_path, "variant C"), "--no-fe", "--quiet", "--out", out])
@@ -210,8 +220,10 @@ def test_a_second_run_on_a_locked_folder_is_refused(set_a, tmp_path, capsys):
         os.killpg(first.pid, signal.SIGKILL)
         first.wait()
     # the lock went with the killed process: the folder is writable again, the leftovers removed
-    assert run_cli(["check", case_file(tmp_path, "variant C"), "--no-fe", "--no-report", "--quiet",
-                    "--out", out]) in (0, 1)
+    assert run_cli(["check", case_file(tmp_path, "variant C"), "--no-fe", "--no-report", "--quiet", "--out", out]) in (
+        0,
+        1,
+    )
     assert verify(out) == [] and not list(out.glob(f"{STAGING}*"))
     assert json.loads((out / "results.json").read_text())["name"] == "variant C"
 
@@ -255,8 +267,11 @@ def test_a_set_killed_inside_its_commit_never_has_a_disagreeing_record(point, tm
     if point == "commit:begin":
         assert visible(out) == before
     elif point == "commit:record-removed":
-        assert "results.json" not in now and now == {"report.pdf": "report A", "plots/a.pdf": "a A",
-                                                     "plots/only-a.pdf": "a figure run B does not draw"}
+        assert "results.json" not in now and now == {
+            "report.pdf": "report A",
+            "plots/a.pdf": "a A",
+            "plots/only-a.pdf": "a figure run B does not draw",
+        }
     else:
         assert now == {"report.pdf": "report B", "plots/a.pdf": "a B"}
     assert _commit_run(tmp_path, out, "B").wait() == 0
@@ -264,18 +279,18 @@ def test_a_set_killed_inside_its_commit_never_has_a_disagreeing_record(point, tm
     assert set(visible(out)) == {"results.json", "report.pdf", "plots/a.pdf"} and not list(out.glob(".shaftfem-s*"))
 
 
-@pytest.mark.parametrize("point", ["loaded", "report:writing",
-                                   pytest.param("commit:before-record", marks=pytest.mark.slow)])
+@pytest.mark.parametrize(
+    "point", ["loaded", "report:writing", pytest.param("commit:before-record", marks=pytest.mark.slow)]
+)
 def test_a_killed_check_leaves_the_previous_set_or_no_record(point, set_a, tmp_path):
     """SIGKILL (no clean-up at all: the out-of-memory killer, a closed laptop) of a closed-form
     check with its report, the folder holding a previous complete run: after loading, with the
     new report.pdf open and empty in the staging folder, and inside the commit: the folder is
     the previous set, or (inside the commit) has no results.json and the new report."""
     out, before = fresh(set_a, tmp_path)
-    proc = start(["check", case_file(tmp_path, "variant B"), "--no-fe", "--quiet", "--out", out], tmp_path,
-                 pause=point)
+    proc = start(["check", case_file(tmp_path, "variant B"), "--no-fe", "--quiet", "--out", out], tmp_path, pause=point)
     wait_for(proc, tmp_path, point)
-    if point == "report:writing":           # the half-written file exists, in the staging folder only
+    if point == "report:writing":  # the half-written file exists, in the staging folder only
         assert [p.stat().st_size for p in out.glob(f"{STAGING}*/report.pdf")] == [0]
     os.killpg(proc.pid, signal.SIGKILL)
     proc.wait()
@@ -290,14 +305,17 @@ def test_a_killed_first_run_leaves_nothing_visible(tmp_path):
     """With no previous set, a killed run leaves no visible file (only the hidden lock and
     staging folder, which the next run removes)."""
     out = tmp_path / "out"
-    proc = start(["check", case_file(tmp_path, "variant B"), "--no-fe", "--quiet", "--out", out], tmp_path,
-                 pause="report:jobs")
+    proc = start(
+        ["check", case_file(tmp_path, "variant B"), "--no-fe", "--quiet", "--out", out], tmp_path, pause="report:jobs"
+    )
     wait_for(proc, tmp_path, "report:jobs")
     os.killpg(proc.pid, signal.SIGKILL)
     proc.wait()
     assert visible(out) == {} and list(out.glob(f"{STAGING}*"))
-    assert run_cli(["check", case_file(tmp_path, "variant B"), "--no-fe", "--no-report", "--quiet",
-                    "--out", out]) in (0, 1)
+    assert run_cli(["check", case_file(tmp_path, "variant B"), "--no-fe", "--no-report", "--quiet", "--out", out]) in (
+        0,
+        1,
+    )
     assert verify(out) == [] and not list(out.glob(f"{STAGING}*")) and set(visible(out)) == {"results.json"}
 
 
@@ -305,8 +323,9 @@ def test_children_end_when_their_parent_is_killed(tmp_path):
     """SIGKILL of the check alone (not its process group): the report's worker child, holding
     at the same point, notices and ends within a second (reporting.background)."""
     out = tmp_path / "out"
-    proc = start(["check", case_file(tmp_path, "variant B"), "--no-fe", "--quiet", "--out", out], tmp_path,
-                 pause="report:jobs")
+    proc = start(
+        ["check", case_file(tmp_path, "variant B"), "--no-fe", "--quiet", "--out", out], tmp_path, pause="report:jobs"
+    )
     lines = wait_for(proc, tmp_path, "report:jobs", count=2)
     kids = [p for n, p in lines if n == "report:jobs" and p != proc.pid]
     assert kids, lines
@@ -322,8 +341,9 @@ def test_a_signalled_check_ends_with_one_line_and_the_previous_set(sig, code, se
     and in its worker child: exit 130 / 143 within two seconds, one line that says the folder
     keeps its previous files, no traceback, the child gone, no staging folder left."""
     out, before = fresh(set_a, tmp_path)
-    proc = start(["check", case_file(tmp_path, "variant B"), "--no-fe", "--quiet", "--out", out], tmp_path,
-                 pause="report:jobs")
+    proc = start(
+        ["check", case_file(tmp_path, "variant B"), "--no-fe", "--quiet", "--out", out], tmp_path, pause="report:jobs"
+    )
     lines = wait_for(proc, tmp_path, "report:jobs", count=2)
     kids = [p for _, p in lines if p != proc.pid]
     t0 = time.time()
@@ -340,8 +360,9 @@ def test_ctrl_c_to_the_process_group_stops_the_children_too(set_a, tmp_path):
     """A terminal's Ctrl-C reaches the whole process group: the worker child holding in the
     report's jobs ends without a word, the check says one line."""
     out, before = fresh(set_a, tmp_path)
-    proc = start(["check", case_file(tmp_path, "variant B"), "--no-fe", "--quiet", "--out", out], tmp_path,
-                 pause="report:jobs")
+    proc = start(
+        ["check", case_file(tmp_path, "variant B"), "--no-fe", "--quiet", "--out", out], tmp_path, pause="report:jobs"
+    )
     lines = wait_for(proc, tmp_path, "report:jobs", count=2)
     os.killpg(proc.pid, signal.SIGINT)
     rc, _, err = finish(proc)
@@ -352,8 +373,10 @@ def test_ctrl_c_to_the_process_group_stops_the_children_too(set_a, tmp_path):
 @pytest.mark.parametrize("command, sig, code", [("compare", signal.SIGINT, 130), ("size", signal.SIGHUP, 129)])
 def test_compare_and_size_end_on_a_signal(command, sig, code, tmp_path):
     """compare on Ctrl-C, size on SIGHUP (a terminal closed): 130 / 129, one line, nothing written."""
-    args = {"compare": ["compare", JACK, LOADCASES / "manual_rear_axle.yaml", "--out", tmp_path / "cmp"],
-            "size": ["size", JACK, "--no-fe", "--json", tmp_path / "size.json"]}[command]
+    args = {
+        "compare": ["compare", JACK, LOADCASES / "manual_rear_axle.yaml", "--out", tmp_path / "cmp"],
+        "size": ["size", JACK, "--no-fe", "--json", tmp_path / "size.json"],
+    }[command]
     proc = start(args, tmp_path, pause="loaded")
     wait_for(proc, tmp_path, "loaded")
     proc.send_signal(sig)
@@ -382,8 +405,9 @@ def test_an_interrupted_sweep_resumes_from_its_cache(tmp_path, capsys):
     rows = json.loads((out / "sweep.json").read_text())["rows"]
     for r in rows:
         if r["hash"] in cached:
-            assert {k: v for k, v in r.items() if k != "values"} == \
-                {k: v for k, v in cached[r["hash"]].items() if k != "values"}
+            assert {k: v for k, v in r.items() if k != "values"} == {
+                k: v for k, v in cached[r["hash"]].items() if k != "values"
+            }
     assert verify(out, "sweep.json") == []
 
 
@@ -392,8 +416,9 @@ def test_a_terminated_sweep_stops_its_dask_workers(tmp_path):
     """SIGTERM to a sweep on a LocalCluster (two worker processes, each with its nanny): exit
     143, one line, every process of the tree gone within seconds."""
     out = tmp_path / "sw"
-    proc = start(["sweep", JACK, "--vary", "id=10:13:1", "--workers", "2", "--out", out, "--quiet"], tmp_path,
-                 pause="sweep:row")
+    proc = start(
+        ["sweep", JACK, "--vary", "id=10:13:1", "--workers", "2", "--out", out, "--quiet"], tmp_path, pause="sweep:row"
+    )
     wait_for(proc, tmp_path, "sweep:row")
     tree = [c.pid for c in psutil.Process(proc.pid).children(recursive=True)]
     assert len(tree) >= 2
@@ -421,8 +446,9 @@ def test_a_killed_fe_check_leaves_the_previous_set(point, fe_set_a, tmp_path):
     commit are the closed-form tests' and the commit script's: the same code.)"""
     out, before = fresh(fe_set_a, tmp_path)
     assert {"stress.vtu", "shaft.stl"} <= set(before)
-    proc = start(["check", case_file(tmp_path, "variant B"), "--mesh", "coarse", "--quiet", "--out", out], tmp_path,
-                 pause=point)
+    proc = start(
+        ["check", case_file(tmp_path, "variant B"), "--mesh", "coarse", "--quiet", "--out", out], tmp_path, pause=point
+    )
     wait_for(proc, tmp_path, point)
     os.killpg(proc.pid, signal.SIGKILL)
     proc.wait()
@@ -489,15 +515,17 @@ def test_the_memory_guard_names_a_preset_that_fits(monkeypatch):
     model = load(JACK)
     est = {"coarse": 160e3, "default": 300e3, "fine": 800e3}
     k, K = memory.unit_loads(model), memory.bore_ratio(model)
-    peak = {n: memory.GB * memory.PEAK_A * (d / 1e6) ** memory.PEAK_P * __import__("math").exp(
-        memory.PEAK_S * (1 - K)) for n, d in est.items()}
+    peak = {
+        n: memory.GB * memory.PEAK_A * (d / 1e6) ** memory.PEAK_P * __import__("math").exp(memory.PEAK_S * (1 - K))
+        for n, d in est.items()
+    }
     assert k <= memory.MEASURED_UNIT_LOADS
     room = memory.Ceiling(peak["default"] * memory.BAND[1] * 1.01, "free memory")
     with pytest.raises(InsufficientMemory) as e:
         memory.check_before_assembly(model, memory.Plan.of("fine"), 800_000, est, room)
     assert f"needs about {peak['fine'] / 1e9:.1f} GB" in str(e.value)
     assert f"--mesh default fits (about {peak['default'] / 1e9:.1f} GB)" in str(e.value)
-    memory.check_before_assembly(model, memory.Plan.of("default"), 300_000, est, room)   # fits: no error
+    memory.check_before_assembly(model, memory.Plan.of("default"), 300_000, est, room)  # fits: no error
 
 
 def test_the_memory_guard_refuses_after_meshing_with_the_exact_dofs(tmp_path, capsys, monkeypatch):
@@ -537,16 +565,40 @@ def test_the_memory_guard_honours_an_address_space_limit(tmp_path):
     address-space limit, instead of dying of a MemoryError inside the solver."""
     import resource
 
-    probe = subprocess.run([sys.executable, "-c", "import psutil, shaftfem.cli, gmsh, numpy, scipy.sparse; "
-                                                  "print(psutil.Process().memory_info().vms)"],
-                           env={**os.environ, "PYTHONPATH": str(ROOT / "src")}, capture_output=True, text=True)
+    probe = subprocess.run(
+        [
+            sys.executable,
+            "-c",
+            "import psutil, shaftfem.cli, gmsh, numpy, scipy.sparse; print(psutil.Process().memory_info().vms)",
+        ],
+        env={**os.environ, "PYTHONPATH": str(ROOT / "src")},
+        capture_output=True,
+        text=True,
+    )
     limit = int(probe.stdout.strip()) + 2 * 10**9
 
     def cap():
         resource.setrlimit(resource.RLIMIT_AS, (limit, limit))
 
-    proc = subprocess.run([sys.executable, "-m", "shaftfem", "check", str(JACK), "--mesh", "fine", "--quiet",
-                           "--out", str(tmp_path / "out")], cwd=ROOT, env={**os.environ, "PYTHONPATH": str(ROOT / "src")},
-                          capture_output=True, text=True, preexec_fn=cap, timeout=600)
+    proc = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "shaftfem",
+            "check",
+            str(JACK),
+            "--mesh",
+            "fine",
+            "--quiet",
+            "--out",
+            str(tmp_path / "out"),
+        ],
+        cwd=ROOT,
+        env={**os.environ, "PYTHONPATH": str(ROOT / "src")},
+        capture_output=True,
+        text=True,
+        preexec_fn=cap,
+        timeout=600,
+    )
     assert proc.returncode == 3, proc.stderr
     assert "address-space limit" in one_line(proc.stderr)

@@ -8,6 +8,7 @@ The CVT rear axle (paper shaft 3, DIGEST "Shaft 3") fails four checks closed for
 0.608 — the numbers `shaftfem check --no-fe` prints (README). Each remedy's FOS is the re-run
 check's, so the test's pass/fail is `check`'s own decision (FOS >= required), no tolerance.
 """
+
 from __future__ import annotations
 
 import contextlib
@@ -74,8 +75,9 @@ def _recheck(tmp_path, values: dict, name: str) -> dict:
     f = tmp_path / f"{name}.yaml"
     f.write_text(yaml.safe_dump(doc, sort_keys=False, allow_unicode=True))
     js = tmp_path / f"{name}.json"
-    rc = run_cli(["check", f, "--no-fe", "--no-report", "--quiet", "--no-remedy", "--out", tmp_path / name,
-                  "--json", js])
+    rc = run_cli(
+        ["check", f, "--no-fe", "--no-report", "--quiet", "--no-remedy", "--out", tmp_path / name, "--json", js]
+    )
     assert rc in (0, 1)
     return json.loads(js.read_text())
 
@@ -130,8 +132,9 @@ def test_no_remedy_skips_them(tmp_path):
 
 
 def test_a_passing_design_needs_none(tmp_path):
-    rc, text = _run_check(["check", LOADCASES / "jackshaft.yaml", "--no-fe", "--no-report", "--quiet",
-                           "--out", tmp_path / "o"])
+    rc, text = _run_check(
+        ["check", LOADCASES / "jackshaft.yaml", "--no-fe", "--no-report", "--quiet", "--out", tmp_path / "o"]
+    )
     res = json.loads((tmp_path / "o" / "results.json").read_text())
     assert res["verdict"] == "pass" and res["remedies"] == [] and res["remedies_status"] == "not needed"
 
@@ -143,7 +146,7 @@ def test_first_page_text_stays_inside_the_margins(cvt, tmp_path):
     _, _, _, out = cvt
     pdf = pdfium.PdfDocument(str(out / "report.pdf"))
     page = pdf[0]
-    page.render(scale=1).to_pil().save(tmp_path / "page1.png")        # the page renders
+    page.render(scale=1).to_pil().save(tmp_path / "page1.png")  # the page renders
     tp = page.get_textpage()
     n = tp.count_rects()
     assert n > 20
@@ -199,8 +202,9 @@ def test_fe_all_checks_remedy_is_confirmed_and_haigh_holds_the_fe_point(tmp_path
     every = [m for m in r.remedies if m.check == "all"]
     assert len(every) == 1
     assert every[0].fe_checks and "FE" in every[0].method
-    assert every[0].fe_passes == all(every[0].fe_checks[c.name] >= c.required for c in r.checks
-                                     if c.name in every[0].fe_checks)
+    assert every[0].fe_passes == all(
+        every[0].fe_checks[c.name] >= c.required for c in r.checks if c.name in every[0].fe_checks
+    )
 
 
 def test_a_long_verdict_banner_wraps_inside_the_margins(tmp_path):
@@ -240,5 +244,5 @@ def test_an_fe_confirmation_that_cannot_mesh_leaves_the_remedy_unconfirmed(monke
 
     monkeypatch.setattr(remedy.pipeline, "run", folded)
     out = remedy._confirm(rs, best, failing, [], lambda msg: None)
-    assert out.fe_checks is None and out.fe_passes is None       # nothing claimed of the FE
+    assert out.fe_checks is None and out.fe_passes is None  # nothing claimed of the FE
     assert "not confirmed with FE: mesh has 1 folded elements" in out.note

@@ -7,6 +7,7 @@ zeros, stresses, forces, moments 2 decimals, positions 1 decimal, life in whole 
 The expected strings are formatted here independently with those rules, from the Result's
 typed outputs (SI, converted here) and, for names and file facts, from results.json.
 """
+
 from __future__ import annotations
 
 import copy
@@ -84,12 +85,13 @@ def test_page_count_matches_the_footer_and_the_sections(made):
     # summary, inputs, results, at least two figure pages, FE, method, warnings: 6 pages at the least;
     # more than 20 would mean the layout broke (one row per page)
     assert 6 <= n <= 20
-    for head in ("1 Summary", "2 Inputs", "3 Results", "5 FE cross-check", "6 Method notes",
-                 "7 Warnings and notes"):
+    for head in ("1 Summary", "2 Inputs", "3 Results", "5 FE cross-check", "6 Method notes", "7 Warnings and notes"):
         assert head in text, head
-    duty = "duty" in res["fatigue"]          # the duty block's figure
+    duty = "duty" in res["fatigue"]  # the duty block's figure
     local = "local_strain" in res["fatigue"]  # life past yield: the loops' figure
-    assert len(re.findall(r"Figure \d+\.", text)) == len(res["cases"]) * 2 + 4 + duty + local  # shaft, FE note, Haigh, S-N
+    assert (
+        len(re.findall(r"Figure \d+\.", text)) == len(res["cases"]) * 2 + 4 + duty + local
+    )  # shaft, FE note, Haigh, S-N
     if local:
         assert "Life past yield" in text and res["fatigue"]["local_strain"]["material_source"][:20] in text
 
@@ -97,8 +99,14 @@ def test_page_count_matches_the_footer_and_the_sections(made):
 def test_text_holds_the_key_figures_at_the_printed_precision(made):
     result, res, out = made
     text = pdf_text(out / "report.pdf")
-    want = [res["name"], res["verdict"].upper(), res["input"]["sha256"], str(res["input"]["file"]),
-            f"shaftfem {res['shaftfem_version']}", "3D FE not run (--no-fe)"]
+    want = [
+        res["name"],
+        res["verdict"].upper(),
+        res["input"]["sha256"],
+        str(res["input"]["file"]),
+        f"shaftfem {res['shaftfem_version']}",
+        "3D FE not run (--no-fe)",
+    ]
     for c in result.checks:
         want += [c.name, fos(c.fos)]
     for cname in result.model.cases:
@@ -106,13 +114,22 @@ def test_text_holds_the_key_figures_at_the_printed_precision(made):
         cs = result.statics.cases[cname]
         Mmax, _ = cs.max_moment()
         defl = np.hypot(cs.deflection_y, cs.deflection_z)
-        want += [cname, mpa(k.sigma_vm), mpa(k.sigma_b), mpa(k.tau), mpa(k.sigma_mnst), d2(k.M), d2(abs(k.T)),
-                 mm1(k.x), d2(Mmax), f"{defl.max() * 1e3:.3f}"]
+        want += [
+            cname,
+            mpa(k.sigma_vm),
+            mpa(k.sigma_b),
+            mpa(k.tau),
+            mpa(k.sigma_mnst),
+            d2(k.M),
+            d2(abs(k.T)),
+            mm1(k.x),
+            d2(Mmax),
+            f"{defl.max() * 1e3:.3f}",
+        ]
         for _, fy, fz in cs.reactions.values():
             want += [d2(fy), d2(fz)]
     for name, k in result.keys.items():
-        want += [name, mpa(k.worst.shear), mpa(k.worst.crushing), fos(k.fos_shear), fos(k.fos_crushing),
-                 fos(k.fos_din)]
+        want += [name, mpa(k.worst.shear), mpa(k.worst.crushing), fos(k.fos_shear), fos(k.fos_crushing), fos(k.fos_din)]
     f = result.fatigue
     want += [fos(f.fos), life(f.life_cycles), mpa(f.Se), f.governed_by, mm1(f.at_x), f.settings.criterion]
     for s in f.sections:
@@ -120,7 +137,7 @@ def test_text_holds_the_key_figures_at_the_printed_precision(made):
     m = result.model.material
     want += [m.name, mpa(m.Sut), mpa(m.Sy), m.sources["Sy"][:40]]
     for k in ("ka", "kb", "ke"):
-        want.append(f"{res['fatigue']['marin'][k]:.4g}")      # the Marin factors as results.json gives them
+        want.append(f"{res['fatigue']['marin'][k]:.4g}")  # the Marin factors as results.json gives them
     missing = [w for w in want if w not in text]
     assert not missing, f"not in the report text: {missing}"
 
@@ -135,7 +152,7 @@ def test_every_page_is_non_blank(made):
         # bottom edge, report.py) must carry ink: at 40 dpi one line of 7 pt text inks a few
         # hundred pixels darker than 200, an empty body none
         h = a.shape[0]
-        body = a[int(0.56 / 11.69 * h): int((1 - 0.56 / 11.69) * h)]
+        body = a[int(0.56 / 11.69 * h) : int((1 - 0.56 / 11.69) * h)]
         assert (body < 200).sum() > 100, f"{name} has an empty body"
         assert (a < 160).mean() < 0.6, f"{name} is mostly black"
 
@@ -143,9 +160,12 @@ def test_every_page_is_non_blank(made):
 def test_plot_files_are_written_beside_the_report(made):
     _, res, out = made
     stems = {p.stem for p in (out / "plots").glob("*.pdf")}
-    assert not list((out / "plots").glob("*.png"))          # PNGs only on demand
-    want = {"shaft", "haigh", "sn", "fe_surface"} | {f"diagrams_{c}" for c in res["cases"]} | \
-        {f"stress_{c}" for c in res["cases"]}
+    assert not list((out / "plots").glob("*.png"))  # PNGs only on demand
+    want = (
+        {"shaft", "haigh", "sn", "fe_surface"}
+        | {f"diagrams_{c}" for c in res["cases"]}
+        | {f"stress_{c}" for c in res["cases"]}
+    )
     assert want <= stems
 
 
@@ -166,7 +186,7 @@ def test_numbers_are_read_from_the_results_not_recomputed(made, tmp_path):
     result.checks = tuple(Check(c.name, 9.87654, c.required) if c.name == "static" else c for c in result.checks)
     first = next(iter(result.model.cases))
     st = result.closed.cases[first]
-    st.sigma_vm = st.sigma_vm * (123.456e6 / st.sigma_vm[st.critical_index])   # the same section stays critical
+    st.sigma_vm = st.sigma_vm * (123.456e6 / st.sigma_vm[st.critical_index])  # the same section stays critical
     result.fatigue = dataclasses.replace(result.fatigue, life_cycles=4321987.0)
     path = report.write_report(result, tmp_path, plot_files=False)
     assert path == tmp_path / "report.pdf" and result.files["report"] == path
@@ -177,17 +197,22 @@ def test_numbers_are_read_from_the_results_not_recomputed(made, tmp_path):
 def test_doc_header_takes_explicit_fields_or_the_old_dict():
     h = Header("shaft x", "pass", "1.2.3", "in.yaml", "ab" * 32)
     assert Doc(h).header == h
-    old = {"name": "shaft x", "verdict": "pass", "shaftfem_version": "1.2.3",
-           "input": {"file": "in.yaml", "sha256": "ab" * 32}}
+    old = {
+        "name": "shaft x",
+        "verdict": "pass",
+        "shaftfem_version": "1.2.3",
+        "input": {"file": "in.yaml", "sha256": "ab" * 32},
+    }
     assert Doc(old).header == h
-    assert Doc({"name": "design comparison", "verdict": "-", "shaftfem_version": "1.2.3", "input": {}}).header == \
-        Header("design comparison", "-", "1.2.3", "-", None)
+    assert Doc(
+        {"name": "design comparison", "verdict": "-", "shaftfem_version": "1.2.3", "input": {}}
+    ).header == Header("design comparison", "-", "1.2.3", "-", None)
 
 
 def test_check_writes_the_report_and_prints_the_open_hint(tmp_path, capsys):
     out = tmp_path / "out"
     rc = run_cli(["check", LOADCASES / "jackshaft.yaml", "--no-fe", "--quiet", "--out", out, "--open"])
-    assert rc == 0   # the jackshaft passes every check (summary in README)
+    assert rc == 0  # the jackshaft passes every check (summary in README)
     assert (out / "report.pdf").is_file() and (out / "results.json").is_file()
     line = [ln for ln in capsys.readouterr().out.splitlines() if ln.startswith("open: ")]
     assert len(line) == 1 and line[0].endswith(str((out / "report.pdf").resolve()))
@@ -195,8 +220,20 @@ def test_check_writes_the_report_and_prints_the_open_hint(tmp_path, capsys):
 
 def test_json_format_keeps_stdout_pure_json_with_open(tmp_path, capsys):
     out = tmp_path / "out"
-    run_cli(["check", LOADCASES / "jackshaft.yaml", "--no-fe", "--no-report", "--quiet", "--out", out,
-             "--format", "json", "--open"])
+    run_cli(
+        [
+            "check",
+            LOADCASES / "jackshaft.yaml",
+            "--no-fe",
+            "--no-report",
+            "--quiet",
+            "--out",
+            out,
+            "--format",
+            "json",
+            "--open",
+        ]
+    )
     cap = capsys.readouterr()
     assert json.loads(cap.out)["schema"] == "shaftfem-results/1"
     assert "open: " in cap.err
@@ -236,5 +273,5 @@ def test_each_figure_is_drawn_at_its_place_on_its_page(tmp_path):
         assert 0 <= x0 and x0 + w <= page.shape[1] and 0 <= y0, f"{pl.stem} runs off page {pl.page + 1}"
         # a block of the figure darker than white by more than the tolerance: its absence would show
         assert _blocks(fig).min() < 255 - 2 * 20, f"{pl.stem}: too faint for this test"
-        d = np.abs(_blocks(page[y0:y0 + h, x0:x0 + w]) - _blocks(fig)).max()
+        d = np.abs(_blocks(page[y0 : y0 + h, x0 : x0 + w]) - _blocks(fig)).max()
         assert d <= 20, f"{pl.stem} on page {pl.page + 1}: {d:.1f} grey levels from the figure alone"

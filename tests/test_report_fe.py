@@ -4,6 +4,7 @@ the wall, carrying a stress that is smooth plus one hot spot of known place and 
 the closed-form Result of the CVT axle with FE case results and an FE fatigue check made to match.
 Everything the FE figures and tables show can then be checked against what was put in.
 The real 3D stage's output is checked by the slow test at the end."""
+
 from __future__ import annotations
 
 import copy
@@ -25,7 +26,7 @@ from shaftfem.reporting import pdf as report
 from shaftfem.reporting.early import EarlyFigures, early_figure
 
 OD, ID, L = 32.0, 25.0, 880.0
-HOT = {"x": 700.0, "deg": 9.0}     # hot spot: disc-a keyseat (angle 0), near its end and floor edge
+HOT = {"x": 700.0, "deg": 9.0}  # hot spot: disc-a keyseat (angle 0), near its end and floor edge
 HOT_MPA = 250.0
 
 
@@ -51,8 +52,19 @@ def tube(nx=176, nt=72, keyseats=()):
         dth = np.angle(np.exp(1j * (tc - math.radians(ang))))
         keep &= ~((k == 1) & (np.abs(xc - x0) < ln / 2) & (np.abs(dth) < half + np.pi / nt))
     i, j, k = i[keep], j[keep], k[keep]
-    v = np.stack([nid(i, j, k), nid(i + 1, j, k), nid(i + 1, j + 1, k), nid(i, j + 1, k),
-                  nid(i, j, k + 1), nid(i + 1, j, k + 1), nid(i + 1, j + 1, k + 1), nid(i, j + 1, k + 1)], 1)
+    v = np.stack(
+        [
+            nid(i, j, k),
+            nid(i + 1, j, k),
+            nid(i + 1, j + 1, k),
+            nid(i, j + 1, k),
+            nid(i, j, k + 1),
+            nid(i + 1, j, k + 1),
+            nid(i + 1, j + 1, k + 1),
+            nid(i, j + 1, k + 1),
+        ],
+        1,
+    )
     split = [[0, 1, 2, 6], [0, 2, 3, 6], [0, 3, 7, 6], [0, 7, 4, 6], [0, 4, 5, 6], [0, 5, 1, 6]]
     tets = np.concatenate([v[:, s] for s in split])
     return pts / 1e3, tets
@@ -88,7 +100,7 @@ def fe_made(tmp_path_factory):
     th = np.degrees(np.arctan2(P[:, 2], P[:, 1]))
     d = np.hypot(P[:, 0] - HOT["x"], np.radians(th - HOT["deg"]) * r)
     base = 20.0 + 30.0 * P[:, 0] / L
-    field = base + (HOT_MPA - base) * np.exp(-(d / 2.0) ** 2)            # von Mises, MPa
+    field = base + (HOT_MPA - base) * np.exp(-((d / 2.0) ** 2))  # von Mises, MPa
     hot = used[np.argmax(field[used])]
     outer = np.isclose(r, OD / 2) | (np.isclose(r, (ID + OD) / 4) & (np.abs(P[:, 0] - 440) > 200))
     surface = np.intersect1d(np.nonzero(outer)[0], used)
@@ -104,8 +116,17 @@ def fe_made(tmp_path_factory):
             near = near[np.cos(np.radians(th[near]) - k.angle) > 0.5]
             j = near[np.argmax(field[near])]
             nom = float(np.interp(k.x * 1e3, x_mm, vm_mpa))
-            feats[k.name] = KeyseatPeak(k.name, field[j] * 1e6, tuple(pts[j]), nom * 1e6,
-                                        field[j] / nom if nom else None, 3.615, 2.14, 3.0, "synthetic")
+            feats[k.name] = KeyseatPeak(
+                k.name,
+                field[j] * 1e6,
+                tuple(pts[j]),
+                nom * 1e6,
+                field[j] / nom if nom else None,
+                3.615,
+                2.14,
+                3.0,
+                "synthetic",
+            )
         cc = []
         for x in (125.0, 440.0, 755.0):
             cf = float(np.interp(x, x_mm, vm_mpa))
@@ -114,11 +135,21 @@ def fe_made(tmp_path_factory):
     result.fe_cases = fe_cases
     # fatigue over the outer surface nodes, lowest at the hot spot; its node field NaN off them
     nodes = surface
-    fos = 3.0 - 2.0 * np.exp(-(d[nodes] / 2.0) ** 2)
+    fos = 3.0 - 2.0 * np.exp(-((d[nodes] / 2.0) ** 2))
     zone = ["keyseat disc-a" if abs(P[i, 0] - HOT["x"]) < 30 else "plain section" for i in nodes]
     sa = 60e6 / fos
-    fe = FEFatigue(nodes=nodes, sigma_a=sa, sigma_m=0.5 * sa, sigma_max=1.5 * sa, fos=fos, fos_yield=2 * fos,
-                   life=np.full(nodes.size, np.inf), Sf=np.full(nodes.size, 180e6), zone=zone, coords=pts[nodes])
+    fe = FEFatigue(
+        nodes=nodes,
+        sigma_a=sa,
+        sigma_m=0.5 * sa,
+        sigma_max=1.5 * sa,
+        fos=fos,
+        fos_yield=2 * fos,
+        life=np.full(nodes.size, np.inf),
+        Sf=np.full(nodes.size, 180e6),
+        zone=zone,
+        coords=pts[nodes],
+    )
     fos_field = np.full(len(P), np.nan)
     fos_field[nodes] = fos
     result.fatigue = dataclasses.replace(result.fatigue, fe=fe, node_fields={plots.FOS_FIELD: fos_field})
@@ -129,14 +160,14 @@ def fe_made(tmp_path_factory):
 def test_surface_is_outer_and_keyseat_faces_in_mm(fe_made):
     result, out, hot = fe_made
     s = plots.surface_of(result)
-    assert s.points[:, 0].max() == pytest.approx(L)          # field in m, surface in mm
+    assert s.points[:, 0].max() == pytest.approx(L)  # field in m, surface in mm
     rc = s.radius[s.tris].mean(1)
-    assert rc.min() > ID / 2 + 0.5                           # no bore faces
+    assert rc.min() > ID / 2 + 0.5  # no bore faces
     xs = s.points[s.tris, 0]
     assert not np.any(np.all(np.isclose(xs, 0.0), axis=1) | np.all(np.isclose(xs, L), axis=1))  # no end faces
     floor = np.isclose(s.radius[s.tris], (ID + OD) / 4).all(1)
-    assert floor.any()                                       # the keyseat floors are part of the surface
-    assert np.all(np.abs(s.points[s.tris[floor], 0].mean(1) - 440) > 200)   # ... and only at the keyseats
+    assert floor.any()  # the keyseat floors are part of the surface
+    assert np.all(np.abs(s.points[s.tris[floor], 0].mean(1) - 440) > 200)  # ... and only at the keyseats
 
 
 def test_unrolled_map_marks_the_hot_spot_where_it_is(fe_made):
@@ -150,8 +181,9 @@ def test_unrolled_map_marks_the_hot_spot_where_it_is(fe_made):
     assert star.get_xdata()[0] == pytest.approx(hot[0])
     assert star.get_ydata()[0] == pytest.approx(math.degrees(math.atan2(hot[2], hot[1])))
     f = result.fe_cases["braking"].features["disc-a"]
-    assert f"peak {f.max_von_mises / 1e6:.1f} / nominal {f.nominal_von_mises / 1e6:.1f} MPa" in \
-        axes[0].get_title(loc="left")
+    assert f"peak {f.max_von_mises / 1e6:.1f} / nominal {f.nominal_von_mises / 1e6:.1f} MPa" in axes[0].get_title(
+        loc="left"
+    )
     assert f"k_FE {f.k_fe:.2f}" in axes[0].get_title(loc="left")
 
 
@@ -206,14 +238,16 @@ def test_report_with_fe_has_the_cross_check_and_contours(fe_report):
             assert f"{p.fe_von_mises / 1e6:.2f}" in text and f"{p.closed_form_von_mises / 1e6:.2f}" in text
         for f in fe.features.values():
             assert f"{f.max_von_mises / 1e6:.2f}" in text and f"{f.k_fe:.3g}" in text
-    assert "+1.20 %" in text                     # rel_error 0.012 printed in per cent
+    assert "+1.20 %" in text  # rel_error 0.012 printed in per cent
     assert f"{result.fe_field.info['elements']:,}" in text
     ffe = result.fatigue.fe
     assert f"FE surface check: FOS {fos_txt(ffe.min_fos)}" in text
     assert f"over {ffe.nodes.size:,} surface nodes" in text
     stems = {p.stem for p in (out / "plots").glob("*.pdf")}
-    assert {"fe_surface_acceleration", "fe_keyseats_acceleration"} & stems or \
-        {"fe_surface_braking", "fe_keyseats_braking"} & stems
+    assert {"fe_surface_acceleration", "fe_keyseats_acceleration"} & stems or {
+        "fe_surface_braking",
+        "fe_keyseats_braking",
+    } & stems
     assert "fe_fatigue_keyseats" in stems
 
 
@@ -243,8 +277,9 @@ def test_report_of_a_real_fe_run(tmp_path, jackshaft_coarse):
     s = plots.surface_of(result)
     v = s.data[f"{case}/von_mises_MPa"]
     # the surface drawn in the close-ups (mid-side nodes included) holds the FE maximum the results report
-    assert float(np.nanmax(v[np.unique(s.fine)])) == pytest.approx(res["cases"][case]["fe"]["max_von_mises_MPa"],
-                                                                    rel=1e-6)
+    assert float(np.nanmax(v[np.unique(s.fine)])) == pytest.approx(
+        res["cases"][case]["fe"]["max_von_mises_MPa"], rel=1e-6
+    )
 
 
 def test_report_of_a_field_without_cells_still_builds_and_says_so(fe_made, tmp_path):
@@ -258,7 +293,7 @@ def test_report_of_a_field_without_cells_still_builds_and_says_so(fe_made, tmp_p
     text = re.sub(r"\s+", " ", pdf_text(tmp_path / "report.pdf"))
     assert "the FE field carries no mesh cells: FE contours left out" in text
     assert "FE von Mises contour: the FE field has no surface to draw." in text
-    assert f"{result.fe_cases['braking'].max_von_mises / 1e6:.2f}" in text     # the FE tables stay
+    assert f"{result.fe_cases['braking'].max_von_mises / 1e6:.2f}" in text  # the FE tables stay
 
 
 def _figure_streams(pdf_path):
@@ -274,8 +309,9 @@ def _figure_streams(pdf_path):
 def _at_fe_stage(result):
     """The Result as ``check``'s ``on_stage("fe")`` hands it over: FE field and FE case results
     final, fatigue, duty, static checks and the verdict's checks not yet computed."""
-    return dataclasses.replace(result, fatigue=None, duty=None, static=(), checks=(), warnings=[],
-                               racing_life=None, files={})
+    return dataclasses.replace(
+        result, fatigue=None, duty=None, static=(), checks=(), warnings=[], racing_life=None, files={}
+    )
 
 
 @pytest.mark.parametrize("fork", [True, False], ids=["forked", "no-fork"])
@@ -291,18 +327,20 @@ def test_early_figures_are_the_figures_the_report_draws(fe_made, fe_report, tmp_
     assert job.job.started is fork
     tmp = job.folder
     report.write_report(result, tmp_path / "early", early=job)
-    plain = fe_report[0]                                      # the same result's report, drawn by itself
-    assert not tmp.exists()                                   # the job's folder is cleaned up
+    plain = fe_report[0]  # the same result's report, drawn by itself
+    assert not tmp.exists()  # the job's folder is cleaned up
     stems = sorted(p.stem for p in (plain / "plots").glob("*.pdf"))
     assert stems == sorted(p.stem for p in (tmp_path / "early" / "plots").glob("*.pdf"))
     early = [s for s in stems if early_figure(s)]
     peak = max(result.fe_cases, key=lambda c: result.fe_cases[c].max_von_mises)
-    assert set(early) == {"shaft", f"fe_surface_{peak}", f"fe_keyseats_{peak}"} | \
-        {f"stress_{c}" for c in result.model.cases}
+    assert set(early) == {"shaft", f"fe_surface_{peak}", f"fe_keyseats_{peak}"} | {
+        f"stress_{c}" for c in result.model.cases
+    }
     assert "fe_fatigue_keyseats" in stems and not early_figure("fe_fatigue_keyseats")
     for s in stems:
-        assert _figure_streams(tmp_path / "early" / "plots" / f"{s}.pdf") == \
-            _figure_streams(plain / "plots" / f"{s}.pdf"), s
+        assert _figure_streams(tmp_path / "early" / "plots" / f"{s}.pdf") == _figure_streams(
+            plain / "plots" / f"{s}.pdf"
+        ), s
 
 
 def test_early_figures_of_other_png_setting_are_not_used(fe_made, tmp_path):

@@ -1,12 +1,20 @@
 """results.json carries the contract keys (../shared/spec/CONTRACT.md) that the no-FE stages own."""
+
 import math
 
 import pytest
 from conftest import LOADCASES
 from helpers import check_json, run_cli
 
-CRITICAL = ["x_mm", "bending_moment_Nm", "torque_Nm", "sigma_bending_MPa", "tau_torsion_MPa",
-            "sigma_mnst_MPa", "sigma_von_mises_MPa"]
+CRITICAL = [
+    "x_mm",
+    "bending_moment_Nm",
+    "torque_Nm",
+    "sigma_bending_MPa",
+    "tau_torsion_MPa",
+    "sigma_mnst_MPa",
+    "sigma_von_mises_MPa",
+]
 KEY = ["torque_Nm", "shear_MPa", "crushing_MPa", "fos_shear", "fos_crushing"]
 
 
@@ -42,7 +50,9 @@ def test_critical_consistent_with_formulas(tmp_path):
     assert c["sigma_bending_MPa"] == pytest.approx(32 * M * Do / k / 1e6, rel=1e-5)
     assert c["tau_torsion_MPa"] == pytest.approx(16 * T * Do / k / 1e6, rel=1e-5)
     assert c["sigma_mnst_MPa"] == pytest.approx(16 * Do * (M + math.hypot(M, T)) / k / 1e6, rel=1e-5)
-    assert c["sigma_von_mises_MPa"] == pytest.approx(math.hypot(c["sigma_bending_MPa"], math.sqrt(3) * c["tau_torsion_MPa"]), rel=1e-5)
+    assert c["sigma_von_mises_MPa"] == pytest.approx(
+        math.hypot(c["sigma_bending_MPa"], math.sqrt(3) * c["tau_torsion_MPa"]), rel=1e-5
+    )
 
 
 def test_verdict_and_exit_code_follow_required_fos(tmp_path):

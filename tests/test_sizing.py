@@ -6,6 +6,7 @@ equation. Tolerance 0.5 % (the issue). The model-level sizing uses the vehicle-d
 the paper's free body (mounted_weights: as-paper), so the section of full bending is the bearing
 section the hand calculation uses.
 """
+
 import json
 import math
 from dataclasses import replace
@@ -30,15 +31,14 @@ def paper_cvt(tmp_path_factory):
     d["vehicle"] = dict(d["vehicle"], mounted_weights="as-paper", load_path="paper")
     d["vehicle"]["cases"] = {k: v for k, v in d["vehicle"]["cases"].items() if k in ("acceleration", "braking")}
     d["fatigue"] = {"cycle": ["acceleration", "braking"], "rotating": True}
-    d.pop("duty", None)                  # its lap names the top-speed case this variant leaves out
+    d.pop("duty", None)  # its lap names the top-speed case this variant leaves out
     d["shaft"] = str(GEOMETRY / "cvt_rear_axle.yaml")
     path = write_case(tmp, d, "cvt_paper.yaml")
     return path, load_model(path)
 
 
 def only(model, *cases):
-    return replace(model, cases={c: model.cases[c] for c in cases},
-                   fatigue=replace(model.fatigue, cycle=(cases[0],)))
+    return replace(model, cases={c: model.cases[c] for c in cases}, fatigue=replace(model.fatigue, cycle=(cases[0],)))
 
 
 def test_required_od_closed_form():
@@ -66,8 +66,9 @@ def test_size_reproduces_the_paper(paper_cvt):
 def test_size_cli_paper(paper_cvt, tmp_path):
     path, _ = paper_cvt
     js = tmp_path / "s.json"
-    rc = run_cli(["size", path, "--allowable-stress", "48", "--k", "0.8", "--cases", "braking",
-                  "--no-fe", "--json", js])
+    rc = run_cli(
+        ["size", path, "--allowable-stress", "48", "--k", "0.8", "--cases", "braking", "--no-fe", "--json", js]
+    )
     assert rc == 0
     out = json.loads(js.read_text())
     assert out["od_mm"] == pytest.approx(33.79, rel=REL)
@@ -109,8 +110,19 @@ def test_chosen_section_passes_check(tmp_path):
     geo = yaml.safe_load((GEOMETRY / "cvt_rear_axle.yaml").read_text())
     geo["segments"] = [{"length": 880, "od": res.od * 1e3, "id": res.id * 1e3}]
     d["shaft"] = geo
-    rc = run_cli(["check", write_case(tmp_path, d), "--no-fe", "--no-report", "--quiet", "--out", tmp_path / "o",
-                  "--json", tmp_path / "r.json"])
+    rc = run_cli(
+        [
+            "check",
+            write_case(tmp_path, d),
+            "--no-fe",
+            "--no-report",
+            "--quiet",
+            "--out",
+            tmp_path / "o",
+            "--json",
+            tmp_path / "r.json",
+        ]
+    )
     assert rc == 0
     r = json.loads((tmp_path / "r.json").read_text())
     assert r["verdict"] == "pass"
@@ -182,9 +194,12 @@ def test_size_confirmed_by_fe(tmp_path):
     m = load_model(LOADCASES / "cvt_rear_axle.yaml")
     seat = replace(m, keys=tuple(replace(k, fe_torque="seat") for k in m.keys))
     res = sizing.size(seat, target_fos=1.5, vary="od", k=0.8, confirm_fe=True, mesh="coarse", od_range=(0.016, 0.12))
-    assert res.confirm["fe"] is True       # the 3D re-check ran (a failure of it raises)
+    assert res.confirm["fe"] is True  # the 3D re-check ran (a failure of it raises)
     assert res.confirm["pass"]
-    with pytest.raises(sizing.SizingError, match=r"the 3D FE check failed the closed-form optimum at [\d.]+/[\d.]+ mm "
-                                                 r"fatigue [\d.]+ \(closed form [\d.]+\).*no od up to 120 mm") as e:
+    with pytest.raises(
+        sizing.SizingError,
+        match=r"the 3D FE check failed the closed-form optimum at [\d.]+/[\d.]+ mm "
+        r"fatigue [\d.]+ \(closed form [\d.]+\).*no od up to 120 mm",
+    ) as e:
         sizing.size(m, target_fos=1.5, vary="od", k=0.8, confirm_fe=True, mesh="coarse", od_range=(0.016, 0.12))
-    assert str(e.value).count("no od up to") == 1        # said once, however many FE re-checks led there
+    assert str(e.value).count("no od up to") == 1  # said once, however many FE re-checks led there

@@ -4,6 +4,7 @@ Sources: Shigley's Mechanical Engineering Design, 9th ed. (Budynas & Nisbett): e
 Table 6-2 with Ex. 6-3, eq. 6-20, eq. 6-27 with Table 6-4, Table 6-5, Fig. 6-18 with Ex. 6-2;
 ANSYS default Structural Steel S-N table as listed in shared/notes/FATIGUE-NOTES.md.
 """
+
 import math
 
 import numpy as np
@@ -41,9 +42,9 @@ def test_surface_factor_table_6_2_pairs():
 
 def test_size_factor_eq_6_20():
     # eq. 6-20 (mm): 1.24 d^-0.107 for 2.79-51 mm, 1.51 d^-0.157 for 51-254 mm
-    assert sn.size_factor(0.025)[0] == pytest.approx(1.24 * 25**-0.107, rel=1e-12)   # 0.879
+    assert sn.size_factor(0.025)[0] == pytest.approx(1.24 * 25**-0.107, rel=1e-12)  # 0.879
     assert round(sn.size_factor(0.025)[0], 3) == 0.879
-    assert sn.size_factor(0.050)[0] == pytest.approx(1.24 * 50**-0.107, rel=1e-12)   # 0.816
+    assert sn.size_factor(0.050)[0] == pytest.approx(1.24 * 50**-0.107, rel=1e-12)  # 0.816
     assert sn.size_factor(0.100)[0] == pytest.approx(1.51 * 100**-0.157, rel=1e-12)
     # the two branches meet at 51 mm to within 0.5 % (the book's rounding)
     assert 1.24 * 51**-0.107 == pytest.approx(1.51 * 51**-0.157, rel=5e-3)
@@ -55,8 +56,16 @@ def test_size_factor_eq_6_20():
 
 def test_reliability_factor_table_6_5():
     # Table 6-5 (9th ed.), ke = 1 - 0.08 za, printed to 3 digits
-    table = {0.5: 1.000, 0.90: 0.897, 0.95: 0.868, 0.99: 0.814, 0.999: 0.753,
-             0.9999: 0.702, 0.99999: 0.659, 0.999999: 0.620}
+    table = {
+        0.5: 1.000,
+        0.90: 0.897,
+        0.95: 0.868,
+        0.99: 0.814,
+        0.999: 0.753,
+        0.9999: 0.702,
+        0.99999: 0.659,
+        0.999999: 0.620,
+    }
     for R, ke in table.items():
         assert round(sn.reliability_factor(R), 3) == ke
     with pytest.raises(ValueError):
@@ -87,7 +96,7 @@ def test_shigley_ex_6_2_basquin_line():
     c = sn.ShigleyCurve(Sut=90 * KPSI, Se=45 * KPSI, f=0.86)
     assert round(c.a / KPSI, 1) == 133.1
     assert round(c.b, 4) == -0.0785
-    assert (55 / 133.1) ** (1 / -0.0785) == pytest.approx(77_500, rel=1e-3)   # book's rounded a, b
+    assert (55 / 133.1) ** (1 / -0.0785) == pytest.approx(77_500, rel=1e-3)  # book's rounded a, b
     # unrounded a, b move N by 0.15 %: tolerance 0.5 % covers the book's rounding
     assert c.life(55 * KPSI) == pytest.approx(77_500, rel=5e-3)
     # the line's ends: f·Sut at 1e3 cycles, Se at 1e6, flat beyond
@@ -119,7 +128,8 @@ def test_ansys_structural_steel_preset():
         assert t.life(S) == pytest.approx(N, rel=1e-9)
     # log-log interpolation between (2e5, 114) and (1e6, 86.2), derived here
     lnN = math.log10(2e5) + (math.log10(100) - math.log10(114)) / (math.log10(86.2) - math.log10(114)) * (
-        math.log10(1e6) - math.log10(2e5))
+        math.log10(1e6) - math.log10(2e5)
+    )
     assert t.life(100e6) == pytest.approx(10**lnN, rel=1e-9)
     # end-of-curve rule: below the last point -> infinite; beyond the last cycles -> flat
     assert math.isinf(t.life(86.1e6))
@@ -139,8 +149,9 @@ def test_table_validation():
 def test_marin_product():
     # Se = ka kb kc kd ke kf S'e: machined, Sut 520 MPa, d 25 mm, 99 %: 0.860·0.879·0.814·260 MPa
     m = sn.marin_factors(520e6, "machined", 0.025, 0.99)
-    assert m.Se == pytest.approx(sn.surface_factor(520e6, "machined") * sn.size_factor(0.025)[0]
-                                 * sn.reliability_factor(0.99) * 260e6, rel=1e-12)
+    assert m.Se == pytest.approx(
+        sn.surface_factor(520e6, "machined") * sn.size_factor(0.025)[0] * sn.reliability_factor(0.99) * 260e6, rel=1e-12
+    )
     assert m.Se / 1e6 == pytest.approx(0.860 * 0.879 * 0.814 * 260, rel=1e-3)
     assert sn.marin_factors(520e6, "machined", 0.025, 0.5, load="torsion").kc == 0.59
 

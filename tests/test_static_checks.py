@@ -7,6 +7,7 @@ the issue's independent review of the CVT axle ("Bredt on the remaining wall ...
 near 1.4 (153.6 N·m braking torque at the wheel-side end of the disc keyseat)"); the simply
 supported beam's end slope θ = P·L²/(16·E·I).
 """
+
 import math
 from types import SimpleNamespace
 
@@ -21,7 +22,7 @@ from shaftfem.assess import static as S
 def test_net_section_of_a_vanishing_keyseat_is_the_tube():
     Do, Di = 0.032, 0.025
     s = S.net_section(Do, Di, 1e-7, 1e-7)
-    assert s.Z_min == pytest.approx(math.pi * (Do**4 - Di**4) / (32 * Do), rel=1e-4)   # grid: 40 radial cells
+    assert s.Z_min == pytest.approx(math.pi * (Do**4 - Di**4) / (32 * Do), rel=1e-4)  # grid: 40 radial cells
     assert s.Zp_min == pytest.approx((Do**3 - Di**3) / 6, rel=1e-6)
     assert s.area == pytest.approx(math.pi / 4 * (Do**2 - Di**2), rel=1e-12)
 
@@ -56,12 +57,12 @@ def test_cvt_axle_static_is_the_net_section():
     sigma = M / S.net_section(0.032, 0.025, 0.004, 0.0025).Z_min
     assert gov.tau == pytest.approx(tau, rel=1e-9)
     without_hoop = r.model.material.Sy / math.hypot(sigma, math.sqrt(3) * tau)
-    assert without_hoop == pytest.approx(1.4, abs=0.03)              # the review's "near 1.4"
+    assert without_hoop == pytest.approx(1.4, abs=0.03)  # the review's "near 1.4"
     # the key's hoop membrane: one key (the paper file's sharing: 1) presses F = 2T/d on its flank over
     # the bearing length l - b = 41 mm; the ligament carries f/2 as hoop tension, f = F/l_b, t = 1 mm
     hoop = 0.5 * (2 * T / 0.032 / 0.041) / 0.001
     vm = math.sqrt(sigma**2 + sigma * hoop + hoop**2 + 3 * tau**2)
-    assert gov.feature == "keyseat disc-a"                           # disc-b carries no key force (sharing 1)
+    assert gov.feature == "keyseat disc-a"  # disc-b carries no key force (sharing 1)
     assert r.static_fos == pytest.approx(r.model.material.Sy / vm, rel=1e-9)
     assert r.static_fos == pytest.approx(1.19, abs=0.005)
     assert {c.name: c.passed for c in r.checks}["static"] is False
@@ -72,10 +73,16 @@ def test_cvt_axle_static_is_the_net_section():
 def test_limit_load_under_pure_torsion_is_the_plastic_wall():
     """No bending: n = Tp/T with Tp = 2·A_m·t·Sy/√3 (the wall's shear flow at yield)."""
     d = base_case()
-    d["cases"] = {"drive": {"loads": [{"name": "hub-a", "x": 300, "width": 40, "torque": 100},
-                                      {"name": "end", "x": 590, "width": 20, "torque": -100}]}}
+    d["cases"] = {
+        "drive": {
+            "loads": [
+                {"name": "hub-a", "x": 300, "width": 40, "torque": 100},
+                {"name": "end", "x": 590, "width": 20, "torque": -100},
+            ]
+        }
+    }
     d["fatigue"] = {"cycle": ["drive"]}
-    d["keys"] = []                          # the torque through the seat: no key force on the wall
+    d["keys"] = []  # the torque through the seat: no key force on the wall
     m = shaftfem.load(write_case_tmp(d))
     r = shaftfem.check(m, fe=False)
     lim = next(c for c in r.static if c.method == "net section, limit load")
@@ -85,7 +92,7 @@ def test_limit_load_under_pure_torsion_is_the_plastic_wall():
     Tp = 2 * math.pi * ((seg.od + seg.id) / 4) ** 2 * t * m.material.Sy / math.sqrt(3)
     assert lim.fos == pytest.approx(Tp / 100, rel=1e-9)
     first = next(c for c in r.static if c.method == "net section, first yield")
-    assert first.fos == pytest.approx(lim.fos, rel=1e-9)      # thin wall in torsion: first yield = collapse
+    assert first.fos == pytest.approx(lim.fos, rel=1e-9)  # thin wall in torsion: first yield = collapse
 
 
 def test_key_hoop_membrane_in_the_net_section():
@@ -94,8 +101,14 @@ def test_key_hoop_membrane_in_the_net_section():
     yield √((Sy² − (n·σθ)²)/3) left beside it, i.e. n²(σθ² + 3τ²) = Sy² for a thin wall: the
     limit load equals first yield here (derived: Tp = 2·A_m·t·τy, τ = T/(2·A_m·t))."""
     d = base_case()
-    d["cases"] = {"drive": {"loads": [{"name": "hub-a", "x": 300, "width": 40, "torque": 100},
-                                      {"name": "end", "x": 590, "width": 20, "torque": -100}]}}
+    d["cases"] = {
+        "drive": {
+            "loads": [
+                {"name": "hub-a", "x": 300, "width": 40, "torque": 100},
+                {"name": "end", "x": 590, "width": 20, "torque": -100},
+            ]
+        }
+    }
     d["fatigue"] = {"cycle": ["drive"]}
     m = shaftfem.load(write_case_tmp(d))
     r = shaftfem.check(m, fe=False)
@@ -105,7 +118,7 @@ def test_key_hoop_membrane_in_the_net_section():
     seg = m.shaft.segment_at(ks.x)
     t = (seg.od - seg.id) / 2 - ks.depth
     tau = 100 / (2 * math.pi * ((seg.od + seg.id) / 4) ** 2 * t)
-    hoop = 0.5 * (2 * 100 / seg.od / (ks.length - ks.width)) / t      # form A: l_b = l - b
+    hoop = 0.5 * (2 * 100 / seg.od / (ks.length - ks.width)) / t  # form A: l_b = l - b
     assert first.fos == pytest.approx(m.material.Sy / math.sqrt(hoop**2 + 3 * tau**2), rel=1e-9)
     assert lim.fos == pytest.approx(first.fos, rel=1e-9)
     assert "hoop membrane" in first.note
@@ -125,7 +138,7 @@ def test_fe_local_is_bounded_by_the_limit_load():
     peak = SimpleNamespace(max_von_mises=300e6)
     fe_cases = {"braking": SimpleNamespace(features={k.name: peak for k in m.shaft.keyseats})}
     local = S.fe_local_checks(m, fe_cases, net)
-    n_pl = math.sqrt(m.material.E * 0.05 / m.material.Sy)          # FKM √(E·ε_ertr/Sy), ε 5 %
+    n_pl = math.sqrt(m.material.E * 0.05 / m.material.Sy)  # FKM √(E·ε_ertr/Sy), ε 5 %
     limit = {c.feature: c.fos for c in net if c.method == "net section, limit load"}
     for c in local:
         assert c.fos == pytest.approx(min(n_pl * m.material.Sy / 300e6, limit[c.feature]), rel=1e-12)
@@ -157,8 +170,11 @@ def test_bearing_slope_is_a_check_with_the_bearing_type(tmp_path):
 def test_bad_bearing_type_is_an_input_error(tmp_path):
     d = base_case()
     d["supports"][0]["type"] = "roller-skate"
-    with pytest.raises(shaftfem.InputError, match=r"supports\[0\]\.type: unknown bearing type 'roller-skate': "
-                                                  r"one of tapered roller, .*deep-groove ball"):
+    with pytest.raises(
+        shaftfem.InputError,
+        match=r"supports\[0\]\.type: unknown bearing type 'roller-skate': "
+        r"one of tapered roller, .*deep-groove ball",
+    ):
         shaftfem.load(write_case(tmp_path, d))
 
 

@@ -1,4 +1,5 @@
 """Beam statics against closed-form beam cases derived here (Euler-Bernoulli, point loads)."""
+
 import math
 
 import numpy as np

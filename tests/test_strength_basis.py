@@ -4,6 +4,7 @@ Sources: Shigley 9th ed. Table A-20 ("deterministic ASTM minimum tensile and yie
 1020 HR Sut 380, Sy 210 MPa); the paper's AISI 1020 as rolled (DIGEST shaft 1: Sut 394.72, Sy
 294.74 MPa), above that minimum; ASTM A240 304 annealed minimum Sy 205 MPa (the paper's key).
 """
+
 import pytest
 from conftest import LOADCASES
 from helpers import base_case, check_json, write_case
@@ -32,7 +33,7 @@ def test_cvt_axle_margin_on_the_minimum():
     assert [m.part for m in b.materials] == ["shaft", "key sprocket keys", "key disc keys"]
     assert b.fos["static"] == pytest.approx(r.static_fos)
     assert b.fos_minimum["static"] == pytest.approx(r.static_fos * 210 / 294.74, rel=1e-9)
-    assert b.fos_minimum["fatigue"] is None                          # fails already: not run again
+    assert b.fos_minimum["fatigue"] is None  # fails already: not run again
     # the keys' SS 304 is a minimum and is the weaker part of the key's crushing: unchanged
     assert b.fos_minimum["key disc keys"] == pytest.approx(b.fos["key disc keys"], rel=1e-12)
     w = [n for n in r.warnings if n.startswith("strength basis")]
@@ -64,8 +65,16 @@ def test_a_minimum_material_has_no_warning(tmp_path):
 
 
 def test_inline_material_basis_and_minimum(tmp_path):
-    mat = {"name": "my tube", "E": 207000, "nu": 0.29, "Sut": 450, "Sy": 320, "density": 7850,
-           "basis": "typical", "minimum": {"Sut": 400, "Sy": 250, "source": "the mill certificate's grade"}}
+    mat = {
+        "name": "my tube",
+        "E": 207000,
+        "nu": 0.29,
+        "Sut": 450,
+        "Sy": 320,
+        "density": 7850,
+        "basis": "typical",
+        "minimum": {"Sut": 400, "Sy": 250, "source": "the mill certificate's grade"},
+    }
     m = shaftfem.load(write_case(tmp_path, base_case(material=mat)))
     assert m.material.basis == "typical" and m.material.minimum == (400e6, 250e6)
     assert m.material.on_minimum().Sy == 250e6 and m.material.on_minimum().basis == "minimum"
@@ -74,11 +83,14 @@ def test_inline_material_basis_and_minimum(tmp_path):
     assert shaftfem.load(write_case(tmp_path, base_case(material=plain), "b.yaml")).material.basis == "unstated"
 
 
-@pytest.mark.parametrize("change, path, text", [
-    ({"minimum": {"Sut": 500, "Sy": 250}}, "material.minimum.Sut", "lies above the material's own"),
-    ({"basis": "minimum", "minimum": {"Sut": 400, "Sy": 250}}, "material.minimum", "give basis: typical"),
-    ({"basis": "nominal"}, "material.basis", "is not one of"),
-])
+@pytest.mark.parametrize(
+    "change, path, text",
+    [
+        ({"minimum": {"Sut": 500, "Sy": 250}}, "material.minimum.Sut", "lies above the material's own"),
+        ({"basis": "minimum", "minimum": {"Sut": 400, "Sy": 250}}, "material.minimum", "give basis: typical"),
+        ({"basis": "nominal"}, "material.basis", "is not one of"),
+    ],
+)
 def test_inline_basis_errors(tmp_path, capsys, change, path, text):
     from helpers import run_cli
 

@@ -7,6 +7,7 @@ FOS and 3 for Se), the summary formats the unrounded SI value: where the file's 
 rounding tie of the printed precision (52.3625 N·m printed to 3 decimals) either neighbour is
 accepted; nowhere else may a digit differ.
 """
+
 from __future__ import annotations
 
 import math
@@ -56,57 +57,105 @@ def _linearized(c: dict) -> str:
     at = _lit(f" ({c['line']['where']}, t ") + _num(c["line"]["thickness_mm"], ".2f", 0.0) + _lit(" mm)")
     if "range_MPa" in c:
         return _lit(": range ") + _num(c["range_MPa"], ".3g") + _lit(" MPa") + at
-    return (_lit(": membrane ") + _num(c["membrane_MPa"], ".3g") + _lit(", membrane + bending ")
-            + _num(c["membrane_bending_MPa"], ".3g") + _lit(" MPa") + at)
+    return (
+        _lit(": membrane ")
+        + _num(c["membrane_MPa"], ".3g")
+        + _lit(", membrane + bending ")
+        + _num(c["membrane_bending_MPa"], ".3g")
+        + _lit(" MPa")
+        + at
+    )
 
 
 def expected(res: dict, color: bool = False) -> list[str]:
     """The summary's lines (as regexes) from a results dict, in the format summary.py documents."""
+
     def mark(text, ok):
         return _lit(f"\033[{'32' if ok else '31'}m{text}\033[0m" if color else text)
 
     L = [_lit(f"shaftfem check: {res['name']}"), ""]
     fe = any("fe" in c for c in res["cases"].values())
-    L += [_lit("Critical sections (closed form, full section):"),
-          _lit(f"  {'case':14s} {'x mm':>6s} {'M N·m':>8s} {'T N·m':>8s} {'σb MPa':>7s} {'τ MPa':>7s} "
-               f"{'σmnst':>7s} {'σvm MPa':>8s}" + (f" {'FE σvm max':>11s}" if fe else ""))]
+    L += [
+        _lit("Critical sections (closed form, full section):"),
+        _lit(
+            f"  {'case':14s} {'x mm':>6s} {'M N·m':>8s} {'T N·m':>8s} {'σb MPa':>7s} {'τ MPa':>7s} "
+            f"{'σmnst':>7s} {'σvm MPa':>8s}" + (f" {'FE σvm max':>11s}" if fe else "")
+        ),
+    ]
     for name, c in res["cases"].items():
         k = c["critical"]
         row = _lit(f"  {name:14s} ") + " ".join(
-            _num(k[key], spec) for key, spec in (("x_mm", "6.1f"), ("bending_moment_Nm", "8.3f"),
-                                                 ("torque_Nm", "8.3f"), ("sigma_bending_MPa", "7.2f"),
-                                                 ("tau_torsion_MPa", "7.2f"), ("sigma_mnst_MPa", "7.2f"),
-                                                 ("sigma_von_mises_MPa", "8.2f")))
+            _num(k[key], spec)
+            for key, spec in (
+                ("x_mm", "6.1f"),
+                ("bending_moment_Nm", "8.3f"),
+                ("torque_Nm", "8.3f"),
+                ("sigma_bending_MPa", "7.2f"),
+                ("tau_torsion_MPa", "7.2f"),
+                ("sigma_mnst_MPa", "7.2f"),
+                ("sigma_von_mises_MPa", "8.2f"),
+            )
+        )
         if "fe" in c:
-            row += " " + _num(c["fe"]["max_von_mises_MPa"], "11.1f", 0.0)   # not rounded in the file
+            row += " " + _num(c["fe"]["max_von_mises_MPa"], "11.1f", 0.0)  # not rounded in the file
         L.append(row)
     L += ["", _lit("Bearing reactions [Fy, Fz] N:")]
     for name, c in res["cases"].items():
-        L.append(_lit(f"  {name:14s} ") + _lit("  ").join(
-            _lit(f"{s} [") + _num(v[0], ".2f") + _lit(", ") + _num(v[1], ".2f") + _lit("]")
-            for s, v in c["reactions_N"].items()))
+        L.append(
+            _lit(f"  {name:14s} ")
+            + _lit("  ").join(
+                _lit(f"{s} [") + _num(v[0], ".2f") + _lit(", ") + _num(v[1], ".2f") + _lit("]")
+                for s, v in c["reactions_N"].items()
+            )
+        )
     if res["keys"]:
-        L += ["", _lit(f"Keys (worst case):  {'T N·m':>8s} {'τ MPa':>7s} {'σc hub':>7s} {'FOS τ':>6s} "
-                       f"{'FOS σc':>6s} {'DIN 6892 C':>10s}")]
+        L += [
+            "",
+            _lit(
+                f"Keys (worst case):  {'T N·m':>8s} {'τ MPa':>7s} {'σc hub':>7s} {'FOS τ':>6s} "
+                f"{'FOS σc':>6s} {'DIN 6892 C':>10s}"
+            ),
+        ]
         for name, k in res["keys"].items():
-            L.append(_lit(f"  {name:17s} ") + " ".join(
-                [_num(k["torque_Nm"], "8.2f"), _num(k["shear_MPa"], "7.2f"), _num(k["crushing_hub_MPa"], "7.2f"),
-                 _num(k["fos_shear"], ">6.3g"), _num(k["fos_crushing"], ">6.3g"),
-                 _num(k["din6892_method_c"]["fos"], ">10.3g")]))
+            L.append(
+                _lit(f"  {name:17s} ")
+                + " ".join(
+                    [
+                        _num(k["torque_Nm"], "8.2f"),
+                        _num(k["shear_MPa"], "7.2f"),
+                        _num(k["crushing_hub_MPa"], "7.2f"),
+                        _num(k["fos_shear"], ">6.3g"),
+                        _num(k["fos_crushing"], ">6.3g"),
+                        _num(k["din6892_method_c"]["fos"], ">10.3g"),
+                    ]
+                )
+            )
     if fe:
         L += ["", _lit("Keyseat factors, FE (Peterson's: max principal over nominal) against the charts, worst case:")]
         for ks in res["model"]["shaft"]["keyseats"]:
             feats = [c["fe"]["features"][ks["name"]] for c in res["cases"].values() if "fe" in c]
             kt = max((f["kt_fe"] for f in feats if f["kt_fe"] is not None), default=None)
             kts = max((f["kts_fe"] for f in feats if f["kts_fe"] is not None), default=None)
-            L.append(_lit(f"  {ks['name']:17s} Kt ") + _num(kt, ".3g", 0.0) + _lit(" (chart ")
-                     + _num(feats[0]["kt"], ".3g", 0.0) + _lit(")   Kts ") + _num(kts, ".3g", 0.0)
-                     + _lit(" (chart ") + _num(feats[0]["kts"], ".3g", 0.0) + _lit(")"))
+            L.append(
+                _lit(f"  {ks['name']:17s} Kt ")
+                + _num(kt, ".3g", 0.0)
+                + _lit(" (chart ")
+                + _num(feats[0]["kt"], ".3g", 0.0)
+                + _lit(")   Kts ")
+                + _num(kts, ".3g", 0.0)
+                + _lit(" (chart ")
+                + _num(feats[0]["kts"], ".3g", 0.0)
+                + _lit(")")
+            )
     L += ["", _lit("Static checks (the smallest governs):")]
     for c in res["static"]["checks"]:
         where = f"{c['feature']}, " if c["feature"] else ""
-        L.append(_lit(f"  {c['method']:26s} ") + _num(c["fos"], ">7.3g")
-                 + _lit(f"  {where}{c['case']} at {c['at_mm']} mm") + _linearized(c))
+        L.append(
+            _lit(f"  {c['method']:26s} ")
+            + _num(c["fos"], ">7.3g")
+            + _lit(f"  {where}{c['case']} at {c['at_mm']} mm")
+            + _linearized(c)
+        )
     f = res["fatigue"]
     life = f["life_cycles"] if isinstance(f["life_cycles"], str) else format(f["life_cycles"], ".3g")
     if f["life_method"] == "local-strain":
@@ -115,44 +164,77 @@ def expected(res: dict, color: bool = False) -> list[str]:
         life = "< 1e3 cycles (below the S-N line's range; fatigue.life: auto gives the local-strain life)"
     else:
         life += " cycles"
-    L += ["", _lit(f"Fatigue ({f['criterion']}): Se ") + _num(f["Se_MPa"], ".3g", 0.5e-3) + _lit(" MPa, FOS ")
-          + _num(f["fos"], ".3g", 0.5e-4)
-          + _lit(f", life {life}, governed by {f['governed_by']} at {f['at_mm']} mm, "
-                 f"cycle {' <-> '.join(f['cycle'])}")]
+    L += [
+        "",
+        _lit(f"Fatigue ({f['criterion']}): Se ")
+        + _num(f["Se_MPa"], ".3g", 0.5e-3)
+        + _lit(" MPa, FOS ")
+        + _num(f["fos"], ".3g", 0.5e-4)
+        + _lit(f", life {life}, governed by {f['governed_by']} at {f['at_mm']} mm, cycle {' <-> '.join(f['cycle'])}"),
+    ]
     ls = f.get("local_strain")
     if ls:
         src = "estimated from Sut" if ls["estimated"] else "the material's cyclic constants"
         life_ls = ls["life_cycles"] if isinstance(ls["life_cycles"], str) else format(ls["life_cycles"], ".3g")
-        L.append(_lit(f"  local strain ({ls['method']}, {ls['damage_parameter'].upper()}; {src}) at "
-                      f"{ls['governed_by']}, {ls['at_mm']} mm: elastic notch stress ")
-                 + _num(ls["elastic_notch_min_MPa"], ".3g", 0.5e-3) + _lit(" to ")
-                 + _num(ls["elastic_notch_max_MPa"], ".3g", 0.5e-3) + _lit(" MPa, local loop ")
-                 + _num(ls["sigma_min_MPa"], ".3g", 0.5e-3) + _lit(" to ") + _num(ls["sigma_max_MPa"], ".3g", 0.5e-3)
-                 + _lit(" MPa, strain amplitude ") + _num(ls["eps_a"], ".3g") + _lit(f", life {life_ls} cycles, "
-                                                                                    "FOS at the design life ")
-                 + _num(ls["fos"], ".3g", 0.5e-4))
+        L.append(
+            _lit(
+                f"  local strain ({ls['method']}, {ls['damage_parameter'].upper()}; {src}) at "
+                f"{ls['governed_by']}, {ls['at_mm']} mm: elastic notch stress "
+            )
+            + _num(ls["elastic_notch_min_MPa"], ".3g", 0.5e-3)
+            + _lit(" to ")
+            + _num(ls["elastic_notch_max_MPa"], ".3g", 0.5e-3)
+            + _lit(" MPa, local loop ")
+            + _num(ls["sigma_min_MPa"], ".3g", 0.5e-3)
+            + _lit(" to ")
+            + _num(ls["sigma_max_MPa"], ".3g", 0.5e-3)
+            + _lit(" MPa, strain amplitude ")
+            + _num(ls["eps_a"], ".3g")
+            + _lit(f", life {life_ls} cycles, FOS at the design life ")
+            + _num(ls["fos"], ".3g", 0.5e-4)
+        )
     L += _din743_expected(res)
     du = f.get("duty")
     if du:
+
         def life(v, unit):
             if v is None:
                 return ""
             return _lit(f", infinite {unit}") if v == "infinite" else _lit(", ") + _num(v, ".3g") + _lit(f" {unit}")
+
         blocks = _lit("infinite") if du["life_blocks"] == "infinite" else _num(du["life_blocks"], ".3g")
         rule = "local-strain loops, Miner" if du["life_method"] == "local-strain" else f"{du['miner']} Miner"
-        L += ["", _lit(f"Duty ({du['block']}, {rule}): damage ") + _num(du["damage_per_block"], ".3g")
-              + _lit(f" per {du['block']}, life ") + blocks + _lit(f" {du['block']}s") + life(du["life_km"], "km")
-              + life(du["life_hours"], "h")
-              + _lit(f", governed by {du['governed_by']} at {du['at_mm']} mm ({du['method']}"
-                     + (", local strain" if du["life_method"] == "local-strain" else "") + ")")]
+        L += [
+            "",
+            _lit(f"Duty ({du['block']}, {rule}): damage ")
+            + _num(du["damage_per_block"], ".3g")
+            + _lit(f" per {du['block']}, life ")
+            + blocks
+            + _lit(f" {du['block']}s")
+            + life(du["life_km"], "km")
+            + life(du["life_hours"], "h")
+            + _lit(
+                f", governed by {du['governed_by']} at {du['at_mm']} mm ({du['method']}"
+                + (", local strain" if du["life_method"] == "local-strain" else "")
+                + ")"
+            ),
+        ]
     L += ["", _lit("Safety factors:")]
     for name, v in res["checks"].items():
-        L.append(_lit(f"  {name:30s} ") + _num(v["fos"], ">7.3g")
-                 + _lit(f"  (required {v['required']:g})  ") + mark("pass" if v["pass"] else "FAIL", v["pass"]))
+        L.append(
+            _lit(f"  {name:30s} ")
+            + _num(v["fos"], ">7.3g")
+            + _lit(f"  (required {v['required']:g})  ")
+            + mark("pass" if v["pass"] else "FAIL", v["pass"])
+        )
     if res["warnings"]:
         L += ["", _lit("Warnings:")] + [_lit(f"  - {w}") for w in res["warnings"]]
-    L += ["", _lit("Verdict: ") + mark(res["verdict"].upper(), res["verdict"] == "pass")
-          + (_lit(" (provisional: the 3D FE check is needed to confirm it)") if res["verdict_provisional"] else "")]
+    L += [
+        "",
+        _lit("Verdict: ")
+        + mark(res["verdict"].upper(), res["verdict"] == "pass")
+        + (_lit(" (provisional: the 3D FE check is needed to confirm it)") if res["verdict_provisional"] else ""),
+    ]
     return L
 
 
@@ -161,7 +243,7 @@ def _din743_expected(res: dict) -> list[str]:
     d = res.get("din743")
     if not d:
         return []
-    e4, e3 = 0.5e-4, 0.5e-3          # the block's rounding: factors and S to 4 decimals, MPa to 3
+    e4, e3 = 0.5e-4, 0.5e-3  # the block's rounding: factors and S to 4 decimals, MPa to 3
 
     def fos(v):
         return _lit("-") if v is None else (_lit("infinite") if v == "infinite" else _num(v, ".3g", e4))
@@ -174,8 +256,14 @@ def _din743_expected(res: dict) -> list[str]:
     if d["S_F"] is not None:
         head += _lit(f" ({d['S_F_governed_by']} at {d['S_F_at_mm']} mm, {d['S_F_case']})")
     head += _lit(", over the valid rows") if d["not_valid"] else ""
-    L = ["", head, _lit(f"  {'feature':20s} {'x mm':>6s} {'β_σ':>5s} {'β_τ':>5s} {'K_σ':>5s} {'K_τ':>5s} "
-                        f"{'σ_ADK':>6s} {'τ_ADK':>6s} {'S_D':>6s} {'S_F':>6s} {'Shigley':>7s}  valid")]
+    L = [
+        "",
+        head,
+        _lit(
+            f"  {'feature':20s} {'x mm':>6s} {'β_σ':>5s} {'β_τ':>5s} {'K_σ':>5s} {'K_τ':>5s} "
+            f"{'σ_ADK':>6s} {'τ_ADK':>6s} {'S_D':>6s} {'S_F':>6s} {'Shigley':>7s}  valid"
+        ),
+    ]
     shig = {(s["x_mm"], s["side"], s["feature"]): s["fos"] for s in res["fatigue"]["sections"]}
     rows: dict = {}
     for s in d["sections"]:
@@ -186,13 +274,29 @@ def _din743_expected(res: dict) -> list[str]:
         sh = shig.get((s["x_mm"], s["side"], s["feature"]))
 
         def g(v, w):
-            return _lit(format("-" if v is None else ("infinite" if v == "infinite" else ""), f">{w}s")) \
-                if v is None or v == "infinite" else _num(v, f">{w}.3g", e4)
+            return (
+                _lit(format("-" if v is None else ("infinite" if v == "infinite" else ""), f">{w}s"))
+                if v is None or v == "infinite"
+                else _num(v, f">{w}.3g", e4)
+            )
 
-        L.append(_lit(f"  {name:20s} ") + _num(s["x_mm"], "6.1f", e3) + " " + " ".join(
-            _num(s[k], "5.3g", e4) for k in ("beta_sigma", "beta_tau", "K_sigma", "K_tau")) + " "
-            + _num(s["sigma_ADK_MPa"], "6.1f", e3) + " " + _num(s["tau_ADK_MPa"], "6.1f", e3) + " "
-            + g(s["S_D"], 6) + " " + g(s["S_F"], 6) + " " + g(sh, 7) + _lit("  " + ("yes" if s["valid"] else "NO")))
+        L.append(
+            _lit(f"  {name:20s} ")
+            + _num(s["x_mm"], "6.1f", e3)
+            + " "
+            + " ".join(_num(s[k], "5.3g", e4) for k in ("beta_sigma", "beta_tau", "K_sigma", "K_tau"))
+            + " "
+            + _num(s["sigma_ADK_MPa"], "6.1f", e3)
+            + " "
+            + _num(s["tau_ADK_MPa"], "6.1f", e3)
+            + " "
+            + g(s["S_D"], 6)
+            + " "
+            + g(s["S_F"], 6)
+            + " "
+            + g(sh, 7)
+            + _lit("  " + ("yes" if s["valid"] else "NO"))
+        )
     seen = set()
     for s in d["sections"]:
         if s["valid"] or s["feature"] in seen:
@@ -200,8 +304,10 @@ def _din743_expected(res: dict) -> list[str]:
         seen.add(s["feature"])
         name = "plain section" if s["feature"] == "plain" else s["feature"]
         fb = s["rely_on"]
-        L.append(_lit(f"  not valid at {name}: {s['notes'][0]}; rely on {fb['method']}")
-                 + (_lit(" (FOS ") + _num(fb["fos"], ".3g", e4) + _lit(")") if fb["fos"] is not None else ""))
+        L.append(
+            _lit(f"  not valid at {name}: {s['notes'][0]}; rely on {fb['method']}")
+            + (_lit(" (FOS ") + _num(fb["fos"], ".3g", e4) + _lit(")") if fb["fos"] is not None else "")
+        )
     return L
 
 

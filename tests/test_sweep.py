@@ -1,4 +1,5 @@
 """`shaftfem sweep` (issue 14): design documents, rows equal to `shaftfem check`, Dask, errors, resume."""
+
 from __future__ import annotations
 
 import json
@@ -26,7 +27,7 @@ def test_vary_specs_and_key_paths():
         with pytest.raises(ValueError):
             parse_vary(bad)
     doc = resolved(CVT)
-    assert isinstance(doc["shaft"], dict)                     # the shaft file inlined
+    assert isinstance(doc["shaft"], dict)  # the shaft file inlined
     set_path(doc, "od", 33.0)
     assert all(s["od"] == 33.0 for s in doc["shaft"]["segments"])
     set_path(doc, "cases.braking.loads[1].torque", 120.0)
@@ -99,10 +100,26 @@ def test_a_killed_sweep_resumes_with_its_finished_designs(tmp_path):
     finished design from the cache (its row unchanged) and runs only the other (two designs: the
     fewest that show both, each a CVT coarse FE solve)."""
     out = tmp_path / "sw"
-    args = ["sweep", str(CVT), "--vary", "od=32:33:1", "--fe", "--mesh", "coarse", "--workers", "1",
-            "--out", str(out), "--quiet"]
-    proc = subprocess.Popen([sys.executable, "-m", "shaftfem.cli", *args], stdout=subprocess.DEVNULL,
-                            stderr=subprocess.DEVNULL, start_new_session=True)
+    args = [
+        "sweep",
+        str(CVT),
+        "--vary",
+        "od=32:33:1",
+        "--fe",
+        "--mesh",
+        "coarse",
+        "--workers",
+        "1",
+        "--out",
+        str(out),
+        "--quiet",
+    ]
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "shaftfem.cli", *args],
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
+        start_new_session=True,
+    )
     cache = out / "cache"
     t0 = time.time()
     while time.time() - t0 < 300 and not (cache.is_dir() and list(cache.glob("*.json"))):

@@ -6,6 +6,7 @@ the tests. Tolerances: DIGEST values are printed to 4-5 significant digits, so a
 is asserted to half a unit of the last printed digit (stated per assertion); derived hand
 calculations to 1e-9 (the same arithmetic, float noise only).
 """
+
 import math
 
 import numpy as np
@@ -53,8 +54,10 @@ def test_dynamic_rear_axle_loads():
     # DIGEST: W_rB = m·g·wr − m·0.7g·hcg/Lwb = 837.8 N, printed to 0.1 N
     assert v.rear_axle_load(-v.brake_deceleration) == pytest.approx(837.8, abs=0.05)
     # the generated wheel loads carry exactly those loads, half per wheel (the wheels' Fy sum)
-    for name, W in (("acceleration", v.rear_axle_load(v.acceleration)),
-                    ("braking", v.rear_axle_load(-v.brake_deceleration))):
+    for name, W in (
+        ("acceleration", v.rear_axle_load(v.acceleration)),
+        ("braking", v.rear_axle_load(-v.brake_deceleration)),
+    ):
         fy = [ld["force"][0] for ld in cases[name].loads if ld["name"].startswith("wheel")]
         assert fy == pytest.approx([W / 2, W / 2], rel=1e-9)
     # the paper prints 418.9 N for W_rB, the per-wheel value (DIGEST)
@@ -290,8 +293,14 @@ def test_an_input_that_does_nothing_is_rejected(tmp_path, capsys):
 
 def test_units_as_strings_give_the_same_cases():
     veh, dt = sections("manual_rear_axle")
-    veh2 = dict(veh, mass="160 kg", wheel_radius="0.1397 m", wheelbase="1.1 m", cg_height="15.04 cm",
-                braking={"deceleration": "6.86 m/s^2", "torque": "153.58 N*m"})
+    veh2 = dict(
+        veh,
+        mass="160 kg",
+        wheel_radius="0.1397 m",
+        wheelbase="1.1 m",
+        cg_height="15.04 cm",
+        braking={"deceleration": "6.86 m/s^2", "torque": "153.58 N*m"},
+    )
     a, _, _ = generate_cases(veh, dt, LOADCASES)
     b, _, p = generate_cases(veh2, dt, LOADCASES)
     assert p == []
@@ -342,5 +351,6 @@ def test_a_generated_load_off_the_shaft_is_named_at_its_vehicle_key(tmp_path, ca
     err = capsys.readouterr().err.strip().splitlines()
     assert [ln.split(": ", 1)[1] for ln in err] == [
         "drivetrain.disc.x: must not be negative, got -10 mm",
-        "vehicle.wheel_hubs.right: 5000 mm lies outside the shaft (0-880 mm)"], err
+        "vehicle.wheel_hubs.right: 5000 mm lies outside the shaft (0-880 mm)",
+    ], err
     assert not out.exists()

@@ -1,4 +1,5 @@
 """`python -m shaftfem ...` = the `shaftfem` command."""
+
 import sys
 
 from shaftfem.cli import run

@@ -1,4 +1,5 @@
 """The installed version of shaftfem (package metadata), for results files and reports."""
+
 from importlib.metadata import PackageNotFoundError, version
 
 try:

@@ -7,6 +7,7 @@ designs, sweep varied inputs (what the commands of the same names do, without th
 >>> result.verdict in ("pass", "fail")
 True
 """
+
 from __future__ import annotations
 
 from pathlib import Path
@@ -49,8 +50,9 @@ def load(path) -> Model:
     return load_model(path)
 
 
-def check(model, fe: bool = True, mesh: str = "default", progress=None, on_stage=None,
-          remedies: bool = False) -> Result:
+def check(
+    model, fe: bool = True, mesh: str = "default", progress=None, on_stage=None, remedies: bool = False
+) -> Result:
     """Run every check of a model: statics, closed form, keys, (3D FE), fatigue, verdict.
 
     Parameters
@@ -137,9 +139,19 @@ def start_figures(result: Result, *, png: bool = False, folder=None):
     return EarlyFigures(result, png=png, folder=folder)
 
 
-def check_and_report(model, out_dir, *, fe: bool = True, mesh: str = "default", pdf: bool = True,
-                     png: bool = False, progress=None, command: str | None = None, on_open=None,
-                     remedies: bool = False) -> Result:
+def check_and_report(
+    model,
+    out_dir,
+    *,
+    fe: bool = True,
+    mesh: str = "default",
+    pdf: bool = True,
+    png: bool = False,
+    progress=None,
+    command: str | None = None,
+    on_open=None,
+    remedies: bool = False,
+) -> Result:
     """:func:`check` and :func:`report` arranged as ``shaftfem check`` runs them: the output folder
     is locked from the start, the STL is written in a child beside the FE stage, the report's
     imports warm up beside the meshing, and the figures the FE stage fixes are drawn beside the
@@ -184,13 +196,13 @@ def check_and_report(model, out_dir, *, fe: bool = True, mesh: str = "default", 
     with output_set(out, command=command or "shaftfem.check_and_report") as outs:
         if on_open is not None:
             on_open(outs)
-        outs.on_abort(stop_all)      # the STL's and the figures' children first
+        outs.on_abort(stop_all)  # the STL's and the figures' children first
         # the STL needs only the model: written beside the FE stage's single-threaded parts
         stl = Background(write_stl, model, outs.path("shaft.stl")) if fe else None
         # after the fork above: the report's imports and matplotlib's first use beside the meshing,
         # once the STL is written
         warm = Warmup(after=stl) if pdf else None
-        early = []   # the figures the FE stage fixes, drawn beside the fatigue stage
+        early = []  # the figures the FE stage fixes, drawn beside the fatigue stage
 
         def on_stage(name, partial):
             if name == "fe" and warm is not None:
@@ -204,8 +216,16 @@ def check_and_report(model, out_dir, *, fe: bool = True, mesh: str = "default", 
             result.files["stl"] = out / "shaft.stl"
         if warm is not None:
             warm.join()
-        report(result, out, pdf=pdf, png=png, stl=stl is None, early=next(iter(early), None), outputs=outs,
-               wait=[stl] if stl is not None else [])
+        report(
+            result,
+            out,
+            pdf=pdf,
+            png=png,
+            stl=stl is None,
+            early=next(iter(early), None),
+            outputs=outs,
+            wait=[stl] if stl is not None else [],
+        )
     return result
 
 
@@ -217,8 +237,19 @@ def output_set(out_dir, command: str = "shaftfem.report") -> OutputSet:
     return OutputSet(out_dir, "results.json", legacy=results.REPORT_FILES, command=command)
 
 
-def report(result: Result, out_dir, *, pdf: bool = True, plots: bool = True, fields: bool = True,
-           png: bool = False, stl: bool = True, early=None, outputs: OutputSet | None = None, wait=()) -> dict:
+def report(
+    result: Result,
+    out_dir,
+    *,
+    pdf: bool = True,
+    plots: bool = True,
+    fields: bool = True,
+    png: bool = False,
+    stl: bool = True,
+    early=None,
+    outputs: OutputSet | None = None,
+    wait=(),
+) -> dict:
     """Write a result's files into ``out_dir``, all of them or none.
 
     Every file is written into a staging folder and published with results.json last, which
@@ -278,7 +309,7 @@ def report(result: Result, out_dir, *, pdf: bool = True, plots: bool = True, fie
 
     out = Path(out_dir)
     outs = outputs if outputs is not None else output_set(out).open()
-    outs.on_abort(background.stop_all)      # the report's children, before their staging folder goes
+    outs.on_abort(background.stop_all)  # the report's children, before their staging folder goes
     try:
         result.run = {"id": outs.run_id}
         side, local = [], []
@@ -289,13 +320,12 @@ def report(result: Result, out_dir, *, pdf: bool = True, plots: bool = True, fie
             result.files["vtu"] = out / "stress.vtu"
             if stl:
                 stl_path = outs.path("shaft.stl")
-                local.append(lambda: write_stl(result.model, stl_path))   # gmsh: not in a forked child
+                local.append(lambda: write_stl(result.model, stl_path))  # gmsh: not in a forked child
                 result.files["stl"] = out / "shaft.stl"
         result.files["results"] = out / "results.json"
         if pdf:
             # the VTU in the report's worker process, the STL here, both beside the report's figures
-            write_report(result, outs.staging, plot_files=plots, png=png, side_jobs=side, local_jobs=local,
-                         early=early)
+            write_report(result, outs.staging, plot_files=plots, png=png, side_jobs=side, local_jobs=local, early=early)
             result.files["report"] = out / "report.pdf"
         else:
             for job in side + local:

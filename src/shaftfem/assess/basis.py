@@ -12,6 +12,7 @@ checks (FE local and the linearized ones on the same FE field), the keys and fat
 check included: Se and the support factors follow Sut). Each verdict check's FOS on the minimum
 stands beside its FOS on the values in use, and a warning says the margin rests on typical values.
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass, replace
@@ -27,12 +28,12 @@ from shaftfem.beam.stresses import closed_form
 class MaterialBasis:
     """One material of the model, where it is used, and what its strengths are (Pa)."""
 
-    part: str                 # "shaft", "key <name>", "hub of key <name>"
+    part: str  # "shaft", "key <name>", "hub of key <name>"
     material: str
-    basis: str                # minimum | typical | unstated
+    basis: str  # minimum | typical | unstated
     Sut: float
     Sy: float
-    minimum: tuple | None     # (Sut, Sy) specified minimum of a typical material
+    minimum: tuple | None  # (Sut, Sy) specified minimum of a typical material
     source: str
 
 
@@ -41,8 +42,8 @@ class StrengthBasis:
     """The materials of a check and, where one is typical, every verdict check's FOS on the minimum."""
 
     materials: tuple
-    fos: dict                 # verdict check name -> FOS on the strengths in use
-    fos_minimum: dict         # the same checks on the specified minimum ({} when no minimum is known; None: not run)
+    fos: dict  # verdict check name -> FOS on the strengths in use
+    fos_minimum: dict  # the same checks on the specified minimum ({} when no minimum is known; None: not run)
     warning: str = ""
 
 
@@ -57,13 +58,18 @@ def _materials(model) -> list[MaterialBasis]:
 
 def on_minimum(model):
     """The model with every material that has a specified minimum on it (the shaft, keys, hubs)."""
-    keys = tuple(replace(k, material=k.material.on_minimum(),
-                         hub_material=None if k.hub_material is None else k.hub_material.on_minimum())
-                 for k in model.keys)
+    keys = tuple(
+        replace(
+            k,
+            material=k.material.on_minimum(),
+            hub_material=None if k.hub_material is None else k.hub_material.on_minimum(),
+        )
+        for k in model.keys
+    )
     return replace(model, material=model.material.on_minimum(), keys=keys)
 
 
-LINEARIZED = ("linearized ligament", "shakedown")   # static checks exactly proportional to Sy
+LINEARIZED = ("linearized ligament", "shakedown")  # static checks exactly proportional to Sy
 
 
 def strength_basis(a) -> StrengthBasis:
@@ -97,17 +103,24 @@ def strength_basis(a) -> StrengthBasis:
 
 def _warning(typical, fos: dict, fos_min: dict) -> str:
     """One warning: which values are typical and what the margins are on the minimum."""
-    what = "; ".join(f"{m.material} ({m.part}): Sut {m.Sut / 1e6:.4g}, Sy {m.Sy / 1e6:.4g} MPa"
-                     + (f", specified minimum Sut {m.minimum[0] / 1e6:.4g}, Sy {m.minimum[1] / 1e6:.4g} MPa "
-                        f"({m.source})" if m.minimum else ", no specified minimum known")
-                     for m in typical)
-    changed = [(n, v, fos_min[n]) for n, v in fos.items()
-               if fos_min.get(n) is not None and abs(fos_min[n] - v) > 1e-9 * abs(v)]
+    what = "; ".join(
+        f"{m.material} ({m.part}): Sut {m.Sut / 1e6:.4g}, Sy {m.Sy / 1e6:.4g} MPa"
+        + (
+            f", specified minimum Sut {m.minimum[0] / 1e6:.4g}, Sy {m.minimum[1] / 1e6:.4g} MPa ({m.source})"
+            if m.minimum
+            else ", no specified minimum known"
+        )
+        for m in typical
+    )
+    changed = [
+        (n, v, fos_min[n]) for n, v in fos.items() if fos_min.get(n) is not None and abs(fos_min[n] - v) > 1e-9 * abs(v)
+    ]
     on = ("; on the minimum: " + ", ".join(f"{n} {_g(v)} -> {_g(w)}" for n, v, w in changed)) if changed else ""
     if "fatigue" in fos_min and fos_min["fatigue"] is None:
         on += "; fatigue fails on the strengths in use already (not run again on the minimum)"
-    return (f"strength basis: the margins rest on typical, not minimum, strengths ({what}){on}"
-            + ("" if fos_min else "; the margins on a minimum may be lower"))
+    return f"strength basis: the margins rest on typical, not minimum, strengths ({what}){on}" + (
+        "" if fos_min else "; the margins on a minimum may be lower"
+    )
 
 
 def _g(v: float) -> str:

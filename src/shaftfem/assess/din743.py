@@ -26,6 +26,7 @@ never governs S_D or S_F; each names what to rely on instead: the Shigley check 
 do not apply either). When din743 is the first standard it governs the verdict: its S_D and S_F
 are checks, and where a row is invalid the Shigley check there is a check too.
 """
+
 from __future__ import annotations
 
 import math
@@ -41,7 +42,7 @@ from shaftfem.strength.notch import SHARP_SHOULDER_R_OVER_D
 from shaftfem.strength.section import net_section, section_moduli
 
 STANDARD = "DIN 743-1:2012-12, DIN 743-2:2012-12, DIN 743-3 (material data of the 2024-07 tables)"
-PRESS_FIT_BORE_RATIO_MAX = 0.5   # d_i/d above which a press fit's tested β are not taken (module doc)
+PRESS_FIT_BORE_RATIO_MAX = 0.5  # d_i/d above which a press fit's tested β are not taken (module doc)
 
 
 @dataclass
@@ -50,7 +51,7 @@ class DinSection:
 
     x: float
     side: int
-    feature: str           # "keyseat <name>" | "shoulder" | "plain" | "press fit <hub>"
+    feature: str  # "keyseat <name>" | "shoulder" | "plain" | "press fit <hub>"
     where: str
     od: float
     id: float
@@ -60,12 +61,12 @@ class DinSection:
     cycle: tuple[str, ...]
     S_D: float
     S_F: float
-    case_F: str            # the state of the smallest S_F
+    case_F: str  # the state of the smallest S_F
     valid: bool
     reasons: tuple[str, ...] = ()
     notes: tuple[str, ...] = ()
-    fallback: tuple | None = None   # invalid rows: (what to rely on, its FOS or None)
-    S_D_net: float | None = None     # a keyway outside the standard: its factors on the net section (orientation only)
+    fallback: tuple | None = None  # invalid rows: (what to rely on, its FOS or None)
+    S_D_net: float | None = None  # a keyway outside the standard: its factors on the net section (orientation only)
 
     @property
     def governed_by(self) -> str:
@@ -80,8 +81,8 @@ class Din743Result:
     material: Din743Material
     d_eff: float
     sections: list
-    governs: bool                        # the first of fatigue.standards: it governs the verdict
-    S_D: float | None = None             # smallest over the valid rows (None: no valid row)
+    governs: bool  # the first of fatigue.standards: it governs the verdict
+    S_D: float | None = None  # smallest over the valid rows (None: no valid row)
     S_F: float | None = None
     governed_by: str = ""
     at_x: float | None = None
@@ -131,14 +132,16 @@ class _Stage:
         shaft, reasons, notes = self.model.shaft, [], []
         wall = (seg.od - seg.id) / 2
         if feature.startswith("keyseat "):
-            ks = shaft.keyseat(feature[len("keyseat "):])
+            ks = shaft.keyseat(feature[len("keyseat ") :])
             n = _keys_at(shaft, ks)
             if n > 2:
                 reasons.append(f"{n} keyways at one section: DIN 743-2 Table 1 gives one or two")
             if seg.id > 0 and wall - ks.depth < ks.depth:
-                reasons.append(f"the ligament under the keyseat ({(wall - ks.depth) * 1e3:.3g} mm to the bore) is "
-                               f"thinner than its depth t1 {ks.depth * 1e3:.3g} mm: DIN 743-2 Table 1's keyway factors "
-                               "come from tests of solid shafts")
+                reasons.append(
+                    f"the ligament under the keyseat ({(wall - ks.depth) * 1e3:.3g} mm to the bore) is "
+                    f"thinner than its depth t1 {ks.depth * 1e3:.3g} mm: DIN 743-2 Table 1's keyway factors "
+                    "come from tests of solid shafts"
+                )
             if n >= 2:
                 notes.append("two keyways at this section: β × 1.15 (DIN 743-2 Table 1)")
             return din.keyway_notch(self.sigma_B, seg.od, min(n, 2)), reasons, notes
@@ -148,21 +151,27 @@ class _Stage:
             r = b.fillet
             if r <= 0:
                 r = SHARP_SHOULDER_R_OVER_D * small.od
-                notes.append(f"no shoulder fillet given: r = {SHARP_SHOULDER_R_OVER_D:g}·d = {r * 1e3:.3g} mm "
-                             "assumed, as the Shigley check does")
+                notes.append(
+                    f"no shoulder fillet given: r = {SHARP_SHOULDER_R_OVER_D:g}·d = {r * 1e3:.3g} mm "
+                    "assumed, as the Shigley check does"
+                )
             t = (D - small.od) / 2
             out = din.shoulder_validity(D, small.od, r)
             if out:
                 reasons.append("outside DIN 743-2 eq. (9)'s range: " + ", ".join(out))
             s_wall = (small.od - small.id) / 2
             if small.id > 0 and s_wall < t:
-                reasons.append(f"the tube wall under the shoulder ({s_wall * 1e3:.3g} mm) is thinner than the step "
-                               f"t {t * 1e3:.3g} mm: DIN 743-2's shoulder formula is for solid shafts")
+                reasons.append(
+                    f"the tube wall under the shoulder ({s_wall * 1e3:.3g} mm) is thinner than the step "
+                    f"t {t * 1e3:.3g} mm: DIN 743-2's shoulder formula is for solid shafts"
+                )
             return din.shoulder_notch(D, small.od, r, self.sigma_S, self.st.hard_surface), reasons, notes
         if feature.startswith("press fit "):
             if seg.id > 0 and seg.id / seg.od > PRESS_FIT_BORE_RATIO_MAX:
-                reasons.append(f"a press fit on a tube of d_i/d {seg.id / seg.od:.3g} > {PRESS_FIT_BORE_RATIO_MAX:g}: "
-                               "DIN 743-2 Table 1's press-fit factors come from tests of solid shafts")
+                reasons.append(
+                    f"a press fit on a tube of d_i/d {seg.id / seg.od:.3g} > {PRESS_FIT_BORE_RATIO_MAX:g}: "
+                    "DIN 743-2 Table 1's press-fit factors come from tests of solid shafts"
+                )
             return din.press_fit_notch(self.sigma_B, seg.od), reasons, notes
         return din.plain_notch(), reasons, notes
 
@@ -172,14 +181,32 @@ class _Stage:
             reasons.append("d or d_eff above 500 mm: DIN 743-2's K1 is given up to 500 mm")
         S_D, S_F, case_F, res, s, cycle = self.worst(x, side, seg, notch, section_moduli(seg.od, seg.id))
         if notch.kind == "keyway" and s.m["t"] == 0 and s.a["b"] > 0:
-            notes.append("DIN 743-2 Table 1, footnote a: under rotating bending without a mean torque the "
-                         "keyway's capacity may be up to 1.3 times lower than its β give")
-        row = DinSection(x, side, feature, where, seg.od, seg.id, notch, res, s, cycle, S_D, S_F, case_F,
-                         not reasons, tuple(reasons), tuple(notes) + tuple(res.notes))
+            notes.append(
+                "DIN 743-2 Table 1, footnote a: under rotating bending without a mean torque the "
+                "keyway's capacity may be up to 1.3 times lower than its β give"
+            )
+        row = DinSection(
+            x,
+            side,
+            feature,
+            where,
+            seg.od,
+            seg.id,
+            notch,
+            res,
+            s,
+            cycle,
+            S_D,
+            S_F,
+            case_F,
+            not reasons,
+            tuple(reasons),
+            tuple(notes) + tuple(res.notes),
+        )
         if notch.kind == "keyway" and seg.id > 0 and reasons:
             # for orientation only (outside the standard): its factors on the net section's nominal
             # stresses, as the Shigley thin-wall estimate reads its charts there
-            ks = self.model.shaft.keyseat(feature[len("keyseat "):])
+            ks = self.model.shaft.keyseat(feature[len("keyseat ") :])
             ns = net_section(seg.od, seg.id, ks.width, ks.depth)
             row.S_D_net = self.worst(x, side, seg, notch, (1.0 / ns.Z_min, ns.torsion_stress(1.0), ns.area))[0]
         return row
@@ -190,14 +217,15 @@ class _Stage:
         bending, τ per N·m of torque, area) of the nominal section."""
         cb, ct, A = moduli
         at = {c: self.statics.cases[c].at(x, side) for c in self.model.cases}
-        kw = dict(hollow=seg.id > 0, Rz=surface_rz(self.model), case=self.st.case, K_V=self.st.K_V,
-                  hard=self.st.hard_surface)
+        kw = dict(
+            hollow=seg.id > 0, Rz=surface_rz(self.model), case=self.st.case, K_V=self.st.K_V, hard=self.st.hard_surface
+        )
 
         def stresses(states):
             cyc = section_cycle([at[c] for c in states], self.rotating)
             m = {"zd": abs(cyc.Fm) / A, "b": cb * cyc.Mm, "t": ct * abs(cyc.Tm)}
             a = {"zd": abs(cyc.Fa) / A, "b": cb * cyc.Ma, "t": ct * cyc.Ta}
-            if len(states) == 1:     # one state: its own maxima (DIN 743-1 Table 4)
+            if len(states) == 1:  # one state: its own maxima (DIN 743-1 Table 4)
                 q = at[states[0]]
                 mx = {"zd": abs(q.Fx) / A, "b": cb * math.hypot(q.My, q.Mz), "t": ct * abs(q.T)}
             else:
@@ -205,13 +233,13 @@ class _Stage:
             return din.Stresses(m, a, mx)
 
         best = None
-        for states in self.cycles:                 # S_D: the worst candidate cycle
+        for states in self.cycles:  # S_D: the worst candidate cycle
             s = stresses(states)
             res = din.assess(self.mat, notch, s, seg.od, self.d_eff, **kw)
             if best is None or res.S_D < best[0]:
                 best = (res.S_D, res, s, tuple(states))
         S_F, case_F = math.inf, ""
-        for c in self.model.cases:                 # S_F: the worst state of every case, listed in the cycle or not
+        for c in self.model.cases:  # S_F: the worst state of every case, listed in the cycle or not
             f = din.assess(self.mat, notch, stresses((c,)), seg.od, self.d_eff, **kw).S_F
             if f < S_F:
                 S_F, case_F = f, c
@@ -224,8 +252,10 @@ class _Stage:
             ld = next(ld for c in self.model.cases.values() for ld in c.loads if ld.name == hub)
             seg = self.model.shaft.segment_at(ld.x)
             lo, hi = max(ld.x - ld.width / 2, 0.0), min(ld.x + ld.width / 2, self.model.shaft.length)
-            out += [self.row(lo, -1, f"press fit {hub}", "seat edge", seg),
-                    self.row(hi, +1, f"press fit {hub}", "seat edge", seg)]
+            out += [
+                self.row(lo, -1, f"press fit {hub}", "seat edge", seg),
+                self.row(hi, +1, f"press fit {hub}", "seat edge", seg),
+            ]
         return out
 
 
@@ -242,8 +272,11 @@ def _fallback(row: DinSection, fatigue) -> tuple:
     if not secs:
         return ("the Shigley check", None)
     worst = min(secs, key=lambda s: s.fos)
-    what = ("the Shigley closed form's thin-wall estimate (confirm with the 3D FE check)"
-            if worst.nominal != "full section" else "the Shigley closed-form check")
+    what = (
+        "the Shigley closed form's thin-wall estimate (confirm with the 3D FE check)"
+        if worst.nominal != "full section"
+        else "the Shigley closed-form check"
+    )
     return (what + " at this feature", float(worst.fos))
 
 
@@ -254,8 +287,9 @@ def evaluate(model, statics, fatigue) -> Din743Result | None:
         return None
     settings = model.din743 or Din743Settings()
     stage = _Stage(model, statics, settings, fatigue.settings)
-    rows = [stage.row(s.x, s.side, s.feature, s.where, model.shaft.segment_at(s.x, s.side))
-            for s in fatigue.sections] + stage.press_fit_rows()
+    rows = [
+        stage.row(s.x, s.side, s.feature, s.where, model.shaft.segment_at(s.x, s.side)) for s in fatigue.sections
+    ] + stage.press_fit_rows()
     for r in rows:
         if not r.valid:
             r.fallback = _fallback(r, fatigue)
@@ -266,13 +300,16 @@ def evaluate(model, statics, fatigue) -> Din743Result | None:
         res.S_D, res.governed_by, res.at_x, res.cycle = g.S_D, g.governed_by, g.x, g.cycle
         f = min(valid, key=lambda r: r.S_F)
         res.S_F, res.S_F_governed_by, res.S_F_at_x, res.S_F_case = f.S_F, f.governed_by, f.x, f.case_F
-    for feature in dict.fromkeys(r.feature for r in res.invalid):   # one note per feature
+    for feature in dict.fromkeys(r.feature for r in res.invalid):  # one note per feature
         rs = [r for r in res.invalid if r.feature == feature]
         what, fos = rs[0].fallback
         xs = ", ".join(f"{r.x * 1e3:.1f}" for r in rs)
-        res.notes.append(f"DIN 743 does not apply at {rs[0].governed_by} (x = {xs} mm): "
-                         + "; ".join(dict.fromkeys(q for r in rs for q in r.reasons))
-                         + f"; rely on {what}" + (f" (FOS {fos:.3g})" if fos is not None else ""))
+        res.notes.append(
+            f"DIN 743 does not apply at {rs[0].governed_by} (x = {xs} mm): "
+            + "; ".join(dict.fromkeys(q for r in rs for q in r.reasons))
+            + f"; rely on {what}"
+            + (f" (FOS {fos:.3g})" if fos is not None else "")
+        )
     return res
 
 

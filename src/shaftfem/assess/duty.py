@@ -29,6 +29,7 @@ Damage: each cycle's equivalent fully reversed amplitude by the fatigue criterio
 use (strength.sn.miner_life: elementary, or Haibach's modified Miner with slope 2k − 1 below the
 knee, the default), D = Σ n/N per block; life = 1/D blocks, × distance and duration per block.
 """
+
 from __future__ import annotations
 
 import math
@@ -55,9 +56,9 @@ class DutyCycle:
     sigma_a: float
     sigma_m: float
     count: float
-    events: tuple[int, int]   # indices of the merged events its two reversals belong to
+    events: tuple[int, int]  # indices of the merged events its two reversals belong to
     damage: float
-    sigma_max_local: float | None = None   # local strain: the loop's tips (Pa) and strain amplitude
+    sigma_max_local: float | None = None  # local strain: the loop's tips (Pa) and strain amplitude
     sigma_min_local: float | None = None
     eps_a: float | None = None
 
@@ -74,11 +75,11 @@ class DutyResult:
     at_x: float
     at_xyz: tuple | None
     governed_by: str
-    method: str                    # closed-form | fe
-    events: list                   # per event of the block: (state, revolutions, damage)
-    cycles: list = field(default_factory=list)   # DutyCycle at the governing location
+    method: str  # closed-form | fe
+    events: list  # per event of the block: (state, revolutions, damage)
+    cycles: list = field(default_factory=list)  # DutyCycle at the governing location
     locations: int = 0
-    life_method: str = "stress-life"   # how the governing location's damage was counted
+    life_method: str = "stress-life"  # how the governing location's damage was counted
     local_path: LocalPath | None = None  # local strain: the governing location's stabilised path
 
 
@@ -92,10 +93,10 @@ class LocalPath:
     sigma: np.ndarray
     eps: np.ndarray
     parent: tuple
-    loops: tuple           # the closed loops (i, j), i the point the loop's branch starts from
+    loops: tuple  # the closed loops (i, j), i the point the loop's branch starts from
     curve: CyclicCurve
     notch_rule: str
-    owner: tuple           # per point, the index of its merged event
+    owner: tuple  # per point, the index of its merged event
     Kp: float | None = None  # extended Neuber: the plastic notch factor
 
 
@@ -110,9 +111,9 @@ def merged_events(duty: Duty) -> tuple[list[tuple[str, float]], list[int]]:
     """
     ev = [(e.state, float(e.revolutions)) for e in duty.events]
     k = 0
-    while k < len(ev) and len(ev) > 1 and ev[k][0] == ev[-1][0]:   # rotate: no merge across the block end
+    while k < len(ev) and len(ev) > 1 and ev[k][0] == ev[-1][0]:  # rotate: no merge across the block end
         k += 1
-    if k == len(ev):                          # a single state
+    if k == len(ev):  # a single state
         return [(ev[0][0], sum(r for _, r in ev))], [0] * len(ev)
     order = list(range(k, len(ev))) + list(range(k))
     merged, of = [], [0] * len(ev)
@@ -155,8 +156,9 @@ class _Locations:
     """Reversal points per location: (n_loc, n_points, d) in von Mises coordinates; per location its
     S-N curve, its local strain curve and whether the fatigue stage gave it a local-strain life."""
 
-    def __init__(self, points: np.ndarray, owner: list[int], curves, labels, xyz, local_curves=None, local=None,
-                 Kp=None):
+    def __init__(
+        self, points: np.ndarray, owner: list[int], curves, labels, xyz, local_curves=None, local=None, Kp=None
+    ):
         self.P, self.owner, self.curves, self.labels, self.xyz = points, owner, curves, labels, xyz
         n = points.shape[0]
         self.local_curves = local_curves if local_curves is not None else [None] * n
@@ -168,9 +170,16 @@ class _Locations:
     def take(self, rows) -> _Locations:
         """The locations ``rows`` (indices) alone."""
         rows = list(rows)
-        return _Locations(self.P[rows], self.owner, [self.curves[i] for i in rows], [self.labels[i] for i in rows],
-                          [self.xyz[i] for i in rows], [self.local_curves[i] for i in rows], self.local[rows],
-                          self.Kp[rows])
+        return _Locations(
+            self.P[rows],
+            self.owner,
+            [self.curves[i] for i in rows],
+            [self.labels[i] for i in rows],
+            [self.xyz[i] for i in rows],
+            [self.local_curves[i] for i in rows],
+            self.local[rows],
+            self.Kp[rows],
+        )
 
 
 def _section_points(model, st_all, fat, merged, settings) -> _Locations:
@@ -179,7 +188,7 @@ def _section_points(model, st_all, fat, merged, settings) -> _Locations:
     pts, labels, curves, xyz, lcurves, local, kps = [], [], [], [], [], [], []
     for s in fat.sections:
         if s.out_of_range and fat.fe is not None:
-            continue                     # the FE governs where the charts do not apply
+            continue  # the FE governs where the charts do not apply
         seg = model.shaft.segment_at(s.x, s.side)
         loads = [st_all.cases[name].at(s.x, s.side) for name, _ in merged]
         P = notch_points(loads, s.Kf, s.Kfs, seg, s.moduli, settings.rotating)
@@ -193,8 +202,9 @@ def _section_points(model, st_all, fat, merged, settings) -> _Locations:
         xyz.append((s.x, None))
     per = 2 if settings.rotating else 1
     owner = [i // per for i in range(per * len(merged))]
-    return _Locations(np.asarray(pts, float).reshape(len(pts), per * len(merged), 2), owner, curves, labels, xyz,
-                      lcurves, local, kps)
+    return _Locations(
+        np.asarray(pts, float).reshape(len(pts), per * len(merged), 2), owner, curves, labels, xyz, lcurves, local, kps
+    )
 
 
 def _fe_points(model, st_all, fe_field, merged, states, settings, chk=None, fatigue=None) -> _Locations:
@@ -204,7 +214,7 @@ def _fe_points(model, st_all, fe_field, merged, states, settings, chk=None, fati
     if chk is None:
         chk = FESurfaceCheck(model, st_all, settings, SectionStrength(model, settings), fe_field)
         chk.setup()
-    chk.statics = st_all                        # the block's own states have their statics here
+    chk.statics = st_all  # the block's own states have their statics here
     parts = {name: chk.state_parts(name, states[name]) for name in dict(merged)}
     pts = []
     for name, _ in merged:
@@ -227,8 +237,9 @@ def _fe_points(model, st_all, fe_field, merged, states, settings, chk=None, fati
     owner = [i // per for i in range(per * len(merged))]
     fe = getattr(fatigue, "fe", None)
     ok = fe is not None and fe.local is not None and fe.local.mask.size == len(chk.idx)
-    return _Locations(P, owner, curves, chk.labels, chk.X, lcurves, fe.local.mask if ok else None,
-                      fe.local.Kp if ok else None)   # rows (x, y, z): no tuple per node
+    return _Locations(
+        P, owner, curves, chk.labels, chk.X, lcurves, fe.local.mask if ok else None, fe.local.Kp if ok else None
+    )  # rows (x, y, z): no tuple per node
 
 
 def _groups(curves) -> list:
@@ -262,7 +273,7 @@ def _damage(loc: _Locations, merged, settings, material, rule) -> tuple[np.ndarr
     D = np.zeros(n_loc)
     cyc_of = [[] for _ in range(n_loc)] if n_loc <= 1000 else None
     everything = np.arange(n_loc)
-    if settings.rotating:                       # within each event: n - 1 cycles P+ <-> P-
+    if settings.rotating:  # within each event: n - 1 cycles P+ <-> P-
         for e, (_, revs) in enumerate(merged):
             p, q = P[:, 2 * e], P[:, 2 * e + 1]
             sa, sm = np.linalg.norm(p - q, axis=1) / 2, np.linalg.norm(p + q, axis=1) / 2
@@ -290,7 +301,9 @@ def _damage(loc: _Locations, merged, settings, material, rule) -> tuple[np.ndarr
             D[rows] += d
             if cyc_of is not None:
                 for k, r in enumerate(rows):
-                    cyc_of[r].append(DutyCycle(float(sa[k]), float(sm[k]), c, (loc.owner[i], loc.owner[j]), float(d[k])))
+                    cyc_of[r].append(
+                        DutyCycle(float(sa[k]), float(sm[k]), c, (loc.owner[i], loc.owner[j]), float(d[k]))
+                    )
     return D, cyc_of, nmin
 
 
@@ -322,8 +335,9 @@ def _local_damage(loc: _Locations, rows: np.ndarray, merged, settings) -> tuple[
     inner = _inner_counts(merged, settings)
     kp = loc.Kp[rows] if settings.notch_rule == "extended-neuber" else None
     for curve, m in _groups(curves):
-        bd = ls.block_damage(loc.P[rows[m]], inner, curve, settings.damage_parameter, settings.notch_rule,
-                             None if kp is None else kp[m])
+        bd = ls.block_damage(
+            loc.P[rows[m]], inner, curve, settings.damage_parameter, settings.notch_rule, None if kp is None else kp[m]
+        )
         D[m] = bd.damage
         detail.append((rows[m], bd))
     return D, detail
@@ -339,9 +353,21 @@ def _local_cycles(loc: _Locations, bd: ls.BlockDamage, merged, settings) -> list
         i, j = lp.points[0, c]
         if i < 0 or lp.eps_a[0, c] <= 0:
             continue
-        N = float(ls.loop_life(lp.sigma_max[0, c], lp.sigma_min[0, c], lp.eps_a[0, c], curve, settings.damage_parameter))
-        out.append(DutyCycle(0.5 * abs(s[i] - s[j]), 0.5 * (s[i] + s[j]), 1.0, (loc.owner[i], loc.owner[j]), 1.0 / N,
-                             float(lp.sigma_max[0, c]), float(lp.sigma_min[0, c]), float(lp.eps_a[0, c])))
+        N = float(
+            ls.loop_life(lp.sigma_max[0, c], lp.sigma_min[0, c], lp.eps_a[0, c], curve, settings.damage_parameter)
+        )
+        out.append(
+            DutyCycle(
+                0.5 * abs(s[i] - s[j]),
+                0.5 * (s[i] + s[j]),
+                1.0,
+                (loc.owner[i], loc.owner[j]),
+                1.0 / N,
+                float(lp.sigma_max[0, c]),
+                float(lp.sigma_min[0, c]),
+                float(lp.eps_a[0, c]),
+            )
+        )
     for e, cnt in enumerate(_inner_counts(merged, settings)):
         smax, smin, ea, life = (float(np.asarray(v)[0]) for v in bd.inner[k][e])
         if cnt > 0:
@@ -366,8 +392,9 @@ def location_damage(model, statics, fatigue_result, fe_field=None) -> dict:
     out = {}
     locs = {"closed-form": _section_points(model, st_all, fatigue_result, merged, settings)}
     if fe_field is not None:
-        locs["fe"] = _fe_points(model, st_all, fe_field, merged, states, settings,
-                                getattr(fatigue_result, "fe_check", None), fatigue_result)
+        locs["fe"] = _fe_points(
+            model, st_all, fe_field, merged, states, settings, getattr(fatigue_result, "fe_check", None), fatigue_result
+        )
     for method, loc in locs.items():
         if loc.P.shape[0]:
             D, _, nmin = _damage(loc, merged, settings, model.material, duty.miner)
@@ -404,14 +431,23 @@ def evaluate(model, statics, fatigue_result, fe_field=None) -> DutyResult | None
         curve = one.local_curves[0]
         kp1 = float(one.Kp[0]) if settings.notch_rule == "extended-neuber" else None
         sig, eps, parent, loops = local_path(s_row, curve, settings.notch_rule, kp1)
-        path = LocalPath(s=s_row, sigma=sig, eps=eps, parent=parent, loops=loops, curve=curve,
-                         notch_rule=settings.notch_rule, owner=tuple(one.owner), Kp=kp1)
+        path = LocalPath(
+            s=s_row,
+            sigma=sig,
+            eps=eps,
+            parent=parent,
+            loops=loops,
+            curve=curve,
+            notch_rule=settings.notch_rule,
+            owner=tuple(one.owner),
+            Kp=kp1,
+        )
     else:
         _, cyc, _ = _damage(one, merged[:p], settings, model.material, duty.miner)
-    for c in cyc[0]:                   # one period counted: the block holds reps of it
+    for c in cyc[0]:  # one period counted: the block holds reps of it
         c.count, c.damage = c.count * reps, c.damage * reps
     merged_cycles: dict = {}
-    for c in cyc[0]:          # one class per (amplitude, mean, events): the halves rainflow reports joined
+    for c in cyc[0]:  # one class per (amplitude, mean, events): the halves rainflow reports joined
         key = (round(c.sigma_a, 3), round(c.sigma_m, 3), c.events)
         if key in merged_cycles:
             m_ = merged_cycles[key]
@@ -425,16 +461,28 @@ def evaluate(model, statics, fatigue_result, fe_field=None) -> DutyResult | None
         per_period[c.events[1]] += c.damage / 2 / reps
     per_merged = np.tile(per_period, reps)
     revs_merged = np.array([r for _, r in merged])
-    events = [(e.state, float(e.revolutions), float(per_merged[of[k]] * e.revolutions / revs_merged[of[k]]))
-              for k, e in enumerate(duty.events)]
+    events = [
+        (e.state, float(e.revolutions), float(per_merged[of[k]] * e.revolutions / revs_merged[of[k]]))
+        for k, e in enumerate(duty.events)
+    ]
     life = math.inf if D <= 0 else 1.0 / D
     x, xyz = (loc.xyz[i][0], None) if method == "closed-form" else (loc.xyz[i][0], tuple(loc.xyz[i]))
-    return DutyResult(duty=duty, damage_per_block=D, life_blocks=life, life_method=(
-                      "local-strain" if one.local[0] else "stress-life"),
-                      life_km=None if duty.distance is None else life * duty.distance / 1e3,
-                      life_hours=None if duty.duration is None else life * duty.duration / 3600.0,
-                      at_x=float(x), at_xyz=xyz, governed_by=loc.labels[i], method=method, events=events,
-                      cycles=cycles, locations=int(loc.P.shape[0]), local_path=path)
+    return DutyResult(
+        duty=duty,
+        damage_per_block=D,
+        life_blocks=life,
+        life_method=("local-strain" if one.local[0] else "stress-life"),
+        life_km=None if duty.distance is None else life * duty.distance / 1e3,
+        life_hours=None if duty.duration is None else life * duty.duration / 3600.0,
+        at_x=float(x),
+        at_xyz=xyz,
+        governed_by=loc.labels[i],
+        method=method,
+        events=events,
+        cycles=cycles,
+        locations=int(loc.P.shape[0]),
+        local_path=path,
+    )
 
 
 class _Merged:

@@ -19,6 +19,7 @@ p_allow = 0.9·Re of the weakest part, l_tr = L − b for a form-A (round-ended,
 key, L for a sled-runner keyseat; φ = 1 for one key, 0.75 for two (the load share).
 (Transcribed from a secondary source, FATIGUE-NOTES: check against the standard.)
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass, field
@@ -39,7 +40,7 @@ class KeyCase:
     crushing: float  # Pa, the textbook 4T/(d·h·L) (half the key in the hub; the paper's)
     din_pressure: float  # Pa
     crushing_shaft: float = 0.0  # Pa, on the shaft side: F/(t1·l_b)
-    crushing_hub: float = 0.0    # Pa, on the hub side: F/((h − t1)·l_b)
+    crushing_hub: float = 0.0  # Pa, on the hub side: F/((h − t1)·l_b)
 
 
 @dataclass(frozen=True)
@@ -73,11 +74,11 @@ class KeyResult:
     din_allow: float = 0.0
     governing_case: str = ""
     fatigue: KeyFatigueCheck | None = None  # where the torque alternates over the fatigue cycle
-    bearing_length: float = 0.0   # m, the length that carries load (l − b form A, l B, l − b/2 C)
+    bearing_length: float = 0.0  # m, the length that carries load (l − b form A, l B, l − b/2 C)
     form: str = "A"
-    n_eff: float = 1.0            # keys carrying the torque (DIN 6892: two keys 2·0.75)
+    n_eff: float = 1.0  # keys carrying the torque (DIN 6892: two keys 2·0.75)
     crush_shaft_allow: float = 0.0  # Pa: min(Sy key, Sy shaft)
-    crush_hub_allow: float = 0.0    # Pa: min(Sy key, Sy hub)
+    crush_hub_allow: float = 0.0  # Pa: min(Sy key, Sy hub)
     hub_material: str = ""
 
     @property
@@ -141,8 +142,17 @@ def _key_fatigue(model: Model, key: Key, res: "KeyResult") -> KeyFatigueCheck | 
         tau_a, tau_m = (max(taus) - min(taus)) / 2, abs(max(taus) + min(taus)) / 2
         if tau_a == 0:
             continue
-        kf = key_fatigue(tau_a, tau_m, key.material, fs.criterion, reliability=model.reliability,
-                         kd=fs.kd, temperature=fs.temperature, kf_misc=fs.kf_misc, design_life=fs.design_life)
+        kf = key_fatigue(
+            tau_a,
+            tau_m,
+            key.material,
+            fs.criterion,
+            reliability=model.reliability,
+            kd=fs.kd,
+            temperature=fs.temperature,
+            kf_misc=fs.kf_misc,
+            design_life=fs.design_life,
+        )
         if best is None or kf.fos < best.fos:
             best = KeyFatigueCheck(tau_a, tau_m, kf.fos, kf.fos_yield, fs.criterion, cyc)
     return best

@@ -23,6 +23,7 @@ K′·0.002^n′ or the stress-life life is below 1e4 cycles; no S-N line is rea
 The safety factor at the design life is then the load factor at which the local-strain life
 equals the design life (all loads scaled together, the elastic notch stresses with them).
 """
+
 from __future__ import annotations
 
 import math
@@ -41,8 +42,8 @@ from shaftfem.strength.strainlife import (
     uniform_material_law,
 )
 
-LOW_CYCLE = 1.0e4   # auto: a stress-life life below this is taken by local strain
-SN_FLOOR = 1.0e3    # no S-N line below this many cycles
+LOW_CYCLE = 1.0e4  # auto: a stress-life life below this is taken by local strain
+SN_FLOOR = 1.0e3  # no S-N line below this many cycles
 FOS_RANGE = (1e-3, 1e3)  # the load factors searched for the local-strain safety factor
 
 
@@ -52,8 +53,16 @@ def material_curve(material) -> tuple[CyclicCurve, bool]:
     c = material.cyclic
     if c is None:
         return uniform_material_law(material.Sut, material.E), True
-    return CyclicCurve(E=material.E, K_prime=c.K_prime, n_prime=c.n_prime, sigma_f=c.sigma_f, b=c.b,
-                       eps_f=c.eps_f, c=c.c, source=c.source or "given with the material"), False
+    return CyclicCurve(
+        E=material.E,
+        K_prime=c.K_prime,
+        n_prime=c.n_prime,
+        sigma_f=c.sigma_f,
+        b=c.b,
+        eps_f=c.eps_f,
+        c=c.c,
+        source=c.source or "given with the material",
+    ), False
 
 
 def chord_ends(p: np.ndarray, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -100,8 +109,14 @@ def cycle_loops(s_hi, s_lo, curve: CyclicCurve, parameter: str, rule: str, Kp=No
     """Loop and life of an elastic notch stress cycling between s_hi and s_lo, repeated."""
     hi, lo, ea = two_point_loops(s_hi, s_lo, curve, rule, Kp)
     life = np.asarray(loop_life(hi, lo, ea, curve, parameter), float)
-    return CycleLoops(np.asarray(s_hi, float), np.asarray(s_lo, float), np.atleast_1d(hi), np.atleast_1d(lo),
-                      np.atleast_1d(ea), np.atleast_1d(life))
+    return CycleLoops(
+        np.asarray(s_hi, float),
+        np.asarray(s_lo, float),
+        np.atleast_1d(hi),
+        np.atleast_1d(lo),
+        np.atleast_1d(ea),
+        np.atleast_1d(life),
+    )
 
 
 def cycle_fos(s_hi, s_lo, curve: CyclicCurve, parameter: str, rule: str, design_life: float, Kp=None):
@@ -127,12 +142,13 @@ def cycle_fos(s_hi, s_lo, curve: CyclicCurve, parameter: str, rule: str, design_
     lo_x, hi_x = math.log(FOS_RANGE[0]), math.log(FOS_RANGE[1])
     args = (hi, lo) + (() if kp is None else (kp,))
     f_lo, f_hi = f(np.full(hi.shape, lo_x), *args), f(np.full(hi.shape, hi_x), *args)
-    fos = np.where(f_hi > 0, np.inf, FOS_RANGE[0])       # beyond the searched range
+    fos = np.where(f_hi > 0, np.inf, FOS_RANGE[0])  # beyond the searched range
     ok = (f_lo > 0) & (f_hi < 0)
     if np.any(ok):
         sub = tuple(a[ok] for a in args)
-        res = elementwise.find_root(f, (np.full(ok.sum(), lo_x), np.full(ok.sum(), hi_x)), args=sub,
-                                    tolerances={"xatol": 1e-10, "xrtol": 1e-10})
+        res = elementwise.find_root(
+            f, (np.full(ok.sum(), lo_x), np.full(ok.sum(), hi_x)), args=sub, tolerances={"xatol": 1e-10, "xrtol": 1e-10}
+        )
         fos[ok] = np.exp(res.x)
     out[live] = fos
     return out
@@ -204,12 +220,12 @@ class LocalStrainSummary:
     at_xyz: tuple | None
     governed_by: str
     cycle: tuple
-    method: str                 # closed-form | fe
+    method: str  # closed-form | fe
     curve: CyclicCurve
-    estimated: bool             # the curve comes from the uniform material law
+    estimated: bool  # the curve comes from the uniform material law
     surface: str = ""
     life_method_of_life: str = "local-strain"
-    Kp: float | None = None     # extended Neuber: FKM-nonlinear's plastic notch factor there
+    Kp: float | None = None  # extended Neuber: FKM-nonlinear's plastic notch factor there
 
     @property
     def s_a(self) -> float:
@@ -227,15 +243,16 @@ class LocalStrainSummary:
 
 # ---------------------------------------------------------------- a repeated block (duty)
 
+
 @dataclass
 class BlockDamage:
     """Damage per block of every location by local strain, and the loops of each (HCM)."""
 
-    damage: np.ndarray          # (n,) per block (one period)
-    direction: np.ndarray       # (n,) 0: the longest chord's direction governs, 1: the peak's
-    loops: list                 # per direction: strength.hcm.LocalLoops of the reversal points
-    inner: list                 # per direction: (sigma_max, sigma_min, eps_a, life) of the events' inner loops
-    s: list                     # per direction: the projected elastic values (n, m)
+    damage: np.ndarray  # (n,) per block (one period)
+    direction: np.ndarray  # (n,) 0: the longest chord's direction governs, 1: the peak's
+    loops: list  # per direction: strength.hcm.LocalLoops of the reversal points
+    inner: list  # per direction: (sigma_max, sigma_min, eps_a, life) of the events' inner loops
+    s: list  # per direction: the projected elastic values (n, m)
 
 
 def _directions(P: np.ndarray) -> list[np.ndarray]:
@@ -254,8 +271,9 @@ def _directions(P: np.ndarray) -> list[np.ndarray]:
     return out
 
 
-def block_damage(P: np.ndarray, inner_counts: np.ndarray, curve: CyclicCurve, parameter: str, rule: str,
-                 Kp=None) -> BlockDamage:
+def block_damage(
+    P: np.ndarray, inner_counts: np.ndarray, curve: CyclicCurve, parameter: str, rule: str, Kp=None
+) -> BlockDamage:
     """Local-strain damage of a repeated block of elastic notch stress points P (n, m, d) (von Mises
     coordinates, in the block's order), each event's inner cycles given as counts (m//2,) of loops
     between its two points 2e, 2e+1 (rotating shafts: n − 1 per event; empty otherwise).
@@ -290,10 +308,29 @@ def block_damage(P: np.ndarray, inner_counts: np.ndarray, curve: CyclicCurve, pa
         results.append((D, loops, inner, s))
     D = np.stack([r[0] for r in results], 1)
     k = np.argmax(D, axis=1)
-    return BlockDamage(damage=D[np.arange(n), k], direction=k, loops=[r[1] for r in results],
-                       inner=[r[2] for r in results], s=[r[3] for r in results])
+    return BlockDamage(
+        damage=D[np.arange(n), k],
+        direction=k,
+        loops=[r[1] for r in results],
+        inner=[r[2] for r in results],
+        s=[r[3] for r in results],
+    )
 
 
-__all__ = ["BlockDamage", "CycleLoops", "LocalStrainSummary", "LOW_CYCLE", "SN_FLOOR", "applies", "block_damage",
-           "chord_ends", "cycle_fos", "cycle_loops", "material_curve", "plastic_limit_factor", "plastic_notch_factor",
-           "sn_floor", "tensile_sense"]
+__all__ = [
+    "BlockDamage",
+    "CycleLoops",
+    "LocalStrainSummary",
+    "LOW_CYCLE",
+    "SN_FLOOR",
+    "applies",
+    "block_damage",
+    "chord_ends",
+    "cycle_fos",
+    "cycle_loops",
+    "material_curve",
+    "plastic_limit_factor",
+    "plastic_notch_factor",
+    "sn_floor",
+    "tensile_sense",
+]

@@ -1,4 +1,5 @@
 """Runs the stages in order and keeps their typed outputs together; no stage logic lives here."""
+
 from __future__ import annotations
 
 import math
@@ -40,13 +41,13 @@ class Assessment:
     fe_cases: dict | None = None
     fatigue: fatigue_stage.FatigueResult | None = None
     dynamics: dynamics_stage.DynamicsCheck | None = None
-    static: tuple[StaticCheck, ...] = ()   # every static check; the smallest FOS governs
+    static: tuple[StaticCheck, ...] = ()  # every static check; the smallest FOS governs
     checks: tuple[Check, ...] = ()
     racing_life: RacingLife | None = None  # the fatigue life in hours of racing (a vehicle section)
     duty: duty_stage.DutyResult | None = None  # damage and life of the duty block
     convergence: ConvergenceStudy | None = None  # with mesh "converged": the peaks per level, extrapolated
     din743: din743_stage.Din743Result | None = None  # DIN 743 beside Shigley (fatigue.standards)
-    basis: StrengthBasis | None = None     # the materials' strength basis; the checks on the minimum
+    basis: StrengthBasis | None = None  # the materials' strength basis; the checks on the minimum
     timings: dict = field(default_factory=dict)
     warnings: list = field(default_factory=list)
 
@@ -79,8 +80,9 @@ def _timed(timings: dict, name: str, fn, *args, **kw):
     return out
 
 
-def run(model: Model, fe: bool = True, mesh: str = "default", progress=None, on_stage=None,
-        dynamics: bool = True) -> Assessment:
+def run(
+    model: Model, fe: bool = True, mesh: str = "default", progress=None, on_stage=None, dynamics: bool = True
+) -> Assessment:
     """Statics -> closed form -> keys -> dynamics -> (FE) -> fatigue -> verdict.
 
     ``progress`` takes a one-line message. ``on_stage(name, assessment)`` is called with the
@@ -130,9 +132,17 @@ def _racing_life(model: Model, fatigue) -> RacingLife | None:
     return life_hours(fatigue.life_cycles, model.vehicle, model.drivetrain, rotating=rotating)
 
 
-CROSS_CHECK_WARN = 0.01   # FE against the closed form at a plain station: the target is 0.5 %
-WARN_WORDS = ("do not apply", "not apply", "extrapolat", "outside", "not converged", "clamped",  # noqa: E501
-              "strength basis", "instead of the direct solver")
+CROSS_CHECK_WARN = 0.01  # FE against the closed form at a plain station: the target is 0.5 %
+WARN_WORDS = (
+    "do not apply",
+    "not apply",
+    "extrapolat",
+    "outside",
+    "not converged",
+    "clamped",  # noqa: E501
+    "strength basis",
+    "instead of the direct solver",
+)
 
 
 def _warnings(a: Assessment) -> list[str]:
@@ -145,9 +155,11 @@ def _warnings(a: Assessment) -> list[str]:
     for case, fc in (a.fe_cases or {}).items():
         for k in fc.cross_check:
             if k.rel_error_with_shear is not None and abs(k.rel_error_with_shear) > CROSS_CHECK_WARN:
-                notes.append(f"cross-check outside 1 %: case {case}, x = {k.x * 1e3:.1f} mm, FE "
-                             f"{k.rel_error_with_shear:+.2%} against the closed form with shear "
-                             f"({k.distance_d:.1f} diameters from the nearest disturbance)")
+                notes.append(
+                    f"cross-check outside 1 %: case {case}, x = {k.x * 1e3:.1f} mm, FE "
+                    f"{k.rel_error_with_shear:+.2%} against the closed form with shear "
+                    f"({k.distance_d:.1f} diameters from the nearest disturbance)"
+                )
     notes += _convergence_notes(a.convergence)
     if a.basis is not None and a.basis.warning:
         notes.append(a.basis.warning)
@@ -166,13 +178,17 @@ def _convergence_notes(c: ConvergenceStudy | None) -> list[str]:
     for ks, per in c.peaks.items():
         bad = {case: r for case, r in per.items() if r.trend in ("oscillating", "diverging")}
         for case, r in bad.items():
-            out.append(f"mesh convergence: keyseat {ks}, case {case}: peak not converged, "
-                       f"{r.trend} ({', '.join(f'{v / 1e6:.1f}' for v in r.values)} MPa over the levels; "
-                       f"band +/-{r.rel_error:.1%})")
+            out.append(
+                f"mesh convergence: keyseat {ks}, case {case}: peak not converged, "
+                f"{r.trend} ({', '.join(f'{v / 1e6:.1f}' for v in r.values)} MPa over the levels; "
+                f"band +/-{r.rel_error:.1%})"
+            )
     r = c.fatigue_fos
     if r is not None and r.trend in ("oscillating", "diverging"):
-        out.append(f"mesh convergence: FE fatigue FOS not converged, {r.trend} "
-                   f"({', '.join(f'{v:.3g}' for v in r.values)} over the levels)")
+        out.append(
+            f"mesh convergence: FE fatigue FOS not converged, {r.trend} "
+            f"({', '.join(f'{v:.3g}' for v in r.values)} over the levels)"
+        )
     return out
 
 
@@ -185,8 +201,8 @@ def _run_fe(model: Model, mesh: str, say, tm: dict):
     return field_
 
 
-CONVERGENCE_LEVELS = 3          # meshes of a converged check: the default one, then refined twice
-CONVERGENCE_RATIO = 2 ** 0.5    # fillet sizes shrink by this per level (the fillet elements double)
+CONVERGENCE_LEVELS = 3  # meshes of a converged check: the default one, then refined twice
+CONVERGENCE_RATIO = 2**0.5  # fillet sizes shrink by this per level (the fillet elements double)
 
 
 def _run_converged(model: Model, st, say, tm: dict):
@@ -201,10 +217,14 @@ def _run_converged(model: Model, st, say, tm: dict):
     keys = ["default"] + [fe_memory.refine_key(CONVERGENCE_RATIO**k) for k in range(1, CONVERGENCE_LEVELS)]
     for k in range(CONVERGENCE_LEVELS):
         say(f"mesh convergence: level {k + 1} of {CONVERGENCE_LEVELS}")
-        field_ = fe_cases = fat = None      # the last level's are the check's: free the others' first
+        field_ = fe_cases = fat = None  # the last level's are the check's: free the others' first
         t = time.perf_counter()
-        field_ = fe_system.run(model, mesh="default" if k == 0 else presets[k], progress=say,
-                               plan=fe_memory.Plan("converged", tuple(keys[k:])))
+        field_ = fe_system.run(
+            model,
+            mesh="default" if k == 0 else presets[k],
+            progress=say,
+            plan=fe_memory.Plan("converged", tuple(keys[k:])),
+        )
         t1 = time.perf_counter()
         fe_cases = fe_case_results(model, st, field_)
         t2 = time.perf_counter()
@@ -213,11 +233,22 @@ def _run_converged(model: Model, st, say, tm: dict):
             spent[key] += v
         i = field_.info
         presets = presets or fe_mesh.refinement_levels(i, CONVERGENCE_LEVELS, CONVERGENCE_RATIO)
-        levels.append(Level(presets[k].refine, i["fillet_h_over_r"] / presets[k].refine,
-                            i["end_fillet_h_over_r"] / presets[k].refine, i["elements"], i["dofs"],
-                            round(time.perf_counter() - t, 3)))
-        peaks.append({ks: {c: fc.features[ks].max_von_mises for c, fc in fe_cases.items()}
-                      for ks in next(iter(fe_cases.values())).features})
+        levels.append(
+            Level(
+                presets[k].refine,
+                i["fillet_h_over_r"] / presets[k].refine,
+                i["end_fillet_h_over_r"] / presets[k].refine,
+                i["elements"],
+                i["dofs"],
+                round(time.perf_counter() - t, 3),
+            )
+        )
+        peaks.append(
+            {
+                ks: {c: fc.features[ks].max_von_mises for c, fc in fe_cases.items()}
+                for ks in next(iter(fe_cases.values())).features
+            }
+        )
         fos.append(fat.fe.min_fos if fat.fe is not None else None)
     # the stages' parts are the finest level's; fe_total, post-processing and fatigue sum every level
     for key, v in (field_.info.get("timings") or {}).items():

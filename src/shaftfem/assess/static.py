@@ -53,6 +53,7 @@ stops shaking down, against the static requirement like every static check (ASME
 margin beyond S_PS: n ≥ 1 shakes down). These two replace the first-cycle yield (Langer) of an
 elastic FE peak: at a 0.2 mm fillet local yield is expected and says nothing on its own.
 """
+
 from __future__ import annotations
 
 import math
@@ -74,11 +75,11 @@ from shaftfem.model import FatigueSettings
 from shaftfem.strength.keys import flank_force
 from shaftfem.strength.section import NetSection, net_section
 
-EPS_ULTIMATE_STEEL = 0.05   # FKM ε_ertr, ductile steel
-MEMBRANE_LIMIT = 1.0        # × Sy: Pm ≤ S, S = Sy/n (ASME VIII-2 §5.2.2.4)
-BENDING_LIMIT = 1.5         # × Sy: PL + Pb ≤ 1.5·S (the rectangle's plastic shape factor)
-SHAKEDOWN_LIMIT = 2.0       # × Sy: ΔS ≤ S_PS = max(3·S, 2·Sy) (ASME VIII-2 §5.5.6.1)
-N_ANGLES = 36               # orientations of a rotating shaft's bending tried (10°)
+EPS_ULTIMATE_STEEL = 0.05  # FKM ε_ertr, ductile steel
+MEMBRANE_LIMIT = 1.0  # × Sy: Pm ≤ S, S = Sy/n (ASME VIII-2 §5.2.2.4)
+BENDING_LIMIT = 1.5  # × Sy: PL + Pb ≤ 1.5·S (the rectangle's plastic shape factor)
+SHAKEDOWN_LIMIT = 2.0  # × Sy: ΔS ≤ S_PS = max(3·S, 2·Sy) (ASME VIII-2 §5.5.6.1)
+N_ANGLES = 36  # orientations of a rotating shaft's bending tried (10°)
 
 
 @dataclass(frozen=True)
@@ -116,10 +117,10 @@ class StaticCheck:
     x: float
     case: str
     feature: str = ""
-    sigma: float = 0.0          # Pa, bending (or the FE peak; linearized: membrane + bending; shakedown: the range)
-    tau: float = 0.0            # Pa, torsion (linearized: the membrane)
+    sigma: float = 0.0  # Pa, bending (or the FE peak; linearized: membrane + bending; shakedown: the range)
+    tau: float = 0.0  # Pa, torsion (linearized: the membrane)
     note: str = ""
-    line: LinearizedLine | None = None   # the linearized checks' governing line
+    line: LinearizedLine | None = None  # the linearized checks' governing line
 
 
 def _worst(fos_list):
@@ -132,8 +133,18 @@ def gross_checks(model, closed) -> list[StaticCheck]:
     for name, cs in closed.cases.items():
         c = cs.critical()
         fos = math.inf if c.sigma_vm == 0 else model.material.Sy / c.sigma_vm
-        out.append(StaticCheck("gross section", fos, c.x, name, "", c.sigma_b, c.tau,
-                               "Sy / von Mises of the full tube (32M·Do/(π(Do⁴−Di⁴)), 16T·Do/(π(Do⁴−Di⁴)))"))
+        out.append(
+            StaticCheck(
+                "gross section",
+                fos,
+                c.x,
+                name,
+                "",
+                c.sigma_b,
+                c.tau,
+                "Sy / von Mises of the full tube (32M·Do/(π(Do⁴−Di⁴)), 16T·Do/(π(Do⁴−Di⁴)))",
+            )
+        )
     return [_worst(out)]
 
 
@@ -143,7 +154,7 @@ def _keyseat_loads(statics, case: str, ks):
     return [(cs.at(x, side).M, cs.at(x, side).T) for x in (ks.x0, ks.x, ks.x1) for side in (-1, +1)]
 
 
-HOOP_SHARE = 0.5   # the ligament's part of the key's flank force as hoop membrane (module docstring)
+HOOP_SHARE = 0.5  # the ligament's part of the key's flank force as hoop membrane (module docstring)
 
 
 def _limit_factor(M: float, T: float, sig_h: float, Mp: float, ns: NetSection, Sy: float) -> float:
@@ -179,15 +190,35 @@ def net_section_checks(model, statics) -> list[StaticCheck]:
             for M, T in _keyseat_loads(statics, case, ks):
                 s, t = abs(M) / ns.Z_min, ns.torsion_stress(T)
                 vm = math.sqrt(s**2 + s * sig_h + sig_h**2 + 3 * t**2)
-                first.append(StaticCheck("net section, first yield", math.inf if vm == 0 else Sy / vm, ks.x, case,
-                                         f"keyseat {ks.name}", s, t,
-                                         "bending M/Z_net (weakest direction) + torsion of the remaining wall "
-                                         + ("(Bredt, T/(2·A_m·t))" if ns.hollow else "(core inside the floor)")
-                                         + hoop + f", von Mises; ligament {ns.t * 1e3:.2f} mm"))
+                first.append(
+                    StaticCheck(
+                        "net section, first yield",
+                        math.inf if vm == 0 else Sy / vm,
+                        ks.x,
+                        case,
+                        f"keyseat {ks.name}",
+                        s,
+                        t,
+                        "bending M/Z_net (weakest direction) + torsion of the remaining wall "
+                        + ("(Bredt, T/(2·A_m·t))" if ns.hollow else "(core inside the floor)")
+                        + hoop
+                        + f", von Mises; ligament {ns.t * 1e3:.2f} mm",
+                    )
+                )
                 n = _limit_factor(M, T, sig_h, Mp, ns, Sy)
-                limit.append(StaticCheck("net section, limit load", n, ks.x, case, f"keyseat {ks.name}", s, t,
-                                         f"plastic collapse (M/Mp)² + (T/Tp)² = 1/n², Mp {Mp:.4g} N·m, "
-                                         f"Tp {ns.plastic_torque(Sy / math.sqrt(3)):.4g} N·m" + hoop))
+                limit.append(
+                    StaticCheck(
+                        "net section, limit load",
+                        n,
+                        ks.x,
+                        case,
+                        f"keyseat {ks.name}",
+                        s,
+                        t,
+                        f"plastic collapse (M/Mp)² + (T/Tp)² = 1/n², Mp {Mp:.4g} N·m, "
+                        f"Tp {ns.plastic_torque(Sy / math.sqrt(3)):.4g} N·m" + hoop,
+                    )
+                )
         out += [_worst(first), _worst(limit)]
     return out
 
@@ -207,9 +238,19 @@ def fe_local_checks(model, fe_cases, limit_checks) -> list[StaticCheck]:
         elastic = math.inf if peak == 0 else mat.Sy / peak
         cap = limit.get(feat, math.inf)
         fos = min(n_strain * elastic, cap)
-        out.append(StaticCheck("FE local", fos, ks.x, case, feat, peak, 0.0,
-                               f"Sy/σ_peak {elastic:.3g} × n_pl (FKM: min(√(E·ε/Sy) = {n_strain:.3g}, K_p)), "
-                               f"bounded by the net section's limit load {cap:.3g}"))
+        out.append(
+            StaticCheck(
+                "FE local",
+                fos,
+                ks.x,
+                case,
+                feat,
+                peak,
+                0.0,
+                f"Sy/σ_peak {elastic:.3g} × n_pl (FKM: min(√(E·ε/Sy) = {n_strain:.3g}, K_p)), "
+                f"bounded by the net section's limit load {cap:.3g}",
+            )
+        )
     return out
 
 
@@ -237,7 +278,7 @@ def _lin_states(model):
 
 
 def ligament_checks(model, fe_field, fe_cases=None) -> list[StaticCheck]:
-    """"linearized ligament" and "shakedown" at every keyseat of a hollow segment (module docstring)."""
+    """ "linearized ligament" and "shakedown" at every keyseat of a hollow segment (module docstring)."""
     if getattr(fe_field, "cells", None) is None or not getattr(fe_field, "unit_stress", None):
         return []
     Sy = model.material.Sy
@@ -252,7 +293,7 @@ def ligament_checks(model, fe_field, fe_cases=None) -> list[StaticCheck]:
         store = {}
         for k in keys:
             lin = op.apply(fe_field.unit_stress[k])
-            store[k] = np.stack([lin["membrane"], lin["bending"]], 1)             # (lines, 2, 6)
+            store[k] = np.stack([lin["membrane"], lin["bending"]], 1)  # (lines, 2, 6)
         at = {(c, a): combine(store, model.cases[c], a) for c in model.cases for a in angles}
         out.append(_linearized(model, fe_field, ks, op, at, Sy))
         out.append(_shakedown(ks, op, at, states, angles, Sy))
@@ -273,22 +314,32 @@ def _linearized(model, fe_field, ks, op, at, Sy) -> StaticCheck:
     ln = op.lines[i]
     S = fe_field.stress(model.cases[c], a)
     total = op.through(S)[i]
-    info = LinearizedLine(ln, c, float(a), _floats(L[0]), _floats(L[1]), pm, pmb, end, _floats(op.s),
-                          tuple(_floats(row) for row in total))
-    return StaticCheck("linearized ligament", fos, ln.x, c, f"keyseat {ks.name}", pmb, pm,
-                       f"ASME VIII-2 Annex 5-A linearization through the {ln.t * 1e3:.2f} mm wall ({ln.where}): "
-                       f"membrane {pm / 1e6:.4g} MPa against Sy, membrane + bending {pmb / 1e6:.4g} MPa against "
-                       f"1.5·Sy (§5.2.2.4 with S = Sy/n), shaft at {math.degrees(a):.0f}°", info)
+    info = LinearizedLine(
+        ln, c, float(a), _floats(L[0]), _floats(L[1]), pm, pmb, end, _floats(op.s), tuple(_floats(row) for row in total)
+    )
+    return StaticCheck(
+        "linearized ligament",
+        fos,
+        ln.x,
+        c,
+        f"keyseat {ks.name}",
+        pmb,
+        pm,
+        f"ASME VIII-2 Annex 5-A linearization through the {ln.t * 1e3:.2f} mm wall ({ln.where}): "
+        f"membrane {pm / 1e6:.4g} MPa against Sy, membrane + bending {pmb / 1e6:.4g} MPa against "
+        f"1.5·Sy (§5.2.2.4 with S = Sy/n), shaft at {math.degrees(a):.0f}°",
+        info,
+    )
 
 
 def _shakedown(ks, op, at, states, angles, Sy) -> StaticCheck:
     """The largest range of the linearized membrane + bending over the cycle's states and angles."""
     pts = [(c, a) for c in states for a in angles]
-    T = np.stack([at[p] for p in pts], 1)                      # (lines, points, 2, 6)
+    T = np.stack([at[p] for p in pts], 1)  # (lines, points, 2, 6)
     best = None
     for sgn, end in ((1.0, 0), (-1.0, 1)):
         # von Mises is a Euclidean norm in linear coordinates: the range is the point set's diameter
-        X = von_mises_coordinates(T[:, :, 0] + sgn * T[:, :, 1])          # (lines, points, 6) at one end
+        X = von_mises_coordinates(T[:, :, 0] + sgn * T[:, :, 1])  # (lines, points, 6) at one end
         sq = np.einsum("lpc,lpc->lp", X, X)
         D2 = sq[:, :, None] + sq[:, None, :] - 2 * np.einsum("lpc,lqc->lpq", X, X)
         i, p, q = np.unravel_index(int(np.argmax(D2)), D2.shape)
@@ -301,18 +352,42 @@ def _shakedown(ks, op, at, states, angles, Sy) -> StaticCheck:
     pair = (p[0], q[0])
     Lp = at[p][i]
     pm, pmb, _ = equivalents({"membrane": Lp[None, 0], "bending": Lp[None, 1]})
-    info = LinearizedLine(ln, p[0], float(p[1]), _floats(Lp[0]), _floats(Lp[1]), float(pm[0]), float(pmb[0]), end,
-                          range=rng, states=pair, angles=(float(p[1]), float(q[1])))
+    info = LinearizedLine(
+        ln,
+        p[0],
+        float(p[1]),
+        _floats(Lp[0]),
+        _floats(Lp[1]),
+        float(pm[0]),
+        float(pmb[0]),
+        end,
+        range=rng,
+        states=pair,
+        angles=(float(p[1]), float(q[1])),
+    )
     case = pair[0] if pair[0] == pair[1] else f"{pair[0]} <-> {pair[1]}"
-    return StaticCheck("shakedown", fos, ln.x, case, f"keyseat {ks.name}", rng, 0.0,
-                       f"range of the linearized membrane + bending over the cycle {rng / 1e6:.4g} MPa "
-                       f"({ln.where}, {'bore' if end == 0 else 'keyseat'} end; {p[0]} at {math.degrees(p[1]):.0f}° "
-                       f"to {q[0]} at {math.degrees(q[1]):.0f}°) against 2·Sy = {2 * Sy / 1e6:.4g} MPa "
-                       f"(ASME VIII-2 §5.5.6.1; n ≥ 1 shakes down)", info)
+    return StaticCheck(
+        "shakedown",
+        fos,
+        ln.x,
+        case,
+        f"keyseat {ks.name}",
+        rng,
+        0.0,
+        f"range of the linearized membrane + bending over the cycle {rng / 1e6:.4g} MPa "
+        f"({ln.where}, {'bore' if end == 0 else 'keyseat'} end; {p[0]} at {math.degrees(p[1]):.0f}° "
+        f"to {q[0]} at {math.degrees(q[1]):.0f}°) against 2·Sy = {2 * Sy / 1e6:.4g} MPa "
+        f"(ASME VIII-2 §5.5.6.1; n ≥ 1 shakes down)",
+        info,
+    )
 
 
 def static_checks(model, statics, closed, fe_cases=None, fe_field=None) -> tuple[StaticCheck, ...]:
     """Every static check; ``min(c.fos for c in ...)`` is the static safety factor."""
     net = net_section_checks(model, statics)
-    return tuple(gross_checks(model, closed) + net + fe_local_checks(model, fe_cases, net)
-                 + ligament_checks(model, fe_field, fe_cases))
+    return tuple(
+        gross_checks(model, closed)
+        + net
+        + fe_local_checks(model, fe_cases, net)
+        + ligament_checks(model, fe_field, fe_cases)
+    )

@@ -1,4 +1,5 @@
 """The verdict: every safety factor against its requirement, decided once, here."""
+
 from __future__ import annotations
 
 from dataclasses import dataclass

@@ -16,6 +16,7 @@ designs of that type (a deep-groove ball bearing takes 0.001 to 0.003 rad with i
 clearance); a bearing whose catalogue states less takes ``slope_limit``. A support without a
 type is taken as a deep-groove ball bearing, the type of a kart axle's pillow blocks.
 """
+
 from __future__ import annotations
 
 import math
@@ -50,8 +51,9 @@ class CriticalSpeeds:
 
 def _nodes(shaft: Shaft, points, n_elements: int) -> np.ndarray:
     L = shaft.length
-    xs = np.concatenate([[0.0, L], [s.x0 for s in shaft.segments], np.asarray(points, float),
-                         np.linspace(0.0, L, n_elements + 1)])
+    xs = np.concatenate(
+        [[0.0, L], [s.x0 for s in shaft.segments], np.asarray(points, float), np.linspace(0.0, L, n_elements + 1)]
+    )
     xs = np.unique(np.round(xs, 12))
     return xs[np.concatenate([[True], np.diff(xs) > TOL])]
 
@@ -64,16 +66,22 @@ def beam_matrices(shaft: Shaft, material: Material, nodes: np.ndarray):
     EI = material.E * np.array([s.I for s in segs])
     rA = material.density * np.array([s.area for s in segs])
     one = np.ones_like(h)
-    ke = (EI / h**3)[:, None, None] * np.array([
-        [12 * one, 6 * h, -12 * one, 6 * h],
-        [6 * h, 4 * h**2, -6 * h, 2 * h**2],
-        [-12 * one, -6 * h, 12 * one, -6 * h],
-        [6 * h, 2 * h**2, -6 * h, 4 * h**2]]).transpose(2, 0, 1)
-    me = (rA * h / 420)[:, None, None] * np.array([
-        [156 * one, 22 * h, 54 * one, -13 * h],
-        [22 * h, 4 * h**2, 13 * h, -3 * h**2],
-        [54 * one, 13 * h, 156 * one, -22 * h],
-        [-13 * h, -3 * h**2, -22 * h, 4 * h**2]]).transpose(2, 0, 1)
+    ke = (EI / h**3)[:, None, None] * np.array(
+        [
+            [12 * one, 6 * h, -12 * one, 6 * h],
+            [6 * h, 4 * h**2, -6 * h, 2 * h**2],
+            [-12 * one, -6 * h, 12 * one, -6 * h],
+            [6 * h, 2 * h**2, -6 * h, 4 * h**2],
+        ]
+    ).transpose(2, 0, 1)
+    me = (rA * h / 420)[:, None, None] * np.array(
+        [
+            [156 * one, 22 * h, 54 * one, -13 * h],
+            [22 * h, 4 * h**2, 13 * h, -3 * h**2],
+            [54 * one, 13 * h, 156 * one, -22 * h],
+            [-13 * h, -3 * h**2, -22 * h, 4 * h**2],
+        ]
+    ).transpose(2, 0, 1)
     n = 2 * len(nodes)
     K = np.zeros((n, n))
     M = np.zeros((n, n))
@@ -96,8 +104,9 @@ def _system(shaft, material, support_x, masses, n_elements):
     return nodes, K, M, free
 
 
-def critical_speeds(shaft: Shaft, material: Material, support_x, masses=(), n_modes: int = 3,
-                    n_elements: int = 120) -> CriticalSpeeds:
+def critical_speeds(
+    shaft: Shaft, material: Material, support_x, masses=(), n_modes: int = 3, n_elements: int = 120
+) -> CriticalSpeeds:
     """Bending critical speeds (rad/s) of the shaft on simple supports at ``support_x`` (m).
 
     ``masses``: [(name, x m, mass kg)] mounted as point masses (their rotary inertia neglected).
@@ -116,8 +125,9 @@ def critical_speeds(shaft: Shaft, material: Material, support_x, masses=(), n_mo
     return CriticalSpeeds(1.0 / np.sqrt(mu), nodes, shapes)
 
 
-def rayleigh_speed(shaft: Shaft, material: Material, support_x, masses=(), g: float = 9.80665,
-                   n_elements: int = 120) -> float:
+def rayleigh_speed(
+    shaft: Shaft, material: Material, support_x, masses=(), g: float = 9.80665, n_elements: int = 120
+) -> float:
     """Rayleigh's first critical speed (rad/s) from the static deflection under gravity.
 
     ω² = (Fᵀy)/(yᵀ·M·y) with F the weights (shaft and mounted masses, consistent) and y = K⁻¹F:
@@ -154,7 +164,9 @@ def support_limits(model) -> dict:
     d = model.drivetrain
     out = {}
     for s in model.supports:
-        given = s.slope_limit if s.slope_limit is not None else (d.bearing_slope_limit if d and s.type is None else None)
+        given = (
+            s.slope_limit if s.slope_limit is not None else (d.bearing_slope_limit if d and s.type is None else None)
+        )
         btype = s.type or (d.bearing_type if d else None)
         lim, src = slope_limit(btype, given)
         if s.type is None and (d is None or d.bearing_type is None) and given is None:
@@ -178,11 +190,11 @@ class DynamicsCheck:
     margin_required: float
     masses: list
     slopes: dict
-    slope_limit: float                  # of the support that governs the slope check
+    slope_limit: float  # of the support that governs the slope check
     slope_limit_source: str
     modes: CriticalSpeeds | None = None
     notes: list = field(default_factory=list)
-    limits: dict = field(default_factory=dict)   # support -> (limit rad, source)
+    limits: dict = field(default_factory=dict)  # support -> (limit rad, source)
 
     @property
     def margin(self) -> float | None:
@@ -244,8 +256,19 @@ def check(model, statics, masses=None, max_operating: float | None = None) -> Dy
     slopes = bearing_slopes(model, statics)
     if not masses:
         notes.append("no mounted masses: the shaft alone")
-    out = DynamicsCheck(cs.first, ray, max_operating, d.critical_speed_margin if d else 2.0, list(masses),
-                        slopes, 0.0, "", cs, notes, limits)
+    out = DynamicsCheck(
+        cs.first,
+        ray,
+        max_operating,
+        d.critical_speed_margin if d else 2.0,
+        list(masses),
+        slopes,
+        0.0,
+        "",
+        cs,
+        notes,
+        limits,
+    )
     gov = out.slope_ratio[2] or model.supports[0].name
     out.slope_limit, out.slope_limit_source = limits[gov]
     return out

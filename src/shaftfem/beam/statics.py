@@ -15,6 +15,7 @@ Sign conventions (internal forces act on the part left of the cut, from the part
   T  = −Σ_left Ti,  N = −Σ_left Fxi (tension > 0)
 so that σx(y, z) = −Mz·y/I + My·z/I + N/A.
 """
+
 from __future__ import annotations
 
 import math
@@ -182,10 +183,18 @@ def _hermite_stiffness(nodes: np.ndarray, EI: np.ndarray):
     n = len(nodes)
     K = np.zeros((2 * n, 2 * n))
     for e, (h, ei) in enumerate(zip(np.diff(nodes), EI)):
-        k = ei / h**3 * np.array([[12, 6 * h, -12, 6 * h],
-                                  [6 * h, 4 * h * h, -6 * h, 2 * h * h],
-                                  [-12, -6 * h, 12, -6 * h],
-                                  [6 * h, 2 * h * h, -6 * h, 4 * h * h]])
+        k = (
+            ei
+            / h**3
+            * np.array(
+                [
+                    [12, 6 * h, -12, 6 * h],
+                    [6 * h, 4 * h * h, -6 * h, 2 * h * h],
+                    [-12, -6 * h, 12, -6 * h],
+                    [6 * h, 2 * h * h, -6 * h, 4 * h * h],
+                ]
+            )
+        )
         d = slice(2 * e, 2 * e + 4)
         K[d, d] += k
     return K
@@ -249,7 +258,7 @@ def _hermite_interp(nodes, w, th, x):
     h = nodes[e + 1] - nodes[e]
     s = (x - nodes[e]) / h
     N1, N2 = 1 - 3 * s**2 + 2 * s**3, h * (s - 2 * s**2 + s**3)
-    N3, N4 = 3 * s**2 - 2 * s**3, h * (-s**2 + s**3)
+    N3, N4 = 3 * s**2 - 2 * s**3, h * (-(s**2) + s**3)
     d = N1 * w[e] + N2 * th[e] + N3 * w[e + 1] + N4 * th[e + 1]
     dN1, dN2 = (-6 * s + 6 * s**2) / h, 1 - 4 * s + 3 * s**2
     dN3, dN4 = (6 * s - 6 * s**2) / h, -2 * s + 3 * s**2
@@ -294,8 +303,23 @@ def solve_case(model: Model, case: Case, beam: BeamSolver) -> CaseStatics:
     def arr(attr):
         return np.array([getattr(s, attr) for s in secs])
 
-    return CaseStatics(case.name, reactions, forces, xs, sides, arr("Vy"), arr("Vz"),
-                       arr("Mz"), arr("My"), arr("T"), arr("Fx"), dy, dz, sy, sz)
+    return CaseStatics(
+        case.name,
+        reactions,
+        forces,
+        xs,
+        sides,
+        arr("Vy"),
+        arr("Vz"),
+        arr("Mz"),
+        arr("My"),
+        arr("T"),
+        arr("Fx"),
+        dy,
+        dz,
+        sy,
+        sz,
+    )
 
 
 def solve_statics(model: Model) -> Statics:

@@ -8,6 +8,7 @@ Nominal stresses of the full (un-notched) hollow section, outer fibre, SI units 
       which for N = 0 is 16·Do(M + √(M² + T²)) / (π(Do⁴ − Di⁴))
   von Mises σvm = √(σ² + 3τ²), σ = |σb| + |σa| (the worst fibre).
 """
+
 from __future__ import annotations
 
 import math
@@ -62,8 +63,12 @@ class CaseStress:
     def critical(self) -> Critical:
         """The station of largest von Mises stress (the contract's ``critical`` section)."""
         i = self.critical_index
-        return Critical(*(float(getattr(self, k)[i]) for k in
-                          ("x", "od", "id", "M", "T", "sigma_b", "tau", "sigma_axial", "sigma_mnst", "sigma_vm")))
+        return Critical(
+            *(
+                float(getattr(self, k)[i])
+                for k in ("x", "od", "id", "M", "T", "sigma_b", "tau", "sigma_axial", "sigma_mnst", "sigma_vm")
+            )
+        )
 
 
 @dataclass
@@ -96,10 +101,21 @@ def case_stresses(model: Model, cs) -> CaseStress:
     def arr(attr):
         return np.array([getattr(s, attr) for s in out])
 
-    return CaseStress(cs.name, cs.x, cs.side, od, idd, M, T, arr("sigma_b"), arr("tau"),
-                      arr("sigma_axial"), arr("sigma_mnst"), arr("sigma_vm"))
+    return CaseStress(
+        cs.name,
+        cs.x,
+        cs.side,
+        od,
+        idd,
+        M,
+        T,
+        arr("sigma_b"),
+        arr("tau"),
+        arr("sigma_axial"),
+        arr("sigma_mnst"),
+        arr("sigma_vm"),
+    )
 
 
 def closed_form(model: Model, statics: Statics) -> ClosedForm:
-    return ClosedForm({n: case_stresses(model, cs) for n, cs in statics.cases.items()},
-                      model.material.Sy)
+    return ClosedForm({n: case_stresses(model, cs) for n, cs in statics.cases.items()}, model.material.Sy)

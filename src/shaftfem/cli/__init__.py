@@ -1,4 +1,5 @@
 """The command line (contract): `shaftfem check | compare | size | materials`. Thin by design."""
+
 import gc
 import os
 import sys

@@ -1,4 +1,5 @@
 """`python -m shaftfem.cli ...` = the `shaftfem` command."""
+
 import sys
 
 from shaftfem.cli import run

@@ -1,4 +1,5 @@
 """Command line (contract): `shaftfem check`, `shaftfem materials`, and more. Thin by design."""
+
 from __future__ import annotations
 
 import argparse
@@ -37,16 +38,21 @@ class _Parser(argparse.ArgumentParser):
 
 
 def _parser() -> argparse.ArgumentParser:
-    p = _Parser(prog="shaftfem", description="Verify rotating shafts and their keys: statics, "
-                                             "closed form, 3D FE and fatigue.")
+    p = _Parser(
+        prog="shaftfem", description="Verify rotating shafts and their keys: statics, closed form, 3D FE and fatigue."
+    )
     p.add_argument("--version", action="version", version=f"shaftfem {__version__}")
     sub = p.add_subparsers(dest="command", required=True, parser_class=_Parser)
     c = sub.add_parser("check", help="check one load-case file")
     c.add_argument("file", type=Path, help="load-case YAML")
     c.add_argument("--no-fe", action="store_true", help="skip the 3D finite-element stage")
-    c.add_argument("--mesh", choices=("coarse", "default", "fine", "converged"), default="default",
-                   help="mesh density preset; converged: the default mesh and two meshes refined at the "
-                        "fillets, each keyseat's peak and the fatigue FOS extrapolated with an error bar")
+    c.add_argument(
+        "--mesh",
+        choices=("coarse", "default", "fine", "converged"),
+        default="default",
+        help="mesh density preset; converged: the default mesh and two meshes refined at the "
+        "fillets, each keyseat's peak and the fatigue FOS extrapolated with an error bar",
+    )
     c.add_argument("--out", type=Path, help="output folder (default reports/<loadcase stem>/)")
     c.add_argument("--json", type=Path, help="also write the results JSON here")
     c.add_argument("--format", choices=("text", "json"), default="text", help="summary on stdout")
@@ -54,8 +60,11 @@ def _parser() -> argparse.ArgumentParser:
     c.add_argument("--no-report", action="store_true", help="skip the PDF report and plots")
     c.add_argument("--png", action="store_true", help="also write every plot as a 300 dpi PNG")
     c.add_argument("--open", action="store_true", help="print the command that opens the report")
-    c.add_argument("--no-remedy", action="store_true", help="skip the remedies (the smallest change that passes "
-                                                            "each failing check, and every check)")
+    c.add_argument(
+        "--no-remedy",
+        action="store_true",
+        help="skip the remedies (the smallest change that passes each failing check, and every check)",
+    )
     sub.add_parser("materials", help="list the material library")
     cli_size.add_parser(sub)
     cli_compare.add_parser(sub)
@@ -68,7 +77,7 @@ def main(argv=None) -> int:
     here, 130 / 143 / 129 stopped by SIGINT / SIGTERM / SIGHUP)."""
     args = _parser().parse_args(argv)
     installed = interrupts.install()
-    interrupt_notes()        # none left over from an earlier command in this process
+    interrupt_notes()  # none left over from an earlier command in this process
     try:
         if args.command == "check":
             return cmd_check(args)
@@ -78,13 +87,16 @@ def main(argv=None) -> int:
     except (KeyboardInterrupt, interrupts.Terminated) as e:
         signum = getattr(e, "signum", signal.SIGINT)
         notes = interrupt_notes()
-        print(f"shaftfem {args.command}: stopped by {signal.Signals(signum).name}"
-              + (f"; {'; '.join(notes)}" if notes else ""), file=sys.stderr)
+        print(
+            f"shaftfem {args.command}: stopped by {signal.Signals(signum).name}"
+            + (f"; {'; '.join(notes)}" if notes else ""),
+            file=sys.stderr,
+        )
         return interrupts.EXIT.get(int(signum), 128 + int(signum))
     except (OutputLocked, InsufficientMemory) as e:
         print(f"shaftfem {args.command}: {e}", file=sys.stderr)
         return EXIT_CANNOT
-    except OutputError as e:           # --out names a file, or a folder this user cannot write
+    except OutputError as e:  # --out names a file, or a folder this user cannot write
         print(f"shaftfem {args.command}: {e}", file=sys.stderr)
         return EXIT_INPUT
     finally:
@@ -127,9 +139,18 @@ def cmd_check(args) -> int:
     out = args.out or Path("reports") / args.file.stem
     # the folder is locked from the start (a second check on it is refused at once); every file is
     # published with results.json last (io.atomic)
-    result = api.check_and_report(model, out, fe=not args.no_fe, mesh=args.mesh, pdf=not args.no_report,
-                                  png=args.png, progress=Progress(args.quiet), command=f"shaftfem check {args.file}",
-                                  on_open=outputs_note, remedies=common.remedies_wanted(args.no_remedy))
+    result = api.check_and_report(
+        model,
+        out,
+        fe=not args.no_fe,
+        mesh=args.mesh,
+        pdf=not args.no_report,
+        png=args.png,
+        progress=Progress(args.quiet),
+        command=f"shaftfem check {args.file}",
+        on_open=outputs_note,
+        remedies=common.remedies_wanted(args.no_remedy),
+    )
     result.source = args.file
     res = result.to_dict()
     if args.json:
@@ -146,7 +167,7 @@ def cmd_check(args) -> int:
 
 def _open_hint(path: Path, to_stderr: bool) -> None:
     """One line: how to open the output on this platform (stdout stays pure JSON with --format json)."""
-    opener = {"darwin": "open", "win32": "start \"\""}.get(sys.platform, "xdg-open")
+    opener = {"darwin": "open", "win32": 'start ""'}.get(sys.platform, "xdg-open")
     print(f"open: {opener} {path.resolve()}", file=sys.stderr if to_stderr else sys.stdout)
 
 
@@ -155,14 +176,22 @@ def cmd_materials() -> int:
     for n in library_names():
         m = from_library(n)
         print(f"{n:28s} {m.E / 1e9:7.1f} {m.nu:5.3f} {m.Sut / 1e6:8.1f} {m.Sy / 1e6:7.1f} {m.density:6.0f}")
-        print(f"    strength basis: {m.basis}" + (f" (specified minimum Sut {m.minimum[0] / 1e6:g}, Sy "
-                                                  f"{m.minimum[1] / 1e6:g} MPa: {m.minimum_source})" if m.minimum else ""))
+        print(
+            f"    strength basis: {m.basis}"
+            + (
+                f" (specified minimum Sut {m.minimum[0] / 1e6:g}, Sy {m.minimum[1] / 1e6:g} MPa: {m.minimum_source})"
+                if m.minimum
+                else ""
+            )
+        )
         for prop, src in m.sources.items():
             print(f"    {prop}: {src}")
         if m.din743 is not None:
             d = m.din743
-            print(f"    DIN 743: {d.cls}, sigma_B {d.sigma_B / 1e6:g} MPa, sigma_S {d.sigma_S / 1e6:g} MPa at "
-                  f"d_B {d.d_B * 1e3:g} mm ({d.source})")
+            print(
+                f"    DIN 743: {d.cls}, sigma_B {d.sigma_B / 1e6:g} MPa, sigma_S {d.sigma_S / 1e6:g} MPa at "
+                f"d_B {d.d_B * 1e3:g} mm ({d.source})"
+            )
     return EXIT_OK
 
 

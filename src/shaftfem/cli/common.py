@@ -1,5 +1,6 @@
 """What every command shares: exit codes, reading a load-case file with its problems printed,
 and what an interrupted command says about its outputs."""
+
 from __future__ import annotations
 
 import os
@@ -17,7 +18,7 @@ from shaftfem.model.hooks import checkpoint
 # 130 / 143 / 129: stopped by SIGINT (Ctrl-C) / SIGTERM / SIGHUP (model.interrupts.EXIT)
 EXIT_OK, EXIT_FAIL, EXIT_INPUT, EXIT_CANNOT = 0, 1, 2, 3
 
-_notes: list = []   # callables: what an interrupted command leaves (cli.commands prints them)
+_notes: list = []  # callables: what an interrupted command leaves (cli.commands prints them)
 
 
 def remedies_wanted(no_remedy: bool) -> bool:
@@ -46,8 +47,13 @@ def interrupt_notes() -> list[str]:
 
 def outputs_note(outs) -> None:
     """Register what an :class:`~shaftfem.io.atomic.OutputSet` leaves if the command is stopped."""
-    interrupt_note(lambda: f"the results are in {outs.folder}" if outs.state == "committed"
-                   else f"nothing was written: {outs.folder} keeps its previous files")
+    interrupt_note(
+        lambda: (
+            f"the results are in {outs.folder}"
+            if outs.state == "committed"
+            else f"nothing was written: {outs.folder} keeps its previous files"
+        )
+    )
 
 
 def load_or_report(path: Path):
@@ -85,4 +91,3 @@ class Progress:
             fill = int(20 * k / max(n, 1))
             msg = f"[{'#' * fill}{'.' * (20 - fill)}] {k}/{n}  {m.group(3)}"
         print(f"  [{time.perf_counter() - self.t0:7.1f} s] {msg}", file=self.stream, flush=True)
-

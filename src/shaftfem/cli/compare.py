@@ -9,6 +9,7 @@ minutes per design at the default mesh, and the closed form is what the safety f
 the paper (and of every design card) are built on. `--fe` adds the 3D stage (with `--mesh`),
 `--no-fe` is accepted for symmetry with `check`.
 """
+
 from __future__ import annotations
 
 import json
@@ -29,8 +30,9 @@ def add_parser(sub) -> None:
     g.add_argument("--no-fe", dest="fe", action="store_false", help="closed form only (the default)")
     p.set_defaults(fe=False)
     p.add_argument("--mesh", choices=("coarse", "default", "fine"), default="default", help="mesh preset with --fe")
-    p.add_argument("--out", type=Path, default=Path("reports") / "compare",
-                   help="output folder (default reports/compare/)")
+    p.add_argument(
+        "--out", type=Path, default=Path("reports") / "compare", help="output folder (default reports/compare/)"
+    )
     p.add_argument("--format", choices=("text", "json"), default="text", help="table on stdout")
     p.add_argument("--quiet", action="store_true", help="no progress messages")
     p.add_argument("--no-remedy", action="store_true", help="skip the remedies of the failing designs")
@@ -42,17 +44,24 @@ def cmd_compare(args) -> int:
     if len(args.files) < 2:
         print("shaftfem compare: give two or more load-case files", file=sys.stderr)
         return EXIT_INPUT
-    models = [load_or_report(f) for f in args.files]   # every file is checked: all problems at once
+    models = [load_or_report(f) for f in args.files]  # every file is checked: all problems at once
     if any(m is None for m in models):
         return EXIT_INPUT
     say = Progress(args.quiet)
     from shaftfem.reporting.compare import COMPARE_FILES, text_table, write_outputs  # matplotlib: only here
 
-    with OutputSet(args.out, "compare.json", legacy=COMPARE_FILES,
-                   command="shaftfem compare " + " ".join(map(str, args.files))) as outs:
+    with OutputSet(
+        args.out, "compare.json", legacy=COMPARE_FILES, command="shaftfem compare " + " ".join(map(str, args.files))
+    ) as outs:
         outputs_note(outs)
-        cmp, _ = compare(args.files, models, fe=args.fe, mesh=args.mesh, progress=say,
-                         remedies=common.remedies_wanted(args.no_remedy))
+        cmp, _ = compare(
+            args.files,
+            models,
+            fe=args.fe,
+            mesh=args.mesh,
+            progress=say,
+            remedies=common.remedies_wanted(args.no_remedy),
+        )
         cmp = write_outputs(cmp, outs)
     if args.format == "json":
         print(json.dumps(cmp, indent=1))

@@ -4,6 +4,7 @@ Registered by :mod:`shaftfem.cli.commands`. Exit status: 0 once the sweep ran (d
 their checks or cannot be built are rows with their verdict or error), 2 for bad input or usage
 (the base file, a --vary spec, a key path the file does not have: one line each, nothing written).
 """
+
 from __future__ import annotations
 
 import sys
@@ -19,13 +20,19 @@ from shaftfem.studies.sweep import lightest_feasible, pareto_front, sweep
 def add_parser(sub) -> None:
     p = sub.add_parser("sweep", help="every combination of varied inputs, one task each on Dask")
     p.add_argument("file", type=Path, help="load-case YAML (the base design)")
-    p.add_argument("--vary", action="append", required=True, metavar="PATH=START:STOP:STEP|PATH=v1,v2",
-                   help="a key path of the file (shaft.segments[0].od, keys[0].height, od, id) and its values")
+    p.add_argument(
+        "--vary",
+        action="append",
+        required=True,
+        metavar="PATH=START:STOP:STEP|PATH=v1,v2",
+        help="a key path of the file (shaft.segments[0].od, keys[0].height, od, id) and its values",
+    )
     p.add_argument("--fe", action="store_true", help="include the 3D FE stage in every design")
     p.add_argument("--mesh", choices=("coarse", "default", "fine"), default="default", help="mesh preset with --fe")
     g = p.add_mutually_exclusive_group()
-    g.add_argument("--workers", type=int, help="LocalCluster workers (default: cores that fit in memory; "
-                                               "1 = in this process)")
+    g.add_argument(
+        "--workers", type=int, help="LocalCluster workers (default: cores that fit in memory; 1 = in this process)"
+    )
     g.add_argument("--scheduler", help="address of a running dask.distributed scheduler (tcp://host:8786)")
     p.add_argument("--out", type=Path, help="output folder (default reports/<stem>-sweep/)")
     p.add_argument("--write-designs", action="store_true", help="also write each design's results.json")
@@ -34,14 +41,14 @@ def add_parser(sub) -> None:
 
 
 def cmd_sweep(args) -> int:
-    if load_or_report(args.file) is None:          # the base design must be valid itself
+    if load_or_report(args.file) is None:  # the base design must be valid itself
         return EXIT_INPUT
     if args.workers is not None and args.workers < 1:
         print("shaftfem sweep: --workers must be 1 or more", file=sys.stderr)
         return EXIT_INPUT
     try:
         varies = [parse_vary(v) for v in args.vary]
-        designs(args.file, [(p, v[:1]) for p, v in varies])     # every path names a number of the file
+        designs(args.file, [(p, v[:1]) for p, v in varies])  # every path names a number of the file
     except (ValueError, KeyError) as e:
         print(f"shaftfem sweep: {e.args[0]}", file=sys.stderr)
         return EXIT_INPUT
@@ -49,15 +56,32 @@ def cmd_sweep(args) -> int:
     say = Progress(args.quiet)
     with OutputSet(out, "sweep.json", legacy=SWEEP_FILES, command=f"shaftfem sweep {args.file}") as outs:
         interrupt_note(lambda: _resume_note(out))
-        res = sweep(args.file, varies, fe=args.fe, mesh=args.mesh, workers=args.workers, scheduler=args.scheduler,
-                    out=out, write_designs=args.write_designs, progress=say)
+        res = sweep(
+            args.file,
+            varies,
+            fe=args.fe,
+            mesh=args.mesh,
+            workers=args.workers,
+            scheduler=args.scheduler,
+            out=out,
+            write_designs=args.write_designs,
+            progress=say,
+        )
         front = pareto_front(res.rows)
         best = lightest_feasible(res.rows)
-        meta = {"schema": "shaftfem-sweep/1", "version": __version__, "file": str(args.file),
-                "vary": {p: v for p, v in varies}, "fe": args.fe, "mesh": args.mesh if args.fe else None,
-                "workers": res.workers, "reused": res.reused, "computed": res.computed,
-                "pareto": [res.rows[i]["hash"] for i in front],
-                "lightest_feasible": None if best is None else best["hash"]}
+        meta = {
+            "schema": "shaftfem-sweep/1",
+            "version": __version__,
+            "file": str(args.file),
+            "vary": {p: v for p, v in varies},
+            "fe": args.fe,
+            "mesh": args.mesh if args.fe else None,
+            "workers": res.workers,
+            "reused": res.reused,
+            "computed": res.computed,
+            "pareto": [res.rows[i]["hash"] for i in front],
+            "lightest_feasible": None if best is None else best["hash"],
+        }
         from shaftfem.reporting import figures as plots  # matplotlib: only here
 
         with plots.style():
@@ -66,26 +90,41 @@ def cmd_sweep(args) -> int:
         js, csv_path = write_outputs(outs, res.rows, meta)
     print(_table(res.rows, front))
     print("")
-    print("lightest feasible design: " + ("none passes" if best is None else
-          ", ".join(f"{p} = {v:g}" for p, v in best["values"].items())
-          + f" ({best['mass_kg']:g} kg, governing {best['governing_check']} at {best['governing_ratio']:g} × required)"))
-    print(f"sweep: {len(res.rows)} designs ({res.reused} reused, {res.computed} run; {res.workers}); "
-          f"{js}, {csv_path}, {out / 'pareto.pdf'}")
+    print(
+        "lightest feasible design: "
+        + (
+            "none passes"
+            if best is None
+            else ", ".join(f"{p} = {v:g}" for p, v in best["values"].items())
+            + f" ({best['mass_kg']:g} kg, governing {best['governing_check']}"
+            f" at {best['governing_ratio']:g} × required)"
+        )
+    )
+    print(
+        f"sweep: {len(res.rows)} designs ({res.reused} reused, {res.computed} run; {res.workers}); "
+        f"{js}, {csv_path}, {out / 'pareto.pdf'}"
+    )
     return EXIT_OK
 
 
 def _resume_note(out: Path) -> str:
     """What an interrupted sweep leaves: its finished designs, cached for the same command."""
     n = len(list((out / "cache").glob("*.json"))) if (out / "cache").is_dir() else 0
-    return (f"{n} finished design{'s' if n != 1 else ''} cached in {out / 'cache'}: the same command resumes "
-            f"from {'them' if n != 1 else 'it'}")
+    return (
+        f"{n} finished design{'s' if n != 1 else ''} cached in {out / 'cache'}: the same command resumes "
+        f"from {'them' if n != 1 else 'it'}"
+    )
 
 
 def _table(rows: list, front: list) -> str:
     paths = list(rows[0]["values"])
-    din = any(r.get("din743") for r in rows)          # DIN 743 beside Shigley: its S_D and S_F columns
-    head = "  ".join(f"{p:>14s}" for p in paths) + f"  {'verdict':>7s} {'static':>7s} {'fatigue':>7s} {'key':>7s} " \
-        + (f"{'S_D':>7s} {'S_F':>7s} " if din else "") + f"{'mass kg':>8s}  governed by / error"
+    din = any(r.get("din743") for r in rows)  # DIN 743 beside Shigley: its S_D and S_F columns
+    head = (
+        "  ".join(f"{p:>14s}" for p in paths)
+        + f"  {'verdict':>7s} {'static':>7s} {'fatigue':>7s} {'key':>7s} "
+        + (f"{'S_D':>7s} {'S_F':>7s} " if din else "")
+        + f"{'mass kg':>8s}  governed by / error"
+    )
     lines = [head]
     for i, r in enumerate(rows):
         f = r.get("fos") or {}
@@ -95,8 +134,10 @@ def _table(rows: list, front: list) -> str:
 
         tail = r["error"] or (r.get("governed_by") or "") + ("  (Pareto)" if i in front else "")
         dn = r.get("din743") or {}
-        lines.append("  ".join(f"{r['values'][p]:>14g}" for p in paths) + f"  {str(r.get('verdict') or '-'):>7s} "
-                     f"{g(f.get('static'))} {g(f.get('fatigue'))} {g(f.get('key'))} "
-                     + (f"{g(dn.get('S_D'))} {g(dn.get('S_F'))} " if din else "")
-                     + f"{g(r.get('mass_kg')):>8s}  {tail}")
+        lines.append(
+            "  ".join(f"{r['values'][p]:>14g}" for p in paths) + f"  {str(r.get('verdict') or '-'):>7s} "
+            f"{g(f.get('static'))} {g(f.get('fatigue'))} {g(f.get('key'))} "
+            + (f"{g(dn.get('S_D'))} {g(dn.get('S_F'))} " if din else "")
+            + f"{g(r.get('mass_kg')):>8s}  {tail}"
+        )
     return "\n".join(lines)

@@ -9,6 +9,7 @@ blocks and returns them as 3x3 blocks, PARDISO's input: the same matrix as sciki
 generic ``linear_elasticity`` form (tests/test_fe_assembly.py), about 20x faster. Seat
 patterns: see :mod:`shaftfem.fe.system`.
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -27,8 +28,9 @@ from shaftfem.fe.threads import run_all
 TET_FACES = np.array([[0, 1, 2], [0, 1, 3], [0, 2, 3], [1, 2, 3]])
 _EDGE_NODE = {(0, 1): 4, (1, 2): 5, (0, 2): 6, (0, 3): 7, (1, 3): 8, (2, 3): 9}
 # the six P2 nodes of each face: its vertices, then its edges' nodes
-FACE_NODES = np.array([[*f, _EDGE_NODE[f[0], f[1]], _EDGE_NODE[f[1], f[2]], _EDGE_NODE[f[0], f[2]]]
-                       for f in TET_FACES.tolist()])
+FACE_NODES = np.array(
+    [[*f, _EDGE_NODE[f[0], f[1]], _EDGE_NODE[f[1], f[2]], _EDGE_NODE[f[0], f[2]]] for f in TET_FACES.tolist()]
+)
 
 
 class Faces(NamedTuple):
@@ -85,7 +87,7 @@ def fe_mesh(nodes: np.ndarray, tets: np.ndarray, groups: dict | None = None, sou
     boundary. Raises RuntimeError for a group triangle that is no boundary face.
     """
     n = len(nodes)
-    keys = face_keys(tets[:, TET_FACES].reshape(-1, 3), n)     # tet-major: 4·e + k
+    keys = face_keys(tets[:, TET_FACES].reshape(-1, 3), n)  # tet-major: 4·e + k
     order = np.argsort(keys, kind="stable")
     sk = keys[order]
     once = np.ones(len(sk), dtype=bool)
@@ -105,8 +107,13 @@ def fe_mesh(nodes: np.ndarray, tets: np.ndarray, groups: dict | None = None, sou
         if not np.all(bkeys[pos] == key):
             raise RuntimeError(f"group {name!r}: triangles that are not boundary faces of the mesh")
         out[name] = Faces(boundary.tet[pos], boundary.local[pos])
-    return FEMesh(nodes=np.ascontiguousarray(nodes, dtype=np.float64), tets=np.asarray(tets, dtype=np.int64),
-                  groups=out, boundary=boundary, source=source)
+    return FEMesh(
+        nodes=np.ascontiguousarray(nodes, dtype=np.float64),
+        tets=np.asarray(tets, dtype=np.int64),
+        groups=out,
+        boundary=boundary,
+        source=source,
+    )
 
 
 def from_shaft_mesh(sm: M.ShaftMesh) -> FEMesh:
@@ -181,7 +188,7 @@ def shape_gradients(Xe: np.ndarray, dNq: np.ndarray, det: bool = False):
     point, ∇_x N_a = J^-T ∇_ξ N_a; scikit-fem's isoparametric mapping (tests/test_fe_assembly.py
     compares them), without its Newton inversion and bookkeeping. With ``det`` also (ne, q)
     det J."""
-    J = np.matmul(Xe.transpose(0, 2, 1)[:, None], dNq[None])       # (ne, q, i, j) = ∂x_i/∂ξ_j
+    J = np.matmul(Xe.transpose(0, 2, 1)[:, None], dNq[None])  # (ne, q, i, j) = ∂x_i/∂ξ_j
     Jinv, detJ = inverse_3x3(J)
     G = np.matmul(dNq[None], Jinv).transpose(0, 1, 3, 2)
     return (G, detJ) if det else G
@@ -198,8 +205,9 @@ def lame(E: float, nu: float) -> tuple[float, float]:
 INTORDER = 2
 
 
-def stiffness(fm: FEMesh, E: float, nu: float, chunk: int = 500, intorder: int = INTORDER,
-              on_pattern=None) -> sp.bsr_matrix:
+def stiffness(
+    fm: FEMesh, E: float, nu: float, chunk: int = 500, intorder: int = INTORDER, on_pattern=None
+) -> sp.bsr_matrix:
     """The P2 elasticity stiffness (N/m) as its upper block triangle: 3x3 node blocks (DOF =
     3·node + component) K_pq for p <= q, diagonal blocks full; what PARDISO is given
     (:func:`full_from_upper` makes the whole matrix).
@@ -240,27 +248,29 @@ def stiffness(fm: FEMesh, E: float, nu: float, chunk: int = 500, intorder: int =
     starts = np.flatnonzero(np.concatenate([[True], keys[1:] != keys[:-1]]))
     uniq, keys = keys[starts], None
     # block sums = a 0/1 matrix (block x term) times the terms: one pass over all nine components
-    gather = sp.csr_matrix((np.ones(len(perm)), perm.astype(np.int32), np.append(starts, len(perm)).astype(np.int32)),
-                           shape=(len(uniq), len(perm)))
+    gather = sp.csr_matrix(
+        (np.ones(len(perm)), perm.astype(np.int32), np.append(starts, len(perm)).astype(np.int32)),
+        shape=(len(uniq), len(perm)),
+    )
     perm = starts = None
     I, J = uniq // N, uniq % N
     indptr = np.concatenate([[0], np.cumsum(np.bincount(I, minlength=N))]).astype(np.int32)
     indices = J.astype(np.int32)
     data9 = np.empty((len(uniq), 9))
-    data = data9.reshape(-1, 3, 3)                 # a view: filled below, in place
+    data = data9.reshape(-1, 3, 3)  # a view: filled below, in place
     if on_pattern is not None:
         on_pattern(data, indptr, indices)
     vals = np.empty((nel, len(P_) * 9))
 
     def run(s0):
         e = slice(s0, min(s0 + chunk, nel))
-        loc = order[:, e].T                                          # local node of each sorted slot
+        loc = order[:, e].T  # local node of each sorted slot
         g, det = shape_gradients(fm.nodes[dofs[:, e].T], dNq, det=True)  # (ne, q, d, a)
-        g = np.take_along_axis(g, loc[:, None, None, :], axis=3)     # functions in sorted order
+        g = np.take_along_axis(g, loc[:, None, None, :], axis=3)  # functions in sorted order
         ne = g.shape[0]
-        g = g.transpose(0, 1, 3, 2).reshape(ne, -1, 30)              # (ne, nq, (function, derivative))
+        g = g.transpose(0, 1, 3, 2).reshape(ne, -1, 30)  # (ne, nq, (function, derivative))
         dx = np.abs(det) * Wq
-        A = np.matmul(g.transpose(0, 2, 1) * dx[:, None, :], g)      # (ne, 30, 30)
+        A = np.matmul(g.transpose(0, 2, 1) * dx[:, None, :], g)  # (ne, 30, 30)
         tr = np.einsum("eicjc->eij", A.reshape(ne, 10, 3, 10, 3)).reshape(ne, 100)
         A = A.reshape(ne, 900)
         vals[e] = lam * A[:, idx1] + mu * A[:, idx2] + mu * same * tr[:, idx3]
@@ -270,7 +280,7 @@ def stiffness(fm: FEMesh, E: float, nu: float, chunk: int = 500, intorder: int =
     data9[:] = gather @ vals.reshape(-1, 9)
     vals = gather = None
     diag = np.nonzero(I == J)[0]
-    D = data[diag]   # exactly symmetric: the upper triangle mirrored (its round-off is not)
+    D = data[diag]  # exactly symmetric: the upper triangle mirrored (its round-off is not)
     data[diag] = np.triu(D) + np.transpose(np.triu(D, 1), (0, 2, 1))
     K = sp.bsr_matrix((data, indices, indptr), shape=(3 * N, 3 * N))
     if not all(np.shares_memory(a, b) for a, b in ((K.data, data), (K.indices, indices), (K.indptr, indptr))):
@@ -283,7 +293,7 @@ def full_from_upper(Ku: sp.bsr_matrix) -> sp.csr_matrix:
     U = Ku.tocsr()
     rows = np.repeat(np.arange(Ku.shape[0] // 3), np.diff(Ku.indptr))
     off = Ku.data.copy()
-    off[rows == Ku.indices] = 0.0   # the diagonal blocks once
+    off[rows == Ku.indices] = 0.0  # the diagonal blocks once
     L = sp.bsr_matrix((off, Ku.indices, Ku.indptr), shape=Ku.shape).T
     return (U + L).tocsr()
 
@@ -329,7 +339,7 @@ def facet_quad(fm: FEMesh, faces: Faces, intorder: int = 4) -> FacetQuad:
     dx = np.zeros((nf, nq))
     nrm = np.zeros((3, nf, nq))
     phi = np.zeros((10, nf, nq))
-    dofs = fm.tets[elem].T                       # (10, nf)
+    dofs = fm.tets[elem].T  # (10, nf)
     P = fm.nodes.T[:, dofs]  # (3, 10, nf)
     for k, (a, b, c) in enumerate(RefTet.facets):
         sel = np.nonzero(local == k)[0]
@@ -337,9 +347,9 @@ def facet_quad(fm: FEMesh, faces: Faces, intorder: int = 4) -> FacetQuad:
             continue
         ea, eb = V[b] - V[a], V[c] - V[a]
         xi = V[a][:, None] + ea[:, None] * Xt[0] + eb[:, None] * Xt[1]  # (3, nq)
-        ph = np.array([el.lbasis(xi, i)[0] for i in range(10)])          # (10, nq)
-        dph = np.array([el.lbasis(xi, i)[1] for i in range(10)])         # (10, 3, nq)
-        Pk = P[:, :, sel]                                                # (3, 10, ns)
+        ph = np.array([el.lbasis(xi, i)[0] for i in range(10)])  # (10, nq)
+        dph = np.array([el.lbasis(xi, i)[1] for i in range(10)])  # (10, 3, nq)
+        Pk = P[:, :, sel]  # (3, 10, ns)
         x[:, sel] = np.einsum("cis,iq->csq", Pk, ph)
         tu = np.einsum("cis,idq,d->csq", Pk, dph, ea)
         tv = np.einsum("cis,idq,d->csq", Pk, dph, eb)
@@ -402,8 +412,7 @@ def seat_basis(q: FacetQuad, x_ref: float) -> dict[str, list[np.ndarray]]:
         radial += [vec(zero, ny * proj, nz * proj), vec(zero, s * ny * proj, s * nz * proj)]
     axial = [vec(np.ones_like(x), zero, zero), vec(y, zero, zero), vec(z, zero, zero)]
     one = np.ones_like(x)
-    tang = [vec(zero, -z, y), vec(zero, one, zero), vec(zero, zero, one),
-            vec(zero, s, zero), vec(zero, zero, s)]
+    tang = [vec(zero, -z, y), vec(zero, one, zero), vec(zero, zero, one), vec(zero, s, zero), vec(zero, zero, s)]
     return {"radial": radial, "axial": axial, "tangential": tang}
 
 
@@ -411,10 +420,12 @@ def seat_patterns(q: FacetQuad, x_ref: float) -> dict[str, np.ndarray]:
     """Traction fields (3, nf, nq) of a unit Fx, Fy, Fz (N) and T (N·m) at x_ref on a seat."""
     b = seat_basis(q, x_ref)
     unit = np.eye(6)
-    return {"Fx": solve_pattern(q, b["axial"], unit[0], x_ref),
-            "Fy": solve_pattern(q, b["radial"], unit[1], x_ref),
-            "Fz": solve_pattern(q, b["radial"], unit[2], x_ref),
-            "T": solve_pattern(q, b["tangential"], unit[3], x_ref)}
+    return {
+        "Fx": solve_pattern(q, b["axial"], unit[0], x_ref),
+        "Fy": solve_pattern(q, b["radial"], unit[1], x_ref),
+        "Fz": solve_pattern(q, b["radial"], unit[2], x_ref),
+        "T": solve_pattern(q, b["tangential"], unit[3], x_ref),
+    }
 
 
 def rigid_modes(nodes: np.ndarray) -> np.ndarray:
@@ -428,5 +439,3 @@ def rigid_modes(nodes: np.ndarray) -> np.ndarray:
     R[:, 0, 4], R[:, 2, 4] = z, -x
     R[:, 0, 5], R[:, 1, 5] = -y, x
     return R.reshape(3 * N, 6)
-
-

@@ -21,15 +21,16 @@ Unstructured meshes refined by a size field are not geometrically similar, so a 
 from their nodes carries a noise of about 1 % (the Lamé cylinder of tests/test_convergence.py);
 the range rule covers it.
 """
+
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass
 
-FS_THREE = 1.25   # Roache's safety factor with an observed order (three levels)
-FS_TWO = 3.0      # ... with an assumed order (two levels, or three not in the asymptotic range)
-P_MIN, P_MAX = 0.5, 4.0   # observed orders outside this are not trusted (not asymptotic)
-NOISE = 0.01              # steps below this fraction of the value: mesh noise (Lamé cylinder, ~1 %)
+FS_THREE = 1.25  # Roache's safety factor with an observed order (three levels)
+FS_TWO = 3.0  # ... with an assumed order (two levels, or three not in the asymptotic range)
+P_MIN, P_MAX = 0.5, 4.0  # observed orders outside this are not trusted (not asymptotic)
+NOISE = 0.01  # steps below this fraction of the value: mesh noise (Lamé cylinder, ~1 %)
 
 
 @dataclass(frozen=True)
@@ -44,7 +45,7 @@ class Richardson:
     error: float
     order: float
     observed: bool
-    trend: str = "converging"   # converging | within noise | oscillating | diverging (steps not shrinking)
+    trend: str = "converging"  # converging | within noise | oscillating | diverging (steps not shrinking)
 
     @property
     def low(self) -> float:
@@ -136,16 +137,17 @@ class ConvergenceStudy:
     levels: list
     peaks: dict
     fatigue_fos: Richardson | None = None
-    fatigue_at: tuple | None = None      # the governing node on the finest level (m)
+    fatigue_at: tuple | None = None  # the governing node on the finest level (m)
 
 
-def study(ratio: float, levels: list, peaks_per_level: list, fos_per_level: list,
-          fatigue_at=None) -> ConvergenceStudy:
+def study(ratio: float, levels: list, peaks_per_level: list, fos_per_level: list, fatigue_at=None) -> ConvergenceStudy:
     """A :class:`ConvergenceStudy` from each level's peaks {keyseat: {case: Pa}} and FE fatigue
     FOS (None where the level has none)."""
     names = peaks_per_level[0].keys()
-    peaks = {ks: {case: richardson([lv[ks][case] for lv in peaks_per_level], ratio)
-                  for case in peaks_per_level[0][ks]} for ks in names}
+    peaks = {
+        ks: {case: richardson([lv[ks][case] for lv in peaks_per_level], ratio) for case in peaks_per_level[0][ks]}
+        for ks in names
+    }
     fos = None
     if all(v is not None and math.isfinite(v) for v in fos_per_level):
         fos = richardson(fos_per_level, ratio)

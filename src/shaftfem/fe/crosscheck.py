@@ -22,6 +22,7 @@ series to second order in θ times a linear function of x, and the fit is evalua
 the ring at x. In a plain section the exact field is of that form, so the fit removes
 the unstructured mesh's scatter in x and θ.
 """
+
 from __future__ import annotations
 
 import math
@@ -37,6 +38,7 @@ from shaftfem.strength.notch import keyseat_factors
 from shaftfem.strength.section import section_moduli, section_stresses
 
 MPA = 1e6
+
 
 def keyseat_reference(ks: Keyseat, shaft: Shaft) -> tuple[float, float, str]:
     """(Kt, Kts, source) the FE keyseat peak is compared with."""
@@ -63,15 +65,15 @@ def _closed_vm(shaft: Shaft, cs, xs) -> np.ndarray:
     at once (the cross-check's section search asks it of hundreds of sections)."""
     xs = np.asarray(xs, float)
     left, right = cs.at(xs, -1), cs.at(xs, +1)
-    return np.array([_worse_side(shaft.segment_at(x), left.row(i), right.row(i)).sigma_vm
-                     for i, x in enumerate(xs.tolist())])
+    return np.array(
+        [_worse_side(shaft.segment_at(x), left.row(i), right.row(i)).sigma_vm for i, x in enumerate(xs.tolist())]
+    )
 
 
 # --------------------------------------------------------------------------- ring fit
 
 
-def ring_von_mises(field: FEField, stress: np.ndarray, x0: float, R: float,
-                   band: float | None = None) -> dict:
+def ring_von_mises(field: FEField, stress: np.ndarray, x0: float, R: float, band: float | None = None) -> dict:
     """FE von Mises maximum (Pa) on the outer ring of radius R at x0, from a local fit.
 
     Returns {"vm", "theta", "nodes", "fit_rms"} (theta in rad from +y about +x, fit_rms
@@ -94,13 +96,18 @@ def ring_von_mises(field: FEField, stress: np.ndarray, x0: float, R: float,
     B = np.column_stack(four + [f * s for f in four])
     coef, *_ = np.linalg.lstsq(B, stress[idx], rcond=None)
     tg = np.linspace(-math.pi, math.pi, 721)
-    Bg = np.column_stack([np.ones_like(tg), np.cos(tg), np.sin(tg), np.cos(2 * tg), np.sin(2 * tg)]
-                         + [np.zeros_like(tg)] * 5)
+    Bg = np.column_stack(
+        [np.ones_like(tg), np.cos(tg), np.sin(tg), np.cos(2 * tg), np.sin(2 * tg)] + [np.zeros_like(tg)] * 5
+    )
     vm = von_mises(Bg @ coef)
     k = int(np.argmax(vm))
     resid = np.sqrt(np.mean((B @ coef - stress[idx]) ** 2))
-    return {"vm": float(vm[k]), "theta": float(tg[k]), "nodes": int(len(idx)),
-            "fit_rms": float(resid / max(vm[k], 1e-30))}
+    return {
+        "vm": float(vm[k]),
+        "theta": float(tg[k]),
+        "nodes": int(len(idx)),
+        "fit_rms": float(resid / max(vm[k], 1e-30)),
+    }
 
 
 # --------------------------------------------------------------------------- sections
@@ -162,8 +169,13 @@ def disturbance_distance(model: Model, x: float) -> float:
     (a flank-loaded hub's seat counted FLANK_EXTRA_D diameters wider on each side)."""
     shaft = model.shaft
     keyed = _keyed_hubs(model)
-    spans = [(s.x0 - (FLANK_EXTRA_D * shaft.segment_at(s.x).od if s.name in keyed else 0.0),
-              s.x1 + (FLANK_EXTRA_D * shaft.segment_at(s.x).od if s.name in keyed else 0.0)) for s in G.seats(model)]
+    spans = [
+        (
+            s.x0 - (FLANK_EXTRA_D * shaft.segment_at(s.x).od if s.name in keyed else 0.0),
+            s.x1 + (FLANK_EXTRA_D * shaft.segment_at(s.x).od if s.name in keyed else 0.0),
+        )
+        for s in G.seats(model)
+    ]
     spans += [G.keyseat_extent(ks, shaft.segment_at(ks.x).od) for ks in shaft.keyseats]
     spans += [(x0, x0) for x0, _, _ in shaft.steps] + [(0.0, 0.0), (shaft.length, shaft.length)]
     d = min(max(a - x, x - b, 0.0) for a, b in spans)
@@ -182,7 +194,7 @@ def cross_check_sections(model: Model, cs, n: int = 21) -> list[float]:
         vm = _closed_vm(model.shaft, cs, grid)
         if vm.max() > MIN_SECTION_FRACTION * peak:
             xs.append(float(grid[int(np.argmax(vm))]))
-    if not xs:   # no stretch that clear (a short shaft): the least disturbed stressed section
+    if not xs:  # no stretch that clear (a short shaft): the least disturbed stressed section
         grid = np.linspace(0.0, model.shaft.length, 401)
         stressed = [float(x) for x in grid[_closed_vm(model.shaft, cs, grid) > MIN_SECTION_FRACTION * peak]]
         if stressed:
@@ -249,11 +261,11 @@ class KeyseatPeak:
     kts: float
     kt_source: str
     kt_fe: float | None = None
-    kts_fe: float | None = None      # Peterson's: from a torque passing the keyseat (passing_kts)
+    kts_fe: float | None = None  # Peterson's: from a torque passing the keyseat (passing_kts)
     kts_fe_case: float | None = None  # the case's own torque over the nominal (a flank-loaded keyseat: far above)
 
 
-N_ORIENT = 72   # orientations of the bending load tried for kt_fe (5°)
+N_ORIENT = 72  # orientations of the bending load tried for kt_fe (5°)
 
 
 def _max_principal_over_orientations(S0: np.ndarray, S90: np.ndarray) -> tuple[int, float]:
@@ -262,7 +274,7 @@ def _max_principal_over_orientations(S0: np.ndarray, S90: np.ndarray) -> tuple[i
     σ1 never exceeds the Frobenius norm, whose maximum over φ is an ellipse's semi-major axis: the
     angles are tried only at the nodes whose bound reaches the best σ1 found (exact, and fast).
     """
-    w = np.array([1, 1, 1, np.sqrt(2), np.sqrt(2), np.sqrt(2)])     # Voigt -> Frobenius weights
+    w = np.array([1, 1, 1, np.sqrt(2), np.sqrt(2), np.sqrt(2)])  # Voigt -> Frobenius weights
     a, b = S0 * w, S90 * w
     aa, bb, ab = (a * a).sum(1), (b * b).sum(1), (a * b).sum(1)
     bound = np.sqrt(np.maximum(0.5 * (aa + bb) + np.sqrt(0.25 * (aa - bb) ** 2 + ab**2), 0.0))
@@ -271,7 +283,7 @@ def _max_principal_over_orientations(S0: np.ndarray, S90: np.ndarray) -> tuple[i
 
     def peak(nodes):
         S = np.cos(phi)[None, :, None] * S0[nodes, None] + np.sin(phi)[None, :, None] * S90[nodes, None]
-        k, s1 = largest_principal(S)            # S (node, angle, 6): the first node of the maximum
+        k, s1 = largest_principal(S)  # S (node, angle, 6): the first node of the maximum
         return int(nodes[k // N_ORIENT]), s1
 
     j, best = peak(order[:64])
@@ -317,8 +329,11 @@ def passing_kts(model: Model, field: FEField, ks: Keyseat, idx: np.ndarray) -> f
     for h in hubs:
         lo, hi = sorted((h.x, axial.x))
         clear = ks.x1 < h.x0 or ks.x0 > h.x1
-        if not (lo < ks.x0 and ks.x1 < hi and clear) or ks.name in through.get(h.name, ()) \
-                or (h.name, "T") not in field.unit_stress:
+        if (
+            not (lo < ks.x0 and ks.x1 < hi and clear)
+            or ks.name in through.get(h.name, ())
+            or (h.name, "T") not in field.unit_stress
+        ):
             continue
         gap = min(abs(ks.x0 - h.x1), abs(h.x0 - ks.x1))
         if best is None or gap > best[0]:
@@ -339,7 +354,7 @@ class CrossCheck:
     rel_error: float | None
     closed_form_with_shear: float
     rel_error_with_shear: float | None
-    distance_d: float = math.inf   # from the nearest seat, keyseat, step or end, in diameters
+    distance_d: float = math.inf  # from the nearest seat, keyseat, step or end, in diameters
 
 
 @dataclass(frozen=True)
@@ -349,9 +364,9 @@ class FECase:
     max_von_mises: float
     max_von_mises_at: tuple
     max_principal: float
-    reactions: dict           # support -> (Fy, Fz), N
-    features: dict            # keyseat name -> KeyseatPeak
-    cross_check: tuple        # CrossCheck per plain station
+    reactions: dict  # support -> (Fy, Fz), N
+    features: dict  # keyseat name -> KeyseatPeak
+    cross_check: tuple  # CrossCheck per plain station
 
 
 def fe_case_results(model: Model, statics, field: FEField) -> dict:
@@ -376,27 +391,50 @@ def fe_case_results(model: Model, statics, field: FEField) -> dict:
             kt_fe, kts_case = peterson_factors(field, shaft, cs, case, ks, idx)
             kts_fe = None if kts_case is None else passing[ks.name]
             features[ks.name] = KeyseatPeak(
-                ks.name, float(vm[j]), tuple(float(v) for v in field.nodes[j]), float(nom.sigma_vm),
-                float(vm[j] / nom.sigma_vm) if nom.sigma_vm > 0 else None, float(ref), float(kt), float(kts), src,
-                kt_fe, kts_fe, kts_case)
+                ks.name,
+                float(vm[j]),
+                tuple(float(v) for v in field.nodes[j]),
+                float(nom.sigma_vm),
+                float(vm[j] / nom.sigma_vm) if nom.sigma_vm > 0 else None,
+                float(ref),
+                float(kt),
+                float(kts),
+                src,
+                kt_fe,
+                kts_fe,
+                kts_case,
+            )
         checks = []
         for x in cross_check_sections(model, cs):
             R = shaft.segment_at(x).od / 2
             fe_ring = float(ring_von_mises(field, S, x, R)["vm"])
             cf = _closed(shaft, cs, x).sigma_vm
             cfv = closed_form_with_shear(shaft, cs, x)
-            checks.append(CrossCheck(float(x), fe_ring, float(cf), float(fe_ring / cf - 1) if cf > 0 else None,
-                                     float(cfv), float(fe_ring / cfv - 1) if cfv > 0 else None,
-                                     disturbance_distance(model, x)))
-        out[name] = FECase(float(vm[i]), tuple(float(v) for v in field.nodes[i]),
-                           largest_principal(S[field.surface])[1],
-                           {k: (float(r[1]), float(r[2])) for k, r in field.reactions(case).items()},
-                           features, tuple(checks))
+            checks.append(
+                CrossCheck(
+                    float(x),
+                    fe_ring,
+                    float(cf),
+                    float(fe_ring / cf - 1) if cf > 0 else None,
+                    float(cfv),
+                    float(fe_ring / cfv - 1) if cfv > 0 else None,
+                    disturbance_distance(model, x),
+                )
+            )
+        out[name] = FECase(
+            float(vm[i]),
+            tuple(float(v) for v in field.nodes[i]),
+            largest_principal(S[field.surface])[1],
+            {k: (float(r[1]), float(r[2])) for k, r in field.reactions(case).items()},
+            features,
+            tuple(checks),
+        )
     return out
 
 
-def section_resultants(field: FEField, stress: np.ndarray, x: float, od: float, id: float,
-                       n_r: int = 12, n_theta: int = 96) -> np.ndarray:
+def section_resultants(
+    field: FEField, stress: np.ndarray, x: float, od: float, id: float, n_r: int = 12, n_theta: int = 96
+) -> np.ndarray:
     """(N, Vy, Vz, T, My, Mz) the stress carries through the cross-section at x (N, N·m).
 
     The nodal stress is interpolated linearly in the vertex tetrahedra at the points of a polar
@@ -420,9 +458,12 @@ def section_resultants(field: FEField, stress: np.ndarray, x: float, od: float, 
     y, z = (R * np.cos(TH)).ravel(), (R * np.sin(TH)).ravel()
     w = (R * dr * 2 * np.pi / n_theta).ravel()
     sig = np.empty((y.size, 6))
-    for shrink in (1.0, 1 - 1e-3, 1 - 1e-2, 1 - 3e-2):   # pull points the faceting leaves outside inwards
+    for shrink in (1.0, 1 - 1e-3, 1 - 1e-2, 1 - 3e-2):  # pull points the faceting leaves outside inwards
         rr = np.hypot(y, z)
-        yy, zz = y * np.where(rr > (Ro + Ri) / 2, shrink, 1 / shrink), z * np.where(rr > (Ro + Ri) / 2, shrink, 1 / shrink)
+        yy, zz = (
+            y * np.where(rr > (Ro + Ri) / 2, shrink, 1 / shrink),
+            z * np.where(rr > (Ro + Ri) / 2, shrink, 1 / shrink),
+        )
         try:
             e = find(np.full(y.size, x), yy, zz)
             break
@@ -430,11 +471,19 @@ def section_resultants(field: FEField, stress: np.ndarray, x: float, od: float, 
             continue
     else:
         raise RuntimeError(f"section at x = {x * 1e3:.4g} mm: points outside the mesh")
-    P = mesh.p[:, mesh.t[:, e]]                               # (3, 4, n)
+    P = mesh.p[:, mesh.t[:, e]]  # (3, 4, n)
     A = np.stack([P[:, 1] - P[:, 0], P[:, 2] - P[:, 0], P[:, 3] - P[:, 0]], axis=-1).transpose(1, 0, 2)
     lam = np.linalg.solve(A, (np.stack([np.full(y.size, x), yy, zz]) - P[:, 0]).T[..., None])[..., 0]
     bary = np.column_stack([1 - lam.sum(1), lam])
     sig = np.einsum("nk,nkc->nc", bary, stress[vert[mesh.t[:, e].T]])
     sxx, txy, txz = sig[:, 0], sig[:, 3], sig[:, 5]
-    return np.array([(w * sxx).sum(), (w * txy).sum(), (w * txz).sum(), (w * (y * txz - z * txy)).sum(),
-                     (w * z * sxx).sum(), -(w * y * sxx).sum()])
+    return np.array(
+        [
+            (w * sxx).sum(),
+            (w * txy).sum(),
+            (w * txz).sum(),
+            (w * (y * txz - z * txy)).sum(),
+            (w * z * sxx).sum(),
+            -(w * y * sxx).sum(),
+        ]
+    )

@@ -5,6 +5,7 @@ The FE stage solves one right-hand side per (load, component) with a unit value
 angle of a rotating shaft, is then a linear combination of these fields, which is what
 the fatigue stage needs. Stress components are ordered xx, yy, zz, xy, yz, xz (Pa).
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass, field
@@ -23,8 +24,7 @@ def _load_values(load) -> dict[str, float]:
 def von_mises(s: np.ndarray) -> np.ndarray:
     """Von Mises stress of (..., 6) tensors in Voigt order xx, yy, zz, xy, yz, xz."""
     xx, yy, zz, xy, yz, xz = np.moveaxis(s, -1, 0)
-    return np.sqrt(0.5 * ((xx - yy) ** 2 + (yy - zz) ** 2 + (zz - xx) ** 2)
-                   + 3.0 * (xy**2 + yz**2 + xz**2))
+    return np.sqrt(0.5 * ((xx - yy) ** 2 + (yy - zz) ** 2 + (zz - xx) ** 2) + 3.0 * (xy**2 + yz**2 + xz**2))
 
 
 def von_mises_coordinates(s: np.ndarray) -> np.ndarray:
@@ -107,9 +107,7 @@ def largest_principal(s: np.ndarray) -> tuple[int, float]:
 def principal(s: np.ndarray) -> np.ndarray:
     """Principal stresses (..., 3), descending, of (..., 6) Voigt tensors."""
     xx, yy, zz, xy, yz, xz = np.moveaxis(s, -1, 0)
-    t = np.stack([np.stack([xx, xy, xz], -1),
-                  np.stack([xy, yy, yz], -1),
-                  np.stack([xz, yz, zz], -1)], -2)
+    t = np.stack([np.stack([xx, xy, xz], -1), np.stack([xy, yy, yz], -1), np.stack([xz, yz, zz], -1)], -2)
     return np.linalg.eigvalsh(t)[..., ::-1]
 
 
@@ -135,8 +133,7 @@ def _unit(store: dict, name: str, comp: str, value: float, rows=None):
     return factor * (u if rows is None else u[rows])
 
 
-def combine(store: dict, case: Case, rotate: float = 0.0, parts: tuple[str, ...] = COMPONENTS,
-            rows=None) -> np.ndarray:
+def combine(store: dict, case: Case, rotate: float = 0.0, parts: tuple[str, ...] = COMPONENTS, rows=None) -> np.ndarray:
     """Σ value·unit field over the case's loads (``store``: (load name, component) -> array).
 
     ``rotate`` (rad) turns every transverse force about +x by that angle, which is
@@ -184,8 +181,7 @@ class FEField:
     cells: np.ndarray | None = None
     regions: dict = field(default_factory=dict)
 
-    def stress(self, case: Case, rotate: float = 0.0, parts: tuple[str, ...] = COMPONENTS,
-               nodes=None) -> np.ndarray:
+    def stress(self, case: Case, rotate: float = 0.0, parts: tuple[str, ...] = COMPONENTS, nodes=None) -> np.ndarray:
         """(n, 6) nodal stress of a case, Pa (at ``nodes`` only, if given: (len(nodes), 6))."""
         return combine(self.unit_stress, case, rotate, parts, rows=nodes)
 

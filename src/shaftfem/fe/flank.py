@@ -39,6 +39,7 @@ Torque of either sense needs its own flank, so a keyed hub has two unit torque f
 (+1 N·m, flank at +b/2) and "T-" (−1 N·m, flank at −b/2, the contact pattern mirrored);
 fe.field.combine takes the one of the case's sign.
 """
+
 from __future__ import annotations
 
 import math
@@ -53,7 +54,7 @@ from shaftfem.strength.keys import bearing_span, key_form, key_shares, keyseats_
 
 __all__ = ["Flank", "describe", "flank_loads", "flank_torque_vector", "key_shares", "start_contact"]
 
-PLANAR = 0.999   # |n·e_w| of a quadrature point on a flank's plane
+PLANAR = 0.999  # |n·e_w| of a quadrature point on a flank's plane
 
 
 @dataclass(frozen=True)
@@ -63,13 +64,13 @@ class Flank:
 
     keyseat: Keyseat
     share: float
-    x0: float      # bearing band along x
+    x0: float  # bearing band along x
     x1: float
-    r0: float      # lowest radius of contact in the keyseat's frame (floor + fillet)
+    r0: float  # lowest radius of contact in the keyseat's frame (floor + fillet)
     key: str
-    R: float = 0.0                      # the shaft's outer radius at the keyseat
+    R: float = 0.0  # the shaft's outer radius at the keyseat
     pattern: ContactPattern | None = None
-    height: str = "uniform"             # uniform flank only: the pressure over the flank's height, "uniform",
+    height: str = "uniform"  # uniform flank only: the pressure over the flank's height, "uniform",
     #                                     or rising linearly from zero at the floor ("surface") or at the surface
     #                                     ("floor"): the sensitivity study's variants (studies.keyload)
 
@@ -85,9 +86,22 @@ def key_section(model: Model, key, ks: Keyseat, hub: Hub) -> KeySection:
     seg = model.shaft.segment_at(ks.x)
     t1 = key.t1 if key.t1 is not None else ks.depth
     hub_mat = key.hub_material or model.material
-    return KeySection(seg.od, seg.id, ks.width, ks.depth, ks.fillet, key.height, hub.od,
-                      key.hub_depth if key.hub_depth is not None else key.height - t1,
-                      model.material.E, model.material.nu, key.material.E, key.material.nu, hub_mat.E, hub_mat.nu)
+    return KeySection(
+        seg.od,
+        seg.id,
+        ks.width,
+        ks.depth,
+        ks.fillet,
+        key.height,
+        hub.od,
+        key.hub_depth if key.hub_depth is not None else key.height - t1,
+        model.material.E,
+        model.material.nu,
+        key.material.E,
+        key.material.nu,
+        hub_mat.E,
+        hub_mat.nu,
+    )
 
 
 def hub_of(model: Model, name: str) -> Hub | None:
@@ -116,8 +130,13 @@ def _contact_hubs(model: Model, hubs):
 def start_contact(model: Model, hubs):
     """Start the contact solutions of the model's keyed hubs' sections (fe.keycontact.start_patterns):
     a future to wait on before :func:`flank_loads`."""
-    return start_patterns([(key_section(model, key, ks, geo), geo.friction)
-                           for key, _, geo, under in _contact_hubs(model, hubs) for ks in under])
+    return start_patterns(
+        [
+            (key_section(model, key, ks, geo), geo.friction)
+            for key, _, geo, under in _contact_hubs(model, hubs)
+            for ks in under
+        ]
+    )
 
 
 def flank_loads(model: Model, hubs, height: str = "uniform") -> dict[str, list[Flank]]:
@@ -144,8 +163,9 @@ def flank_loads(model: Model, hubs, height: str = "uniform") -> dict[str, list[F
                     continue
                 R = model.shaft.segment_at(ks.x).od / 2
                 pat = contact_pattern(key_section(model, key, ks, geo), geo.friction) if contact else None
-                out.setdefault(hub.name, []).append(Flank(ks, share, x0, x1, R - ks.depth + ks.fillet, key.name,
-                                                          R, pat, height))
+                out.setdefault(hub.name, []).append(
+                    Flank(ks, share, x0, x1, R - ks.depth + ks.fillet, key.name, R, pat, height)
+                )
     return out
 
 
@@ -167,7 +187,7 @@ def _flank_traction(q: FacetQuad, fl: Flank, side: int) -> np.ndarray:
     return side * ew[:, None, None] * (on * shape)[None]
 
 
-SURFACE_TOL = 1e-4   # × the od: a quadrature point on the shaft's surface (its facets' sag is below)
+SURFACE_TOL = 1e-4  # × the od: a quadrature point on the shaft's surface (its facets' sag is below)
 
 
 def _contact_traction(q: FacetQuad, fl: Flank, side: int, outer: bool) -> np.ndarray:
@@ -186,14 +206,22 @@ def _contact_traction(q: FacetQuad, fl: Flank, side: int, outer: bool) -> np.nda
         nw = np.einsum("c,cfq->fq", ew, q.normals)
         nr = np.einsum("c,cfq->fq", er, q.normals)
         for name, sel in (("flank+", nw < -PLANAR), ("flank-", nw > PLANAR), ("floor", nr > PLANAR)):
-            on = band & sel & ((np.abs(np.abs(w) - b) < 1e-9 + 1e-6 * b) if name != "floor"
-                               else (np.abs(yl - yf) < 1e-9 + 1e-6 * b))
+            on = (
+                band
+                & sel
+                & (
+                    (np.abs(np.abs(w) - b) < 1e-9 + 1e-6 * b)
+                    if name != "floor"
+                    else (np.abs(yl - yf) < 1e-9 + 1e-6 * b)
+                )
+            )
             t[on] = fl.pattern.traction(w[on], yl[on], name, side)
     return t[..., 0][None] * ew[:, None, None] + t[..., 1][None] * er[:, None, None]
 
 
-def flank_torque_vector(fm, flanks: list[Flank], quads: dict, seat_quad: FacetQuad, x_ref: float,
-                        side: int) -> np.ndarray:
+def flank_torque_vector(
+    fm, flanks: list[Flank], quads: dict, seat_quad: FacetQuad, x_ref: float, side: int
+) -> np.ndarray:
     """Nodal forces of a torque of side·1 N·m entering through ``flanks``, balanced on the seat.
 
     quads: keyseat name -> FacetQuad of its keyseat group. Raises RuntimeError if a flank has no
@@ -206,7 +234,10 @@ def flank_torque_vector(fm, flanks: list[Flank], quads: dict, seat_quad: FacetQu
         if fl.pattern is None:
             parts = [(q, _flank_traction(q, fl, side))]
         else:
-            parts = [(q, _contact_traction(q, fl, side, False)), (seat_quad, _contact_traction(seat_quad, fl, side, True))]
+            parts = [
+                (q, _contact_traction(q, fl, side, False)),
+                (seat_quad, _contact_traction(seat_quad, fl, side, True)),
+            ]
         R = sum(resultant(qq, t, x_ref) for qq, t in parts)
         if abs(R[3]) == 0.0:
             raise RuntimeError(f"keyseat {fl.keyseat.name!r}: no flank surface in the key's bearing band")
@@ -225,13 +256,17 @@ def describe(flanks: list[Flank]) -> str:
     the key, share and length of each keyseat the hub's torque enters through."""
     parts = []
     for fl in flanks:
-        where = (f"keyseat {fl.keyseat.name} ({fl.key}, {fl.share:.0%} of the torque, over x "
-                 f"{fl.x0 * 1e3:.4g}-{fl.x1 * 1e3:.4g} mm, {(fl.x1 - fl.x0) * 1e3:.4g} mm")
+        where = (
+            f"keyseat {fl.keyseat.name} ({fl.key}, {fl.share:.0%} of the torque, over x "
+            f"{fl.x0 * 1e3:.4g}-{fl.x1 * 1e3:.4g} mm, {(fl.x1 - fl.x0) * 1e3:.4g} mm"
+        )
         if fl.pattern is None:
             parts.append(f"uniform flank: {where}; uniform pressure on the loaded flank, DIN 6892 method C)")
         else:
             sec = fl.pattern.section
             mu = "frictionless" if fl.pattern.mu == 0 else f"Coulomb friction {fl.pattern.mu:g}"
-            parts.append(f"contact: {where}; key, keyseat and hub bore in plane-strain contact, hub od "
-                         f"{sec.hub_od * 1e3:.4g} mm, {mu})")
+            parts.append(
+                f"contact: {where}; key, keyseat and hub bore in plane-strain contact, hub od "
+                f"{sec.hub_od * 1e3:.4g} mm, {mu})"
+            )
     return "; ".join(parts)

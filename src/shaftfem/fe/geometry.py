@@ -17,6 +17,7 @@ set of whole faces: the mesh has exact seat bands, and physical groups carry the
 
 Geometry lengths are SI (m) like the model.
 """
+
 from __future__ import annotations
 
 import math
@@ -59,14 +60,14 @@ def seats(model: Model) -> tuple[Seat, ...]:
     for case in model.cases.values():
         for ld in case.loads:
             if ld.name not in out:
-                out[ld.name] = Seat(ld.name, "hub", ld.x, max(0.0, ld.x - ld.width / 2),
-                                    min(L, ld.x + ld.width / 2))
+                out[ld.name] = Seat(ld.name, "hub", ld.x, max(0.0, ld.x - ld.width / 2), min(L, ld.x + ld.width / 2))
     hubs = list(out.values())
-    bearings = [Seat(s.name, "bearing", s.x, max(0.0, s.x - s.width / 2), min(L, s.x + s.width / 2))
-                for s in model.supports]
+    bearings = [
+        Seat(s.name, "bearing", s.x, max(0.0, s.x - s.width / 2), min(L, s.x + s.width / 2)) for s in model.supports
+    ]
     for s in hubs + bearings:
         if not s.x1 > s.x0:
-            raise ValueError(f"seat {s.name!r} [{s.x0*1e3:g}, {s.x1*1e3:g}] mm has no length on the shaft")
+            raise ValueError(f"seat {s.name!r} [{s.x0 * 1e3:g}, {s.x1 * 1e3:g}] mm has no length on the shaft")
     return tuple(hubs + bearings)
 
 
@@ -100,7 +101,7 @@ def gmsh_session(name: str = "shaftfem"):
     own = not gmsh.isInitialized()
     if own:
         gmsh.initialize([], readConfigFiles=False, interruptible=False)
-        interrupts.reassert()      # gmsh resets SIGTERM, SIGHUP and the crash signals to their defaults
+        interrupts.reassert()  # gmsh resets SIGTERM, SIGHUP and the crash signals to their defaults
     # gmsh's HXT sets OpenMP's process-wide thread count to its own (1); MKL, loaded
     # later, then inherits it and PARDISO factors on one core (CVT axle: 14.8 s instead
     # of 8.4 s). The limits context gives the count back on exit.
@@ -188,8 +189,10 @@ def _profile(shaft: Shaft, splits) -> list[tuple]:
             rho = s.fillet
             if R < Ra and not math.isclose(R, Ra):  # step down: fillet on this (smaller) side
                 if rho > 0:
-                    head = [("line", (s.x0, Ra), (s.x0, R + rho)),
-                            ("arc", (s.x0, R + rho), (s.x0 + rho, R + rho), (s.x0 + rho, R))]
+                    head = [
+                        ("line", (s.x0, Ra), (s.x0, R + rho)),
+                        ("arc", (s.x0, R + rho), (s.x0 + rho, R + rho), (s.x0 + rho, R)),
+                    ]
                     xa = s.x0 + rho
                 else:
                     head = [("line", (s.x0, Ra), (s.x0, R))]
@@ -199,8 +202,10 @@ def _profile(shaft: Shaft, splits) -> list[tuple]:
             rho = b.fillet
             if Rb > R and not math.isclose(R, Rb):  # step up: fillet on this (smaller) side
                 if rho > 0:
-                    pending = [("arc", (s.x1 - rho, R), (s.x1 - rho, R + rho), (s.x1, R + rho)),
-                               ("line", (s.x1, R + rho), (s.x1, Rb))]
+                    pending = [
+                        ("arc", (s.x1 - rho, R), (s.x1 - rho, R + rho), (s.x1, R + rho)),
+                        ("line", (s.x1, R + rho), (s.x1, Rb)),
+                    ]
                     xb = s.x1 - rho
                 else:
                     pending = [("line", (s.x1, R), (s.x1, Rb))]
@@ -210,7 +215,7 @@ def _profile(shaft: Shaft, splits) -> list[tuple]:
             pending = None
         curves.extend(head)
         if xb - xa <= tol:
-            raise ValueError(f"segment at {s.x0*1e3:g} mm is shorter than its shoulder fillets")
+            raise ValueError(f"segment at {s.x0 * 1e3:g} mm is shorter than its shoulder fillets")
         hline(xa, xb, R)
         if pending:
             curves.extend(pending)
@@ -227,7 +232,12 @@ def _profile(shaft: Shaft, splits) -> list[tuple]:
     # merge consecutive collinear pieces on the axis (r = 0): one edge per solid run
     out = []
     for c in curves:
-        if c[0] == "line" and out and out[-1][0] == "line" and c[1][1] == 0.0 == c[2][1] == out[-1][1][1] == out[-1][2][1]:
+        if (
+            c[0] == "line"
+            and out
+            and out[-1][0] == "line"
+            and c[1][1] == 0.0 == c[2][1] == out[-1][1][1] == out[-1][2][1]
+        ):
             out[-1] = ("line", out[-1][1], c[2])
         elif c[0] == "line" and math.dist(c[1], c[2]) <= tol:
             continue
@@ -272,8 +282,14 @@ def _stadium_prism(occ, x_a, x_b, half, y0, height, plane: str) -> tuple[int, in
         P = lambda x, w: occ.addPoint(x, y0 + w, -height / 2)  # noqa: E731
     p = [P(x_a, -half), P(x_b, -half), P(x_b + half, 0), P(x_b, half), P(x_a, half), P(x_a - half, 0)]
     ca, cb = P(x_a, 0), P(x_b, 0)
-    c = [occ.addLine(p[0], p[1]), occ.addCircleArc(p[1], cb, p[2]), occ.addCircleArc(p[2], cb, p[3]),
-         occ.addLine(p[3], p[4]), occ.addCircleArc(p[4], ca, p[5]), occ.addCircleArc(p[5], ca, p[0])]
+    c = [
+        occ.addLine(p[0], p[1]),
+        occ.addCircleArc(p[1], cb, p[2]),
+        occ.addCircleArc(p[2], cb, p[3]),
+        occ.addLine(p[3], p[4]),
+        occ.addCircleArc(p[4], ca, p[5]),
+        occ.addCircleArc(p[5], ca, p[0]),
+    ]
     face = occ.addPlaneSurface([occ.addCurveLoop(c)])
     d = (0, height, 0) if plane == "xz" else (0, 0, height)
     ex = occ.extrude([(2, face)], *d)
@@ -289,16 +305,21 @@ def _cutter(gmsh, shaft: Shaft, ks: Keyseat) -> int:
     yf = R - ks.depth
     b = ks.width
     if ks.fillet >= min(b / 2, ks.depth):
-        raise ValueError(f"keyseat {ks.name!r}: fillet {ks.fillet*1e3:g} mm must be below half the "
-                         f"width and the depth")
+        raise ValueError(
+            f"keyseat {ks.name!r}: fillet {ks.fillet * 1e3:g} mm must be below half the width and the depth"
+        )
     if ks.profile == "sled-runner":
         rc = sled_runner_cutter_radius(ks, od)
         vol, _ = _stadium_prism(occ, ks.x0, ks.x1, rc, yf + rc, b, "xy")
         occ.synchronize()
         if ks.fillet > 0:  # both side loops of the disc are the pocket's floor corners
             faces = gmsh.model.getBoundary([(3, vol)], oriented=False)
-            loops = [t for d, t in faces if gmsh.model.getType(2, t) == "Plane"
-                     and abs(abs(occ.getCenterOfMass(2, t)[2]) - b / 2) < 1e-9 + 1e-6 * b]
+            loops = [
+                t
+                for d, t in faces
+                if gmsh.model.getType(2, t) == "Plane"
+                and abs(abs(occ.getCenterOfMass(2, t)[2]) - b / 2) < 1e-9 + 1e-6 * b
+            ]
             edges = {abs(e) for f in loops for _, e in gmsh.model.getBoundary([(2, f)], oriented=False)}
             vol = occ.fillet([vol], sorted(edges), [ks.fillet], removeVolume=True)[0][1]
     elif ks.profile == "end-milled":
@@ -401,8 +422,12 @@ def _classify(gmsh, shaft: Shaft, seat_list, geo: Geometry) -> None:
             yl, zl = P[:, 1] * c + P[:, 2] * sn, -P[:, 1] * sn + P[:, 2] * c
             xa, xb = keyseat_extent(ks, 2 * Rk)
             m = 1e-3 * ks.width + tol
-            if (x.min() >= xa - m and x.max() <= xb + m and np.all(np.abs(zl) <= ks.width / 2 + m)
-                    and np.all(yl >= Rk - ks.depth - m)):
+            if (
+                x.min() >= xa - m
+                and x.max() <= xb + m
+                and np.all(np.abs(zl) <= ks.width / 2 + m)
+                and np.all(yl >= Rk - ks.depth - m)
+            ):
                 groups[KEYSEAT + ks.name].append(f)
                 if ks.fillet > 0 and 0.6 / ks.fillet < _max_curvature(gmsh, f) < 1.6 / ks.fillet:
                     groups[FILLET + ks.name].append(f)
@@ -416,8 +441,11 @@ def _classify(gmsh, shaft: Shaft, seat_list, geo: Geometry) -> None:
             if typ != "Plane" and x.min() >= xs - rho - tol and x.max() <= xs + rho + tol:
                 groups[f"{SHOULDER}{i}"].append(f)
     for name, tags in groups.items():
-        optional = name in ("bore", "ends") or name.startswith(FILLET_END) or (
-            name.startswith(FILLET) and geo.fillet_radius.get(name, 0) == 0)
+        optional = (
+            name in ("bore", "ends")
+            or name.startswith(FILLET_END)
+            or (name.startswith(FILLET) and geo.fillet_radius.get(name, 0) == 0)
+        )
         if not tags and not optional:
             raise RuntimeError(f"geometry: no face found for group {name!r}")
     geo.groups = groups

@@ -9,6 +9,7 @@ the ten nodes' coordinates, and the results of the elements sharing the node are
 The outward normal at the node is exact for the curved element: the reference normal of each
 boundary face through the node mapped by J^-T, averaged over those faces.
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -22,7 +23,7 @@ from shaftfem.model import Case
 
 # reference outward normals of the faces opposite vertex 0..3 of the unit tetrahedron
 _REF_NORMAL = np.array([[1.0, 1.0, 1.0], [-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]])
-_EDGES = ((0, 1), (1, 2), (0, 2), (0, 3), (1, 3), (2, 3))   # local nodes 4..9 (VTK tetra10)
+_EDGES = ((0, 1), (1, 2), (0, 2), (0, 3), (1, 3), (2, 3))  # local nodes 4..9 (VTK tetra10)
 # on_face[f, k]: local node k lies on the face opposite vertex f
 _ON_FACE = np.array([[k != f for k in range(4)] + [f not in e for e in _EDGES] for f in range(4)])
 
@@ -55,7 +56,7 @@ def _patch(cells: np.ndarray, targets: np.ndarray):
     faces = np.sort(np.stack([np.delete(pc[:, :4], f, axis=1) for f in range(4)], 1), axis=2)
     f3 = faces.reshape(-1, 3).astype(np.int64)
     _, inv, cnt = np.unique(face_keys(f3, cells.max() + 1), return_inverse=True, return_counts=True)
-    boundary = (cnt[inv] == 1).reshape(-1, 4)                 # [cell in patch, face]
+    boundary = (cnt[inv] == 1).reshape(-1, 4)  # [cell in patch, face]
     ci, k = np.nonzero(is_t[pc])
     return patch[ci], k, boundary[ci]
 
@@ -92,10 +93,10 @@ def normal_gradient(field: FEField, nodes) -> NormalGradient:
     # averaging over the (element, node) pairs of each node: a sparse sum
     avg = sp.csr_matrix((np.ones(row.size), (row, np.arange(row.size))), shape=(nodes.size, row.size))
     avg = sp.diags(1.0 / np.asarray(avg.sum(1)).ravel()) @ avg
-    dNk = node_reference_gradients()[k]                               # (p, a, j)
-    Jinv = inverse_3x3(np.matmul(X[cells[cell]].transpose(0, 2, 1), dNk))[0]   # J_ij = ∂x_i/∂ξ_j
-    on = (bnd & _ON_FACE[:, k].T).astype(float)                       # boundary faces through the node
-    n = np.einsum("pj,pji->pi", on @ _REF_NORMAL, Jinv)               # Σ J^-T n_ref
+    dNk = node_reference_gradients()[k]  # (p, a, j)
+    Jinv = inverse_3x3(np.matmul(X[cells[cell]].transpose(0, 2, 1), dNk))[0]  # J_ij = ∂x_i/∂ξ_j
+    on = (bnd & _ON_FACE[:, k].T).astype(float)  # boundary faces through the node
+    n = np.einsum("pj,pji->pi", on @ _REF_NORMAL, Jinv)  # Σ J^-T n_ref
     n /= np.maximum(np.linalg.norm(n, axis=1, keepdims=True), 1e-300)
     nsum = avg @ n
     norm = np.linalg.norm(nsum, axis=1)
@@ -107,8 +108,9 @@ def normal_gradient(field: FEField, nodes) -> NormalGradient:
     dn = -np.matmul(dNk, np.matmul(Jinv, normal[row][:, :, None]))[:, :, 0]
     # one sparse operator (node, field node): the pairs' normal derivatives, averaged per node;
     # each unit field is then one sparse product (no gathered (pair, 10, fields) block)
-    D = sp.csr_matrix((dn.ravel(), (np.repeat(np.arange(row.size), 10), cells[cell].ravel())),
-                      shape=(row.size, X.shape[0]))
+    D = sp.csr_matrix(
+        (dn.ravel(), (np.repeat(np.arange(row.size), 10), cells[cell].ravel())), shape=(row.size, X.shape[0])
+    )
     avgD = (avg @ D).tocsr()
     unit = {key: avgD @ u for key, u in field.unit_stress.items()}
     return NormalGradient(nodes=nodes, normal=normal, unit=unit)

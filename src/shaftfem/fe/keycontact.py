@@ -30,6 +30,7 @@ boundary per unit torque per unit length, as points (X, Y) with their traction v
 loaded flank, the keyseat floor (the tilting key bears there) and the shaft's surface beside the
 keyseat (where the hub bore pushes back).
 """
+
 from __future__ import annotations
 
 import math
@@ -44,9 +45,9 @@ from shaftfem.fe.geometry import gmsh_session
 
 SHAFT, KEY, HUB = 0, 1, 2
 BODY_NAMES = ("shaft", "key", "hub")
-PENALTY = 1e3            # k = PENALTY·E/h at an interface edge of length h
-MAX_ITERATIONS = 80      # active-set steps (the sets settle in 5-20)
-SPRING = 1e-12           # grounding springs on the key and the hub (× the stiffness's mean diagonal): only an
+PENALTY = 1e3  # k = PENALTY·E/h at an interface edge of length h
+MAX_ITERATIONS = 80  # active-set steps (the sets settle in 5-20)
+SPRING = 1e-12  # grounding springs on the key and the hub (× the stiffness's mean diagonal): only an
 #                          open state's rigid motion needs them; they take about 1e-7 of the torque
 
 
@@ -70,7 +71,7 @@ class KeySection:
     nu_key: float = 0.29
     E_hub: float = 207e9
     nu_hub: float = 0.29
-    chamfer: float | None = None      # None: the fillet's radius (the key just clears the fillet)
+    chamfer: float | None = None  # None: the fillet's radius (the key just clears the fillet)
 
     @property
     def c(self) -> float:
@@ -122,8 +123,14 @@ def _pocket(occ, sec: KeySection):
     pts = [(-b, top), (-b, yf + r), (-b + r, yf), (b - r, yf), (b, yf + r), (b, top)]
     p = [occ.addPoint(x, y, 0) for x, y in pts]
     c1, c2 = occ.addPoint(-b + r, yf + r, 0), occ.addPoint(b - r, yf + r, 0)
-    curves = [occ.addLine(p[0], p[1]), occ.addCircleArc(p[1], c1, p[2]), occ.addLine(p[2], p[3]),
-              occ.addCircleArc(p[3], c2, p[4]), occ.addLine(p[4], p[5]), occ.addLine(p[5], p[0])]
+    curves = [
+        occ.addLine(p[0], p[1]),
+        occ.addCircleArc(p[1], c1, p[2]),
+        occ.addLine(p[2], p[3]),
+        occ.addCircleArc(p[3], c2, p[4]),
+        occ.addLine(p[4], p[5]),
+        occ.addLine(p[5], p[0]),
+    ]
     return occ.addPlaneSurface([occ.addCurveLoop(curves)])
 
 
@@ -145,10 +152,27 @@ def _geometry(gmsh, sec: KeySection) -> dict:
         ring = occ.cut(ring, [(2, occ.addDisk(0, 0, 0, Ri, Ri))])[0]
     shaft = occ.cut(ring, [(2, _pocket(occ, sec))])[0]
     y0, y1 = sec.floor, sec.floor + sec.height
-    key = [(2, _polygon(occ, [(-b + c, y0), (b - c, y0), (b, y0 + c), (b, y1 - c), (b - c, y1), (-b + c, y1),
-                              (-b, y1 - c), (-b, y0 + c)]))]
-    way = _polygon(occ, [(-b, R - sec.depth / 2), (b, R - sec.depth / 2), (b, R + sec.hub_depth),
-                         (-b, R + sec.hub_depth)])
+    key = [
+        (
+            2,
+            _polygon(
+                occ,
+                [
+                    (-b + c, y0),
+                    (b - c, y0),
+                    (b, y0 + c),
+                    (b, y1 - c),
+                    (b - c, y1),
+                    (-b + c, y1),
+                    (-b, y1 - c),
+                    (-b, y0 + c),
+                ],
+            ),
+        )
+    ]
+    way = _polygon(
+        occ, [(-b, R - sec.depth / 2), (b, R - sec.depth / 2), (b, R + sec.hub_depth), (-b, R + sec.hub_depth)]
+    )
     hub = occ.cut(occ.cut([(2, occ.addDisk(0, 0, 0, Rh, Rh))], [(2, occ.addDisk(0, 0, 0, R, R))])[0], [(2, way)])[0]
     _, mapping = occ.fragment(shaft + key + hub, [])
     occ.synchronize()
@@ -255,8 +279,9 @@ def _split(sec: KeySection, X, tri, body, curves, h_fillet) -> Section2D:
         if SHAFT in bodies:
             name = _shaft_curve(sec, X[e[len(e) // 2, 2]])
             shaft_edges.setdefault(name, []).append(new[SHAFT][e])
-    return Section2D(sec, np.vstack(nodes), tris, body, interfaces,
-                     {k: np.vstack(v) for k, v in shaft_edges.items()}, h_fillet)
+    return Section2D(
+        sec, np.vstack(nodes), tris, body, interfaces, {k: np.vstack(v) for k, v in shaft_edges.items()}, h_fillet
+    )
 
 
 def _shaft_curve(sec: KeySection, pt: np.ndarray) -> str:
@@ -328,12 +353,12 @@ def _materials(m: Section2D):
 def _B(m: Section2D, xi, eta):
     """Strain-displacement (nt, nq, 3, 12) and Jacobian determinants (nt, nq) at reference points."""
     N, dN = tri_p2(xi, eta)
-    Xe = m.nodes[m.tris]                                    # (nt, 6, 2)
-    J = np.einsum("tia,idq->tqad", Xe, dN)                  # dx_a/dξ_d
+    Xe = m.nodes[m.tris]  # (nt, 6, 2)
+    J = np.einsum("tia,idq->tqad", Xe, dN)  # dx_a/dξ_d
     det = J[..., 0, 0] * J[..., 1, 1] - J[..., 0, 1] * J[..., 1, 0]
     inv = np.stack([np.stack([J[..., 1, 1], -J[..., 0, 1]], -1), np.stack([-J[..., 1, 0], J[..., 0, 0]], -1)], -2)
-    inv /= det[..., None, None]                             # dξ_d/dx_a: (nt, nq, d, a)
-    G = np.einsum("idq,tqda->tqia", dN, inv)                # dN_i/dx_a (nt, nq, 6, 2)
+    inv /= det[..., None, None]  # dξ_d/dx_a: (nt, nq, d, a)
+    G = np.einsum("idq,tqda->tqia", dN, inv)  # dN_i/dx_a (nt, nq, 6, 2)
     B = np.zeros(G.shape[:2] + (3, 12))
     B[..., 0, 0::2] = G[..., 0]
     B[..., 1, 1::2] = G[..., 1]
@@ -384,11 +409,11 @@ def nodal_stress(m: Section2D, u: np.ndarray) -> np.ndarray:
     """(n, 4) σxx, σyy, σxy, σzz at the nodes (plane strain), each element's value at its own nodes
     averaged over the elements of the node's body."""
     ref = np.array([[0, 0], [1, 0], [0, 1], [0.5, 0], [0.5, 0.5], [0, 0.5]], float)
-    B, _, _ = _B(m, ref[:, 0], ref[:, 1])                   # (nt, 6 nodes, 3, 12)
+    B, _, _ = _B(m, ref[:, 0], ref[:, 1])  # (nt, 6 nodes, 3, 12)
     E, nu = _materials(m)
     eps = np.einsum("tqsj,tj->tqs", B, u[_dofs(m)])
     sig = np.einsum("tsr,tqr->tqs", _dmat(E, nu), eps)
-    szz = (nu[:, None] * (sig[..., 0] + sig[..., 1]))
+    szz = nu[:, None] * (sig[..., 0] + sig[..., 1])
     out = np.zeros((m.n, 4))
     cnt = np.zeros(m.n)
     vals = np.concatenate([sig[..., [0, 1, 2]], szz[..., None]], -1)
@@ -422,15 +447,16 @@ class ContactPoints:
 
 
 def _edge_p2(s):
-    return np.array([(1 - s) * (1 - 2 * s), s * (2 * s - 1), 4 * s * (1 - s)]), \
-        np.array([4 * s - 3, 4 * s - 1, 4 - 8 * s])
+    return np.array([(1 - s) * (1 - 2 * s), s * (2 * s - 1), 4 * s * (1 - s)]), np.array(
+        [4 * s - 3, 4 * s - 1, 4 - 8 * s]
+    )
 
 
 def contact_points(m: Section2D, n_gauss: int = 4) -> ContactPoints:
     """The interfaces' Gauss points and their gap and slip operators."""
     g, wg = np.polynomial.legendre.leggauss(n_gauss)
     s, wg = (g + 1) / 2, wg / 2
-    N, dN = _edge_p2(s)                                     # (3, q)
+    N, dN = _edge_p2(s)  # (3, q)
     cen = {}
     for bd in (SHAFT, KEY, HUB):
         t = m.tris[m.body == bd]
@@ -442,7 +468,7 @@ def contact_points(m: Section2D, n_gauss: int = 4) -> ContactPoints:
     Ecol = {SHAFT: m.sec.E, KEY: m.sec.E_key, HUB: m.sec.E_hub}
     for itf in m.interfaces:
         ea, eb = itf.edges_a, itf.edges_b
-        Xe = m.nodes[ea]                                    # (ne, 3, 2)
+        Xe = m.nodes[ea]  # (ne, 3, 2)
         x = np.einsum("iq,eia->eqa", N, Xe)
         tg = np.einsum("iq,eia->eqa", dN, Xe)
         L = np.linalg.norm(tg, axis=-1)
@@ -450,7 +476,7 @@ def contact_points(m: Section2D, n_gauss: int = 4) -> ContactPoints:
         c = np.array([cen[(min(e[0], e[1]), max(e[0], e[1]))] for e in ea])
         flip = np.sign(np.einsum("eqa,ea->eq", nrm, x.mean(1) - c))[..., None]
         nrm = nrm * np.where(flip == 0, 1, flip)
-        h = L.mean(1) * 1.0                                 # |dx/ds| over s in [0, 1]: the edge's length
+        h = L.mean(1) * 1.0  # |dx/ds| over s in [0, 1]: the edge's length
         ne, nq = x.shape[:2]
         q = q0 + np.arange(ne * nq).reshape(ne, nq)
         q0 += ne * nq
@@ -458,9 +484,14 @@ def contact_points(m: Section2D, n_gauss: int = 4) -> ContactPoints:
         for vec, rows in ((nrm, rows_G), (tau, rows_T)):
             for side, edges in ((+1.0, eb), (-1.0, ea)):
                 for comp in (0, 1):
-                    v = side * N[None, :, :] * vec[:, None, :, comp]        # (ne, 3, q)
-                    rows.append((np.broadcast_to(q[:, None, :], v.shape).ravel(),
-                                 np.broadcast_to(2 * edges[:, :, None] + comp, v.shape).ravel(), v.ravel()))
+                    v = side * N[None, :, :] * vec[:, None, :, comp]  # (ne, 3, q)
+                    rows.append(
+                        (
+                            np.broadcast_to(q[:, None, :], v.shape).ravel(),
+                            np.broadcast_to(2 * edges[:, :, None] + comp, v.shape).ravel(),
+                            v.ravel(),
+                        )
+                    )
         W.append((L * wg).ravel())
         Xs.append(x.reshape(-1, 2))
         Ns.append(nrm.reshape(-1, 2))
@@ -472,8 +503,16 @@ def contact_points(m: Section2D, n_gauss: int = 4) -> ContactPoints:
         r, c_, v = (np.concatenate(z) for z in zip(*rows))
         return sp.csr_matrix((v, (r, c_)), shape=(q0, 2 * m.n))
 
-    return ContactPoints(build(rows_G), build(rows_T), np.concatenate(W), np.vstack(Xs), np.vstack(Ns),
-                         np.concatenate(K), np.concatenate(A), np.concatenate(Bd))
+    return ContactPoints(
+        build(rows_G),
+        build(rows_T),
+        np.concatenate(W),
+        np.vstack(Xs),
+        np.vstack(Ns),
+        np.concatenate(K),
+        np.concatenate(A),
+        np.concatenate(Bd),
+    )
 
 
 @dataclass
@@ -513,8 +552,14 @@ def _law(cp: ContactPoints, g: np.ndarray, s: np.ndarray, mu: float):
     return p, tau, closed, stick & (mu > 0)
 
 
-def solve(m: Section2D, f: np.ndarray, mu: float = 0.0, K: sp.csr_matrix | None = None,
-          cp: ContactPoints | None = None, tol: float = 1e-10) -> ContactSolution:
+def solve(
+    m: Section2D,
+    f: np.ndarray,
+    mu: float = 0.0,
+    K: sp.csr_matrix | None = None,
+    cp: ContactPoints | None = None,
+    tol: float = 1e-10,
+) -> ContactSolution:
     """Unilateral contact with Coulomb friction μ under the loads f (2n,): semi-smooth Newton on the
     piecewise-linear penalty law (:func:`_law`) from the bonded state, each step one sparse LU
     (SuperLU, symmetric minimum degree ordering). Full steps (an active-set iteration: exact once
@@ -552,11 +597,12 @@ def solve(m: Section2D, f: np.ndarray, mu: float = 0.0, K: sp.csr_matrix | None 
             # τ = −μ·p·sign(s), p = −k·g on a slipping point: dτ/du = μ·k·sign(s)·G
             J = J + T.T @ sp.diags(wk * stick) @ T - mu * (T.T @ sp.diags(wk * slip * sgn) @ G)
         sym = not (mu > 0 and slip.any())
-        lu = spla.splu(J.tocsc(), permc_spec="MMD_AT_PLUS_A",
-                       options=dict(DiagPivotThresh=0.0 if sym else 1.0, SymmetricMode=sym))
+        lu = spla.splu(
+            J.tocsc(), permc_spec="MMD_AT_PLUS_A", options=dict(DiagPivotThresh=0.0 if sym else 1.0, SymmetricMode=sym)
+        )
         du = -lu.solve(r)
         n0 = np.linalg.norm(r)
-        for alpha in ((1.0, 0.5, 0.25, 0.125, 0.0625, 0.03125) if search else (1.0,)):
+        for alpha in (1.0, 0.5, 0.25, 0.125, 0.0625, 0.03125) if search else (1.0,):
             r_new, g, s, new_closed, new_stick = residual(u + alpha * du)
             if np.linalg.norm(r_new) < n0:
                 break
@@ -572,8 +618,10 @@ def solve(m: Section2D, f: np.ndarray, mu: float = 0.0, K: sp.csr_matrix | None 
         state = hash((closed.tobytes(), stick.tobytes(), (sgn * (closed & ~stick)).tobytes()))
         search = search or state in seen
         seen.add(state)
-    raise RuntimeError(f"key contact: Newton did not converge in {MAX_ITERATIONS} steps "
-                       f"(set changes per step {hist[-5:]}, residual {np.linalg.norm(r) / scale:.2e} of the load)")
+    raise RuntimeError(
+        f"key contact: Newton did not converge in {MAX_ITERATIONS} steps "
+        f"(set changes per step {hist[-5:]}, residual {np.linalg.norm(r) / scale:.2e} of the load)"
+    )
 
 
 def fillet_peak(m: Section2D, u: np.ndarray, side: int = +1) -> tuple[float, np.ndarray]:
@@ -598,8 +646,9 @@ def solve_shaft(m: Section2D, f: np.ndarray, K: sp.csr_matrix | None = None) -> 
     K = stiffness(m) if K is None else K
     d = np.setdiff1d(shaft_dofs(m), _pins(m))
     u = np.zeros(2 * m.n)
-    u[d] = spla.splu(K[d][:, d].tocsc(), permc_spec="MMD_AT_PLUS_A",
-                     options=dict(DiagPivotThresh=0.0, SymmetricMode=True)).solve(f[d])
+    u[d] = spla.splu(
+        K[d][:, d].tocsc(), permc_spec="MMD_AT_PLUS_A", options=dict(DiagPivotThresh=0.0, SymmetricMode=True)
+    ).solve(f[d])
     return u
 
 
@@ -650,7 +699,7 @@ def balancing_load(m: Section2D, force: np.ndarray) -> np.ndarray:
     pressure (fe.flank)."""
     A = np.zeros((2, 2))
     for j, comp in enumerate((0, 1)):
-        _, F = _moment(m, ["outer"], lambda x, n, c=comp: n * n[..., c:c + 1])
+        _, F = _moment(m, ["outer"], lambda x, n, c=comp: n * n[..., c : c + 1])
         A[:, j] = F
     a, b = np.linalg.solve(A, force)
     return traction_load(m, ["outer"], lambda x, n: n * (a * n[..., 0:1] + b * n[..., 1:2]))
@@ -660,8 +709,10 @@ def uniform_flank_load(m: Section2D, t: float = 1.0) -> np.ndarray:
     """The uniform-flank key load of torque t (N·m per m) on the shaft: uniform pressure on the flank at
     +b/2 from its fillet to the surface (fe.flank's model), its force balanced by a radial pressure
     on the outer surface (balancing_load), the torque by the shaft's body force."""
+
     def unit(x, n):
-        return -n * np.ones_like(x[..., :1])                # pressure: traction −p·n, p = 1
+        return -n * np.ones_like(x[..., :1])  # pressure: traction −p·n, p = 1
+
     M, F = _moment(m, ["flank+"], unit)
     p0 = t / M
     f = p0 * traction_load(m, ["flank+"], unit)
@@ -721,9 +772,10 @@ def _along(curve: str):
 CONTACT_CURVES = ("flank+", "flank-", "floor", "outer")
 
 
-PATTERN_H_FILLET = 0.5   # the pattern's mesh at the fillets, × the fillet's radius (tests/test_keycontact.py:
-#                          the pattern of this mesh reproduces the converged contact peak within 3 % frictionless, 6 % μ 0.15)
-_PATTERNS: dict = {}     # (section, μ, h_fillet) -> ContactPattern: a model's hubs of one section share it
+PATTERN_H_FILLET = 0.5  # the pattern's mesh at the fillets, × the fillet's radius (tests/test_keycontact.py:
+#                          the pattern of this mesh reproduces the converged contact peak within 3 %
+#                          frictionless, 6 % μ 0.15)
+_PATTERNS: dict = {}  # (section, μ, h_fillet) -> ContactPattern: a model's hubs of one section share it
 
 
 def _key(sec: KeySection, mu: float, h_fillet: float | None):
@@ -770,7 +822,7 @@ def _pattern(m: Section2D, mu: float) -> ContactPattern:
     cp = sol.cp
     on = (cp.a == SHAFT) | (cp.b == SHAFT)
     tau_dir = np.stack([-cp.n[:, 1], cp.n[:, 0]], -1)
-    t_b = sol.p[:, None] * cp.n + sol.tau[:, None] * tau_dir        # on body b
+    t_b = sol.p[:, None] * cp.n + sol.tau[:, None] * tau_dir  # on body b
     t_shaft = np.where((cp.a == SHAFT)[:, None], -t_b, t_b)
     curve = np.array([_shaft_curve(sec, x) for x in cp.x[on]])
     peak, _ = fillet_peak(m, sol.u, +1)
@@ -783,6 +835,7 @@ def pattern_load(m: Section2D, pat: ContactPattern, t: float = 1.0) -> np.ndarra
     f = np.zeros(2 * m.n)
     for curve in CONTACT_CURVES:
         if curve in m.shaft_edges:
-            f += t * traction_load(m, [curve], lambda x, n, c=curve: pat.traction(x[..., 0].ravel(), x[..., 1].ravel(), c)
-                                   .reshape(x.shape))
+            f += t * traction_load(
+                m, [curve], lambda x, n, c=curve: pat.traction(x[..., 0].ravel(), x[..., 1].ravel(), c).reshape(x.shape)
+            )
     return f + torque_body_force(m, SHAFT, -t)

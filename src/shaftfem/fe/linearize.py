@@ -17,15 +17,17 @@ hoop direction for a line in a cross-section). The integrals are composite 3-poi
 rules over ``N_SEGMENTS`` equal parts of the line, of the recovered nodal stress (the field every
 FE peak of shaftfem reads) interpolated by the P2 shape functions of the element each point lies in
 (located on the curved element by Newton, :func:`locate`). On a Lamé tube the averaged nodal
-field's integrals beat the elements' own stresses C·sym(∇u) at every mesh tried (bending 0.5 % against 1.0 % at eight
-elements through the wall), as nodal averaging recovers the curvature the linear element stress lacks. Everything is linear in the field, so a line set is a pair
-of sparse operators (:class:`LineOperator`) applied to any nodal stress field at the cost of a product.
+field's integrals beat the elements' own stresses C·sym(∇u) at every mesh tried (bending 0.5 %
+against 1.0 % at eight elements through the wall), as nodal averaging recovers the curvature the
+linear element stress lacks. Everything is linear in the field, so a line set is a pair of sparse
+operators (:class:`LineOperator`) applied to any nodal stress field at the cost of a product.
 
 Keyseat lines (:func:`keyseat_lines`): at stations along the keyseat's straight part, from the
 keyseat floor's centre and from points around each floor fillet (every 22.5° from the floor to
 the flank) straight to the nearest point of the bore (radially), the shortest line through the
 wall there; the line's t is the local ligament.
 """
+
 from __future__ import annotations
 
 import math
@@ -35,11 +37,11 @@ import numpy as np
 import scipy.sparse as sp
 from scipy.spatial import cKDTree
 
-N_SEGMENTS = 16          # composite Gauss-Legendre: 16 parts x 3 points through the wall
-FILLET_ANGLES_DEG = (0.0, 22.5, 45.0, 67.5, 90.0)   # around each floor fillet, from the floor to the flank
-N_STATIONS = 9           # axial stations along a keyseat's straight part
-_EDGES = ((0, 1), (1, 2), (0, 2), (0, 3), (1, 3), (2, 3))   # P2 nodes 4..9 (VTK tetra10 = scikit-fem)
-_VOIGT = ((0, 0), (1, 1), (2, 2), (0, 1), (1, 2), (0, 2))   # xx, yy, zz, xy, yz, xz
+N_SEGMENTS = 16  # composite Gauss-Legendre: 16 parts x 3 points through the wall
+FILLET_ANGLES_DEG = (0.0, 22.5, 45.0, 67.5, 90.0)  # around each floor fillet, from the floor to the flank
+N_STATIONS = 9  # axial stations along a keyseat's straight part
+_EDGES = ((0, 1), (1, 2), (0, 2), (0, 3), (1, 3), (2, 3))  # P2 nodes 4..9 (VTK tetra10 = scikit-fem)
+_VOIGT = ((0, 0), (1, 1), (2, 2), (0, 1), (1, 2), (0, 2))  # xx, yy, zz, xy, yz, xz
 
 
 @dataclass(frozen=True)
@@ -64,7 +66,7 @@ class Line:
         """(3, 3) rows e_n (along the line), e_t = e_n × e_x, e_x (the axis made normal to e_n)."""
         n = np.subtract(self.end, self.start) / self.t
         ex = np.array([1.0, 0.0, 0.0]) - n[0] * n
-        if np.linalg.norm(ex) < 1e-9:          # a line along the axis: any normal will do
+        if np.linalg.norm(ex) < 1e-9:  # a line along the axis: any normal will do
             ex = np.array([0.0, 1.0, 0.0]) - n[1] * n
         ex /= np.linalg.norm(ex)
         return np.array([n, np.cross(n, ex), ex])
@@ -83,11 +85,12 @@ def keyseat_lines(shaft, ks, xs=None) -> list[Line]:
         xs = np.linspace(a, b, N_STATIONS)
     pts = [(0.0, yf, "floor centre")]
     for side in (+1, -1):
-        cz, cy = side * (half - r), yf + r            # the fillet's centre (w, radial) in the keyseat's frame
+        cz, cy = side * (half - r), yf + r  # the fillet's centre (w, radial) in the keyseat's frame
         for phi in FILLET_ANGLES_DEG:
             p = math.radians(phi)
-            pts.append((cz + side * r * math.sin(p), cy - r * math.cos(p),
-                        f"fillet {'+' if side > 0 else '-'}b/2 {phi:g}°"))
+            pts.append(
+                (cz + side * r * math.sin(p), cy - r * math.cos(p), f"fillet {'+' if side > 0 else '-'}b/2 {phi:g}°")
+            )
     c, s = math.cos(ks.angle), math.sin(ks.angle)
     out = []
     for x in xs:
@@ -132,7 +135,7 @@ def locate(nodes: np.ndarray, cells: np.ndarray, points: np.ndarray, k: int = 12
     >>> int(e[0]), xi.round(6).tolist()
     (0, [[0.25, 0.25, 0.25]])
     """
-    V = nodes[cells[:, :4]]                                  # (nel, 4, 3)
+    V = nodes[cells[:, :4]]  # (nel, 4, 3)
     lo, hi = points.min(0) - 1e-3, points.max(0) + 1e-3
     near = np.nonzero(np.all((V.max(1) >= lo) & (V.min(1) <= hi), axis=1))[0]
     Vn = V[near]
@@ -141,13 +144,13 @@ def locate(nodes: np.ndarray, cells: np.ndarray, points: np.ndarray, k: int = 12
     outside = np.minimum(1.0 - xi[:, 0].sum(-1), xi[:, 0].min(-1)) < -1e-9
     if outside.any() and len(near) > k:
         top[outside], xi[outside] = _candidates(Vn, tree, points[outside], min(4 * k, len(near)))
-    cells_top = near[top]                                    # (n, 3)
-    X = nodes[cells[cells_top]]                              # (n, 3, 10, 3)
-    Xt = np.swapaxes(X, -1, -2)                              # (n, 3, 3, 10)
+    cells_top = near[top]  # (n, 3)
+    X = nodes[cells[cells_top]]  # (n, 3, 10, 3)
+    Xt = np.swapaxes(X, -1, -2)  # (n, 3, 3, 10)
     for _ in range(newton):
         N, dN = _p2(xi.reshape(-1, 3))
         N, dN = N.reshape(xi.shape[:2] + (10, 1)), dN.reshape(xi.shape[:2] + (10, 3))
-        r = (Xt @ N)[..., 0] - points[:, None]              # X(ξ) − p
+        r = (Xt @ N)[..., 0] - points[:, None]  # X(ξ) − p
         xi = xi - np.linalg.solve(Xt @ dN, r[..., None])[..., 0]
     depth = np.minimum(1.0 - xi.sum(-1), xi.min(-1))
     best = np.argmax(depth, axis=1)
@@ -160,9 +163,9 @@ def _candidates(Vn, tree, points, k):
     (straight vertex tetrahedra), and the points' reference coordinates in them (n, 3, 3)."""
     _, cand = tree.query(points, k)
     cand = np.asarray(cand).reshape(len(points), k)
-    A = Vn[cand]                                             # (n, k, 4, 3)
+    A = Vn[cand]  # (n, k, 4, 3)
     T = np.stack([A[:, :, 1] - A[:, :, 0], A[:, :, 2] - A[:, :, 0], A[:, :, 3] - A[:, :, 0]], axis=-1)
-    lam = np.linalg.solve(T, (points[:, None, :] - A[:, :, 0])[..., None])[..., 0]     # (n, k, 3)
+    lam = np.linalg.solve(T, (points[:, None, :] - A[:, :, 0])[..., None])[..., 0]  # (n, k, 3)
     depth = np.minimum(1.0 - lam.sum(-1), lam.min(-1))
     top = np.argsort(-depth, axis=1)[:, :3]
     i = np.arange(len(points))[:, None]
@@ -237,11 +240,11 @@ class LineOperator:
     lines: list
     membrane: sp.csr_matrix
     bending: sp.csr_matrix
-    inner: sp.csr_matrix        # total at s = 0
-    outer: sp.csr_matrix        # total at s = t
+    inner: sp.csr_matrix  # total at s = 0
+    outer: sp.csr_matrix  # total at s = t
     samples: sp.csr_matrix
     s: np.ndarray
-    frames: np.ndarray          # (n lines, 3, 3)
+    frames: np.ndarray  # (n lines, 3, 3)
 
     def _of(self, Op: sp.csr_matrix, S: np.ndarray, n_pts: int = 1) -> np.ndarray:
         """(n lines, n_pts, [k,] 6) in the lines' frames of Op applied to S (N, 6) or (N, k, 6)."""
@@ -270,13 +273,21 @@ def line_operator(nodes: np.ndarray, cells: np.ndarray, lines: list, n_seg: int 
     pts = P0[:, None] + (P1 - P0)[:, None] * np.concatenate([s, ends])[None, :, None]
     n_l, n_p, ns = len(lines), len(s) + 2, len(s)
     interp = interpolation(nodes, cells, pts.reshape(-1, 3))
-    at = lambda k: interp[np.arange(n_l) * n_p + k]            # noqa: E731 - the k-th point of every line
+    at = lambda k: interp[np.arange(n_l) * n_p + k]  # noqa: E731 - the k-th point of every line
     samp = interp[(np.arange(n_l)[:, None] * n_p + np.arange(ns)[None, :]).ravel()]
     # membrane = Σ w_g σ(s_g) ; bending = 6 Σ w_g (1/2 − s_g) σ(s_g)   (s a fraction of t)
     wm = sp.kron(sp.eye(n_l), sp.csr_matrix(w[None, :]))
     wb = sp.kron(sp.eye(n_l), sp.csr_matrix((6.0 * w * (0.5 - s))[None, :]))
-    return LineOperator(list(lines), (wm @ samp).tocsr(), (wb @ samp).tocsr(), at(ns).tocsr(), at(ns + 1).tocsr(),
-                        samp.tocsr(), s, np.array([ln.frame() for ln in lines]))
+    return LineOperator(
+        list(lines),
+        (wm @ samp).tocsr(),
+        (wb @ samp).tocsr(),
+        at(ns).tocsr(),
+        at(ns + 1).tocsr(),
+        samp.tocsr(),
+        s,
+        np.array([ln.frame() for ln in lines]),
+    )
 
 
 def von_mises_voigt(v: np.ndarray) -> np.ndarray:

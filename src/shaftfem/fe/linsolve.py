@@ -1,5 +1,6 @@
 """Linear solvers: PARDISO (SPD, upper triangle) or pyamg smoothed aggregation inside CG,
 with the support constraints eliminated through the rigid-body modes."""
+
 from __future__ import annotations
 
 import ctypes
@@ -76,12 +77,18 @@ class _Pardiso:
 
     name = "pardiso (MKL, SPD, upper triangle, 3x3 blocks)"
     IPARM = {1: 1, 2: 3, 8: 0, 10: 8, 18: -1, 24: 1, 35: 1, 37: 3}
-    ERRORS = {-1: "input inconsistent", -2: "not enough memory", -3: "reordering problem",
-              -4: "zero pivot", -7: "diagonal matrix is singular", -8: "32-bit integer overflow",
-              -9: "not enough memory for out-of-core", -11: "read/write problem with the OOC data file"}
+    ERRORS = {
+        -1: "input inconsistent",
+        -2: "not enough memory",
+        -3: "reordering problem",
+        -4: "zero pivot",
+        -7: "diagonal matrix is singular",
+        -8: "32-bit integer overflow",
+        -9: "not enough memory for out-of-core",
+        -11: "read/write problem with the OOC data file",
+    }
 
-    def __init__(self, blocks: tuple, memory_limit: float | None = None, factor: bool = True,
-                 single: bool = False):
+    def __init__(self, blocks: tuple, memory_limit: float | None = None, factor: bool = True, single: bool = False):
         import ctypes
 
         self._c = ctypes
@@ -89,8 +96,24 @@ class _Pardiso:
         self._fn = lib.pardiso
         P = ctypes.POINTER
         i32 = P(ctypes.c_int32)
-        self._fn.argtypes = [P(ctypes.c_int64), i32, i32, i32, i32, i32, ctypes.c_void_p, i32, i32, i32,
-                             i32, i32, i32, ctypes.c_void_p, ctypes.c_void_p, i32]
+        self._fn.argtypes = [
+            P(ctypes.c_int64),
+            i32,
+            i32,
+            i32,
+            i32,
+            i32,
+            ctypes.c_void_p,
+            i32,
+            i32,
+            i32,
+            i32,
+            i32,
+            i32,
+            ctypes.c_void_p,
+            ctypes.c_void_p,
+            i32,
+        ]
         self._fn.restype = None
         self.data, self.indptr, self.indices = blocks
         self.n = 3 * (len(self.indptr) - 1)
@@ -99,13 +122,13 @@ class _Pardiso:
         for k, v in self.IPARM.items():
             self.iparm[k - 1] = v
         self.single = single
-        if single:     # iparm(28) = 1: the factor and every array PARDISO reads in float32
+        if single:  # iparm(28) = 1: the factor and every array PARDISO reads in float32
             self.iparm[27] = 1
             self.name = "pardiso (MKL, SPD, upper triangle, 3x3 blocks, single precision + refinement)"
-        self._a = None             # the values PARDISO factors (float32 copy of data when single)
-        self.refinement: list[int] = []   # refinement steps per solve (single)
+        self._a = None  # the values PARDISO factors (float32 copy of data when single)
+        self.refinement: list[int] = []  # refinement steps per solve (single)
         self.perm = np.zeros(len(self.indptr) - 1, dtype=np.int32)
-        self._released = None      # memory_bytes once freed (the release clears iparm)
+        self._released = None  # memory_bytes once freed (the release clears iparm)
         t0 = time.perf_counter()
         # ordering and symbolic analysis: the pattern only (SPD, no scaling or matching: the
         # values are not read, so they may still be being computed)
@@ -114,8 +137,7 @@ class _Pardiso:
         if memory_limit is not None and self.memory_bytes > memory_limit:
             need = self.memory_bytes
             self.free()
-            raise PardisoTooLarge(f"PARDISO's factor needs {need / 1e9:.1f} GB, "
-                                  f"{memory_limit / 1e9:.1f} GB available")
+            raise PardisoTooLarge(f"PARDISO's factor needs {need / 1e9:.1f} GB, {memory_limit / 1e9:.1f} GB available")
         if factor:
             self.factor()
 
@@ -143,20 +165,34 @@ class _Pardiso:
         err = c.c_int32(0)
         ints = [c.c_int32(v) for v in (1, 1, 2, phase, len(self.perm), nrhs, 0)]
 
-        def call():   # a closure: whatever MKL reads (this solver's arrays, b, x) lives as long as it
-            self._fn(self.pt.ctypes.data_as(c.POINTER(c.c_int64)), c.byref(ints[0]), c.byref(ints[1]),
-                     c.byref(ints[2]), c.byref(ints[3]), c.byref(ints[4]),
-                     (self.data if self._a is None else self._a).ctypes.data, self.indptr.ctypes.data_as(i32), self.indices.ctypes.data_as(i32),
-                     self.perm.ctypes.data_as(i32), c.byref(ints[5]), self.iparm.ctypes.data_as(i32),
-                     c.byref(ints[6]), b.ctypes.data, x.ctypes.data, c.byref(err))
+        def call():  # a closure: whatever MKL reads (this solver's arrays, b, x) lives as long as it
+            self._fn(
+                self.pt.ctypes.data_as(c.POINTER(c.c_int64)),
+                c.byref(ints[0]),
+                c.byref(ints[1]),
+                c.byref(ints[2]),
+                c.byref(ints[3]),
+                c.byref(ints[4]),
+                (self.data if self._a is None else self._a).ctypes.data,
+                self.indptr.ctypes.data_as(i32),
+                self.indices.ctypes.data_as(i32),
+                self.perm.ctypes.data_as(i32),
+                c.byref(ints[5]),
+                self.iparm.ctypes.data_as(i32),
+                c.byref(ints[6]),
+                b.ctypes.data,
+                x.ctypes.data,
+                c.byref(err),
+            )
 
         # the factorisation and the solves take seconds inside MKL: run where a signal still
         # stops the command (model.interrupts.blocking, which keeps ``call`` and so the arrays
         # alive if it leaves it running; a plain call outside the command line)
         interrupts.blocking(call)
         if err.value != 0:
-            raise RuntimeError(f"PARDISO phase {phase} failed: error {err.value} "
-                               f"({self.ERRORS.get(err.value, 'see the MKL manual')})")
+            raise RuntimeError(
+                f"PARDISO phase {phase} failed: error {err.value} ({self.ERRORS.get(err.value, 'see the MKL manual')})"
+            )
 
     def solve(self, B):
         if self.single:
@@ -184,7 +220,7 @@ class _Pardiso:
         nn = len(self.indptr) - 1
         diag = np.repeat(np.arange(nn), np.diff(self.indptr)) == self.indices
         D = sp.bsr_matrix((self.data[diag], np.arange(nn), np.arange(nn + 1)), shape=K.shape)
-        Kt = K.T                   # K = U + Uᵀ − D (the diagonal blocks are stored whole, once)
+        Kt = K.T  # K = U + Uᵀ − D (the diagonal blocks are stored whole, once)
         X = self._substitute(B, np.float32).astype(np.float64, order="F")
         bn = np.maximum(np.linalg.norm(B, axis=0), 1e-300)
         for step in range(self.REFINE_MAX + 1):
@@ -196,8 +232,10 @@ class _Pardiso:
             if step == self.REFINE_MAX:
                 break
             X += self._substitute(Rm, np.float32)
-        raise RuntimeError(f"single-precision PARDISO: refinement left a relative residual of "
-                           f"{rel.max():.1e} after {self.REFINE_MAX} steps (use the double factor)")
+        raise RuntimeError(
+            f"single-precision PARDISO: refinement left a relative residual of "
+            f"{rel.max():.1e} after {self.REFINE_MAX} steps (use the double factor)"
+        )
 
     def free(self):
         """Release PARDISO's memory (once: later calls do nothing; never under a factorisation
@@ -218,8 +256,7 @@ class Analysis:
     def __init__(self, data, indptr, indices, memory_limit: float | None = None):
         self.blocks = (data, indptr, indices)
         self._out = None
-        self._thread = threading.Thread(target=self._run, args=(memory_limit,), name="pardiso-analysis",
-                                        daemon=True)
+        self._thread = threading.Thread(target=self._run, args=(memory_limit,), name="pardiso-analysis", daemon=True)
         self._thread.start()
 
     def _run(self, memory_limit) -> None:
@@ -283,8 +320,15 @@ class _AMG:
         self.tol = tol
         gs = ("gauss_seidel", {"sweep": "symmetric"})
         self.ml = pyamg.smoothed_aggregation_solver(
-            self.A, B=R, symmetry="symmetric", smooth="energy", max_coarse=300,
-            coarse_solver="splu", presmoother=gs, postsmoother=gs)
+            self.A,
+            B=R,
+            symmetry="symmetric",
+            smooth="energy",
+            max_coarse=300,
+            coarse_solver="splu",
+            presmoother=gs,
+            postsmoother=gs,
+        )
         self.iterations = []
 
     def solve(self, B):
@@ -295,8 +339,7 @@ class _AMG:
         M_ = self.ml.aspreconditioner()
         for k in range(B.shape[1]):
             res = []
-            X[:, k], info = pyamg.krylov.cg(self.A, B[:, k], tol=self.tol, maxiter=1000, M=M_,
-                                            residuals=res)
+            X[:, k], info = pyamg.krylov.cg(self.A, B[:, k], tol=self.tol, maxiter=1000, M=M_, residuals=res)
             if info != 0:
                 raise RuntimeError(f"AMG-CG did not converge (info {info})")
             self.iterations.append(len(res))
@@ -323,11 +366,11 @@ def pinned(Ku: sp.bsr_matrix, pins: np.ndarray):
     data, indptr, indices = blocks_of(Ku)
     ent, keep = [], set()
     for n, c in zip(*np.divmod(np.asarray(pins), 3)):
-        diag = indptr[n] + int(np.searchsorted(indices[indptr[n]:indptr[n + 1]], n))
+        diag = indptr[n] + int(np.searchsorted(indices[indptr[n] : indptr[n + 1]], n))
         keep.add((diag, c, c))
-        for b in range(indptr[n], indptr[n + 1]):     # block row n (blocks right of it): row c
+        for b in range(indptr[n], indptr[n + 1]):  # block row n (blocks right of it): row c
             ent += [(b, c, j) for j in range(3)]
-        for b in np.nonzero(indices == n)[0]:          # block column n (blocks above it): column c
+        for b in np.nonzero(indices == n)[0]:  # block column n (blocks above it): column c
             ent += [(int(b), i, c) for i in range(3)]
     E = np.array(sorted(set(ent) - keep), dtype=np.int64).reshape(-1, 3)
     at = (E[:, 0], E[:, 1], E[:, 2])
@@ -349,8 +392,7 @@ def default_pins(nodes: np.ndarray) -> np.ndarray:
     tang = np.cross(ab, nodes[c] - nodes[a])
     comp = int(np.argmax(np.abs(tang)))
     axis = int(np.argmax(np.abs(ab)))
-    return np.array([3 * a, 3 * a + 1, 3 * a + 2] + [3 * b + k for k in range(3) if k != axis]
-                    + [3 * c + comp])
+    return np.array([3 * a, 3 * a + 1, 3 * a + 2] + [3 * b + k for k in range(3) if k != axis] + [3 * c + comp])
 
 
 @dataclass
@@ -362,9 +404,16 @@ class Solution:
     info: dict = field(default_factory=dict)
 
 
-def solve_constrained(Ku: sp.bsr_matrix, F: np.ndarray, C: np.ndarray | None, nodes: np.ndarray,
-                      solver: str = "auto", pins: np.ndarray | None = None,
-                      analysis: Analysis | None = None, overwrite_F: bool = False) -> Solution:
+def solve_constrained(
+    Ku: sp.bsr_matrix,
+    F: np.ndarray,
+    C: np.ndarray | None,
+    nodes: np.ndarray,
+    solver: str = "auto",
+    pins: np.ndarray | None = None,
+    analysis: Analysis | None = None,
+    overwrite_F: bool = False,
+) -> Solution:
     """Solve K u = f + Cᵀρ, C u = 0 for every column of F.
 
     K, given as its upper block triangle (:func:`assembly.stiffness`; the pins are applied in
@@ -390,18 +439,19 @@ def solve_constrained(Ku: sp.bsr_matrix, F: np.ndarray, C: np.ndarray | None, no
     if analysis is not None and (solver != "auto" or not analysis.matches(Ku)):
         _discard(analysis)
         analysis = None
-    release_freed_heap()   # the factor is the peak of memory: the assembly's freed temporaries out first
-    with pinned(Ku, pins) as Kp:   # restored after the solves (PARDISO may refine against it)
+    release_freed_heap()  # the factor is the peak of memory: the assembly's freed temporaries out first
+    with pinned(Ku, pins) as Kp:  # restored after the solves (PARDISO may refine against it)
         S = _factor(Kp, R, solver, analysis)
         t_factor = time.perf_counter() - t0
         t0 = time.perf_counter()
         try:
-            U, rho, m = _solve(S, F, C, R, pins, overwrite_F)   # frees S once it has solved
+            U, rho, m = _solve(S, F, C, R, pins, overwrite_F)  # frees S once it has solved
         finally:
             info = _solver_info(S)
             S.free()
-    info.update({"pins": pins.tolist(), "constraints": m,
-                 "timings": {"factor": t_factor, "solve": time.perf_counter() - t0}})
+    info.update(
+        {"pins": pins.tolist(), "constraints": m, "timings": {"factor": t_factor, "solve": time.perf_counter() - t0}}
+    )
     return Solution(U=U, rho=rho, info=info)
 
 
@@ -446,7 +496,7 @@ def _factor(Kp: sp.bsr_matrix, R: np.ndarray, solver: str, analysis: Analysis | 
         try:
             return _Pardiso(blocks_of(Kp), memory_limit=_memory_limit())
         except PardisoTooLarge as e:
-            return _amg_instead(Kp, R, e)          # the factor would not fit: AMG-CG instead
+            return _amg_instead(Kp, R, e)  # the factor would not fit: AMG-CG instead
     elif solver == "pardiso":
         return _Pardiso(blocks_of(Kp))
     elif solver == "pardiso-single":
@@ -457,8 +507,10 @@ def _factor(Kp: sp.bsr_matrix, R: np.ndarray, solver: str, analysis: Analysis | 
 def _amg_instead(Kp, R, why: PardisoTooLarge) -> "_AMG":
     """AMG-CG where PARDISO's factor would not fit, with the reason kept for the results (say so)."""
     S = _AMG(full_from_upper(Kp), R)
-    S.fallback = (f"{why}: solved by pyamg smoothed aggregation + CG instead of the direct solver "
-                  f"(much slower; a coarser --mesh needs less memory)")
+    S.fallback = (
+        f"{why}: solved by pyamg smoothed aggregation + CG instead of the direct solver "
+        f"(much slower; a coarser --mesh needs less memory)"
+    )
     return S
 
 
@@ -481,7 +533,7 @@ def _rhs(F: np.ndarray, cols: int, overwrite: bool) -> np.ndarray:
     if overwrite and cols == F.shape[1] and F.dtype == np.float64 and F.flags.f_contiguous:
         return F
     B = np.empty((F.shape[0], cols), order="F")
-    B[:, :F.shape[1]] = F
+    B[:, : F.shape[1]] = F
     return B
 
 
@@ -520,9 +572,12 @@ def _solve(S, F: np.ndarray, C: np.ndarray | None, R: np.ndarray, pins: np.ndarr
     S.free()
     U0, W = sol[:, :k], sol[:, k:]
     Amat = np.hstack([C @ W, Gm]) if Nul.shape[1] else Gm
-    coef = np.linalg.solve(Amat, -(C @ U0)) if Amat.shape[0] == Amat.shape[1] else \
-        np.linalg.lstsq(Amat, -(C @ U0), rcond=None)[0]
-    beta, alpha = coef[:Nul.shape[1]], coef[Nul.shape[1]:]
+    coef = (
+        np.linalg.solve(Amat, -(C @ U0))
+        if Amat.shape[0] == Amat.shape[1]
+        else np.linalg.lstsq(Amat, -(C @ U0), rcond=None)[0]
+    )
+    beta, alpha = coef[: Nul.shape[1]], coef[Nul.shape[1] :]
     U = U0 + R @ alpha
     rho = rho0
     if Nul.shape[1]:
@@ -535,5 +590,3 @@ def _null(A: np.ndarray, rtol: float = 1e-10) -> np.ndarray:
     u, s, vt = np.linalg.svd(A)
     rank = int((s > rtol * s[0]).sum())
     return vt[rank:].T.copy()
-
-

@@ -29,6 +29,7 @@ reclaimable page cache not counted as used) and of an address-space limit (``uli
 at most ``SHAFTFEM_MAX_MEMORY_GB`` when that is set (a user's cap on a shared machine; the
 tests use it to make the memory small). ``SHAFTFEM_MEMORY_GUARD=0`` switches the guard off.
 """
+
 from __future__ import annotations
 
 import math
@@ -39,14 +40,14 @@ from pathlib import Path
 from shaftfem.model import InsufficientMemory, Model
 
 GB = 1e9
-PEAK_A, PEAK_P, PEAK_S = 4.515, 1.129, 0.533     # the fit of the module doc (GB, DOFs in millions)
-BAND = (0.906, 1.226)                            # measured / predicted over the twelve runs
-MEASURED_UNIT_LOADS = 18                         # the most unit loads of those runs (the CVT axle's)
-BYTES_PER_DOF_PER_LOAD = 32                      # one more unit load: RHS, solution, stress (2 per DOF)
+PEAK_A, PEAK_P, PEAK_S = 4.515, 1.129, 0.533  # the fit of the module doc (GB, DOFs in millions)
+BAND = (0.906, 1.226)  # measured / predicted over the twelve runs
+MEASURED_UNIT_LOADS = 18  # the most unit loads of those runs (the CVT axle's)
+BYTES_PER_DOF_PER_LOAD = 32  # one more unit load: RHS, solution, stress (2 per DOF)
 TETS_PER_FILLET_ESTIMATE, TETS_PER_AREA = 0.831, 4.41
 NODES_PER_TET = 1.8
-BEFORE_MESH_LOW = 0.55                           # 0.75 (tets) x 0.87 (nodes/tet) ^ P x BAND[0]
-PRESETS = ("coarse", "default", "fine")   # fe.mesh.PRESETS, coarsest first
+BEFORE_MESH_LOW = 0.55  # 0.75 (tets) x 0.87 (nodes/tet) ^ P x BAND[0]
+PRESETS = ("coarse", "default", "fine")  # fe.mesh.PRESETS, coarsest first
 
 
 @dataclass(frozen=True)
@@ -88,7 +89,7 @@ def surface_area(shaft) -> float:
     """Outer, bore and end surfaces of the stepped tube (m²), keyseats not counted."""
     segs = shaft.segments
     area = sum(math.pi * (s.od + s.id) * s.length for s in segs)
-    area += math.pi / 4 * ((segs[0].od**2 - segs[0].id**2) + (segs[-1].od**2 - segs[-1].id**2))
+    area += math.pi / 4 * ((segs[0].od ** 2 - segs[0].id ** 2) + (segs[-1].od ** 2 - segs[-1].id ** 2))
     for a, b in zip(segs, segs[1:]):
         area += math.pi / 4 * (abs(a.od**2 - b.od**2) + abs(a.id**2 - b.id**2))
     return area
@@ -180,9 +181,9 @@ def cgroup_headroom(root: Path = Path("/sys/fs/cgroup"), proc_cgroup: Path = Pat
     best = None
     for line in lines:
         _, ctrl, rel = (line.split(":", 2) + ["", ""])[:3]
-        if ctrl == "":                                     # v2
+        if ctrl == "":  # v2
             base, files = root, ("memory.max", "memory.current", "inactive_file")
-        elif "memory" in ctrl.split(","):                  # v1
+        elif "memory" in ctrl.split(","):  # v1
             base, files = root / "memory", ("memory.limit_in_bytes", "memory.usage_in_bytes", "total_inactive_file")
         else:
             continue
@@ -238,8 +239,11 @@ def refusal(what: str, need: float, room: Ceiling, others: dict) -> str:
     the finest preset whose prediction fits at the high end of :data:`BAND` (``others``: name ->
     predicted peak bytes), else --no-fe."""
     fit = [n for n in PRESETS if n in others and others[n] * BAND[1] <= room.bytes]
-    tail = (f"--mesh {fit[-1]} fits (about {others[fit[-1]] / GB:.1f} GB)" if fit
-            else "no mesh preset fits: run --no-fe (closed form only)")
+    tail = (
+        f"--mesh {fit[-1]} fits (about {others[fit[-1]] / GB:.1f} GB)"
+        if fit
+        else "no mesh preset fits: run --no-fe (closed form only)"
+    )
     return f"{what} needs about {need / GB:.1f} GB, {room} can be used: {tail}"
 
 

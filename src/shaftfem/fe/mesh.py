@@ -21,6 +21,7 @@ size source switched off (FE-NOTES). Nodes, 10-node tets and the 6-node triangle
 physical group are read straight from the gmsh API: scikit-fem's meshio reader drops the
 tags of second-order meshes.
 """
+
 from __future__ import annotations
 
 import math
@@ -61,7 +62,7 @@ class Preset:
     end_rung: int = 2  # keyseat fillet ends (tori) at least this fine, not finer than ``rung``
     fixed: int | None = None  # use this rung along the fillets whatever the budget (studies)
     tolerance: float = 0.0  # stated: fillet peaks within this fraction of the fine preset's
-    refine: float = 1.0     # fillet sizes (along and at the ends) divided by this, grading kept:
+    refine: float = 1.0  # fillet sizes (along and at the ends) divided by this, grading kept:
     #                         the geometric sequence of a convergence study (local refinement)
 
 
@@ -110,7 +111,7 @@ class ShaftMesh:
     info: dict = field(default_factory=dict)
 
 
-def refinement_levels(info: dict, levels: int = 3, ratio: float = 2 ** 0.5) -> list[Preset]:
+def refinement_levels(info: dict, levels: int = 3, ratio: float = 2**0.5) -> list[Preset]:
     """The presets of a local convergence study around a mesh made with ``info``
     (:attr:`ShaftMesh.info`, a named preset's): level k keeps its rungs (so its grading)
     and every size away from the fillets, and divides the fillet sizes by ratio^k."""
@@ -166,7 +167,7 @@ def _fillets(gmsh, geo: G.Geometry) -> list[tuple[str, float, list[int], float, 
             continue
         parts = [(name, False)]
         if name.startswith(G.FILLET):
-            end = G.FILLET_END + name[len(G.FILLET):]
+            end = G.FILLET_END + name[len(G.FILLET) :]
             if geo.groups.get(end):
                 parts.append((end, True))
         for group, is_end in parts:
@@ -221,8 +222,9 @@ def size_fields(gmsh, shaft: Shaft, geo: G.Geometry, preset: Preset) -> dict:
         add(min(f * rho / preset.refine, cap), preset.zone * rho, g, curves)
     # one Distance/Threshold pair per distinct size: identical keyseats share one, which
     # keeps the size-field evaluation (gmsh queries it for every point it inserts) cheap
-    fields = [_threshold(gmsh, size, h_plain, d0, g, sorted(curves), samp)
-              for (size, d0, g), (curves, samp) in specs.items()]
+    fields = [
+        _threshold(gmsh, size, h_plain, d0, g, sorted(curves), samp) for (size, d0, g), (curves, samp) in specs.items()
+    ]
     fld = gmsh.model.mesh.field
     if fields:
         m = fld.add("Min")
@@ -234,10 +236,18 @@ def size_fields(gmsh, shaft: Shaft, geo: G.Geometry, preset: Preset) -> dict:
     gmsh.option.setNumber("Mesh.MeshSizeFromPoints", 0)
     gmsh.option.setNumber("Mesh.MeshSizeFromCurvature", 0)
     end = _rungs(preset, rung)[1]
-    return {"h_plain": h_plain, "rung": rung, "fillet_h_over_r": frac, "grading": grading, "fillets": fillets,
-            "budget_limited": bool(fillets) and preset.fixed is None and rung > preset.rung,
-            "end_rung": end, "end_fillet_h_over_r": LADDER[end][0], "fillet_elements_estimate": est,
-            "refine": preset.refine}
+    return {
+        "h_plain": h_plain,
+        "rung": rung,
+        "fillet_h_over_r": frac,
+        "grading": grading,
+        "fillets": fillets,
+        "budget_limited": bool(fillets) and preset.fixed is None and rung > preset.rung,
+        "end_rung": end,
+        "end_fillet_h_over_r": LADDER[end][0],
+        "fillet_elements_estimate": est,
+        "refine": preset.refine,
+    }
 
 
 def dof_estimates(shaft: Shaft, fillets, refines=(1.0,), custom: Preset | None = None) -> dict:
@@ -362,11 +372,13 @@ def generate(model_or_shaft, preset: str | Preset = "default", progress=None, be
             before_volume(shaft, sizes["fillets"])
         h_plain = sizes["h_plain"]
         timings["geometry"] = time.perf_counter() - t0
-        say(f"meshing ({preset}: {h_plain*1e3:.2g} mm in plain tube, "
-            f"{sizes['fillet_h_over_r']:g} x fillet radius at fillets)")
+        say(
+            f"meshing ({preset}: {h_plain * 1e3:.2g} mm in plain tube, "
+            f"{sizes['fillet_h_over_r']:g} x fillet radius at fillets)"
+        )
         t0 = time.perf_counter()
-        gmsh.option.setNumber("Mesh.Algorithm", 5)      # 2D Delaunay: fastest on long cylinders
-        gmsh.option.setNumber("Mesh.Algorithm3D", 10)   # HXT
+        gmsh.option.setNumber("Mesh.Algorithm", 5)  # 2D Delaunay: fastest on long cylinders
+        gmsh.option.setNumber("Mesh.Algorithm3D", 10)  # HXT
         gmsh.option.setNumber("Mesh.Optimize", 1)
         gmsh.option.setNumber("Mesh.OptimizeThreshold", 0.2)  # 3x faster than 0.3, same worst elements
         gmsh.option.setNumber("Mesh.ElementOrder", 1)
@@ -396,21 +408,34 @@ def generate(model_or_shaft, preset: str | Preset = "default", progress=None, be
             say(f"{straightened} mid-edge nodes of folded curved elements straightened")
         timings["mesh_order2"] = time.perf_counter() - t0
         if q.min() < MIN_SCALED_JACOBIAN:
-            raise FoldedMesh(f"mesh has {int((q < MIN_SCALED_JACOBIAN).sum())} folded elements "
-                               f"(min scaled Jacobian {q.min():.3g})")
+            raise FoldedMesh(
+                f"mesh has {int((q < MIN_SCALED_JACOBIAN).sum())} folded elements (min scaled Jacobian {q.min():.3g})"
+            )
         gamma = float(np.min(gmsh.model.mesh.getElementQualities(etags, "gamma")))
         t0 = time.perf_counter()
         nodes, tets, groups = _read(gmsh, geo)
         timings["mesh_read"] = time.perf_counter() - t0
-    info = {"preset": preset, "h_plain_mm": h_plain * 1e3, "rung": sizes["rung"],
-            "fillet_h_over_r": sizes["fillet_h_over_r"], "grading": sizes["grading"],
-            "end_rung": sizes["end_rung"], "end_fillet_h_over_r": sizes["end_fillet_h_over_r"],
-            "budget_limited": sizes["budget_limited"], "peak_tolerance": p.tolerance,
-            "fillet_elements_estimate": sizes["fillet_elements_estimate"], "refine": sizes["refine"],
-            "nodes": int(len(nodes)),
-            "elements": int(len(tets)), "order": 2, "min_scaled_jacobian": float(q.min()),
-            "min_gamma": gamma,
-            "scaled_jacobian_p01": float(np.quantile(q, 0.001)), "straightened_nodes": straightened,
-            "fillet_radius": dict(geo.fillet_radius), "timings": timings}
+    info = {
+        "preset": preset,
+        "h_plain_mm": h_plain * 1e3,
+        "rung": sizes["rung"],
+        "fillet_h_over_r": sizes["fillet_h_over_r"],
+        "grading": sizes["grading"],
+        "end_rung": sizes["end_rung"],
+        "end_fillet_h_over_r": sizes["end_fillet_h_over_r"],
+        "budget_limited": sizes["budget_limited"],
+        "peak_tolerance": p.tolerance,
+        "fillet_elements_estimate": sizes["fillet_elements_estimate"],
+        "refine": sizes["refine"],
+        "nodes": int(len(nodes)),
+        "elements": int(len(tets)),
+        "order": 2,
+        "min_scaled_jacobian": float(q.min()),
+        "min_gamma": gamma,
+        "scaled_jacobian_p01": float(np.quantile(q, 0.001)),
+        "straightened_nodes": straightened,
+        "fillet_radius": dict(geo.fillet_radius),
+        "timings": timings,
+    }
     say(f"mesh: {len(tets)} P2 tets, {len(nodes)} nodes, min scaled Jacobian {q.min():.2f}")
     return ShaftMesh(nodes=nodes, tets=tets, groups=groups, info=info)

@@ -1,4 +1,5 @@
 """Stress recovery: strain at each element's ten nodes, averaged per node."""
+
 from __future__ import annotations
 
 import numpy as np
@@ -23,27 +24,27 @@ def nodal_stress(fm: FEMesh, U: np.ndarray, E: float, nu: float, chunk: int = 40
     tensors of two vertices across a curved bore biases the hoop stress by -3 %.
     """
     lam, mu = lame(E, nu)
-    dofs = fm.tets.T                                              # (10, nel): the P2 nodes of each tet
+    dofs = fm.tets.T  # (10, nel): the P2 nodes of each tet
     N = fm.N
     nrhs = U.reshape(U.shape[0], -1).shape[1]
     Un = U.reshape(N, 3 * nrhs)  # row: node; columns (component, rhs)
     nel = dofs.shape[1]
     cnt = np.bincount(dofs.ravel(), minlength=N).astype(float)
     X = fm.nodes
-    dNq = node_reference_gradients()                               # (q, a, j)
+    dNq = node_reference_gradients()  # (q, a, j)
     acc = np.zeros((N, 6 * nrhs))
 
     def stresses(e, out):
         """Hooke's law at the ten nodes of the elements e into out (ne, 10, 6, nrhs)."""
         ne = len(e)
         g = shape_gradients(X[dofs[:, e]].transpose(1, 0, 2), dNq)  # (ne, point, d, i)
-        ue = Un[dofs[:, e]].transpose(1, 0, 2)                      # (ne, i, (c, r))
+        ue = Un[dofs[:, e]].transpose(1, 0, 2)  # (ne, i, (c, r))
         H = np.matmul(g.reshape(ne, 30, 10), ue).reshape(ne, 10, 3, 3, nrhs)  # [e, q, d, c, r] = ∂u_c/∂x_d
         ltr = lam * (H[:, :, 0, 0] + H[:, :, 1, 1] + H[:, :, 2, 2])
-        for k in range(3):      # 2μ ε_kk + λ tr ε, written in place (the same operations, no temporaries)
+        for k in range(3):  # 2μ ε_kk + λ tr ε, written in place (the same operations, no temporaries)
             np.multiply(H[:, :, k, k], 2 * mu, out=out[:, :, k])
             out[:, :, k] += ltr
-        for k, (a, b) in enumerate(((0, 1), (1, 2), (0, 2))):   # μ (∂_a u_b + ∂_b u_a)
+        for k, (a, b) in enumerate(((0, 1), (1, 2), (0, 2))):  # μ (∂_a u_b + ∂_b u_a)
             np.add(H[:, :, a, b], H[:, :, b, a], out=out[:, :, 3 + k])
             out[:, :, 3 + k] *= mu
 
@@ -53,7 +54,7 @@ def nodal_stress(fm: FEMesh, U: np.ndarray, E: float, nu: float, chunk: int = 40
         # the arithmetic in blocks whose temporaries stay in the core's cache; the sum below over
         # the whole chunk (its order, hence every bit, does not depend on the blocks)
         for b0 in range(0, len(e), block):
-            stresses(e[b0:b0 + block], sig[b0:b0 + block])
+            stresses(e[b0 : b0 + block], sig[b0 : b0 + block])
         node = dofs[:, e].T.ravel()  # point q of element e is its node q
         un, inv = np.unique(node, return_inverse=True)
         P = sp.csr_matrix((np.ones(node.size), (inv.ravel(), np.arange(node.size))), shape=(un.size, node.size))

@@ -52,6 +52,7 @@ the pattern only: they run in a thread from the moment the stiffness's pattern i
 beside the element kernel and the load patterns (CVT axle, A/B on a busy machine: 1-2.7 s
 less for the check).
 """
+
 from __future__ import annotations
 
 import time
@@ -99,9 +100,10 @@ def _load_names(model: Model) -> list:
 class FESystem:
     """The assembled problem of a model: everything before the solve.
 
-    Ku: the stiffness's upper block triangle (:func:`assembly.stiffness`); F (ndofs, nrhs): unit load vectors, columns ``keys``
-    (load name, component), column-major (None once ``solve_system(keep_loads=False)`` used it); C (m, ndofs): support functionals, rows ``rows`` (support
-    name, component); quads/patterns: facet quadrature and unit traction patterns of
+    Ku: the stiffness's upper block triangle (:func:`assembly.stiffness`); F (ndofs, nrhs): unit
+    load vectors, columns ``keys`` (load name, component), column-major (None once
+    ``solve_system(keep_loads=False)`` used it); C (m, ndofs): support functionals, rows ``rows``
+    (support name, component); quads/patterns: facet quadrature and unit traction patterns of
     each seat group.
     """
 
@@ -120,8 +122,9 @@ class FESystem:
     analysis: Analysis | None = None  # PARDISO's analysis of Ku, run while the rest was assembled
 
 
-def build_system(model: Model, mesh: str | M.Preset = "default", progress=None, analyse: bool = True,
-                 plan: memory.Plan | None = None) -> FESystem:
+def build_system(
+    model: Model, mesh: str | M.Preset = "default", progress=None, analyse: bool = True, plan: memory.Plan | None = None
+) -> FESystem:
     """Mesh the model and assemble stiffness, unit loads and support functionals. With ``analyse``
     PARDISO orders and analyses the stiffness's pattern in a thread while its values, the load
     patterns and the loads are computed (used by the first :func:`solve_system`).
@@ -135,17 +138,20 @@ def build_system(model: Model, mesh: str | M.Preset = "default", progress=None, 
     estimates: dict = {}
 
     def before_volume(shaft, fillets):
-        estimates.update(M.dof_estimates(shaft, fillets, plan.refines(),
-                                         custom=mesh if isinstance(mesh, M.Preset) else None))
+        estimates.update(
+            M.dof_estimates(shaft, fillets, plan.refines(), custom=mesh if isinstance(mesh, M.Preset) else None)
+        )
         memory.check_before_mesh(model, plan, estimates)
 
     t_c = time.perf_counter()
-    contact = start_contact(model, [s for s in G.seats(model) if s.kind == "hub"])   # beside the meshing
+    contact = start_contact(model, [s for s in G.seats(model) if s.kind == "hub"])  # beside the meshing
     t_c = time.perf_counter() - t_c
     sm = M.generate(model, mesh, progress=say, before_volume=before_volume)
     memory.check_before_assembly(model, plan, 3 * len(sm.nodes), estimates)
-    timings = {"geometry": sm.info["timings"]["geometry"],
-               "mesh": sum(v for k, v in sm.info["timings"].items() if k != "geometry")}
+    timings = {
+        "geometry": sm.info["timings"]["geometry"],
+        "mesh": sum(v for k, v in sm.info["timings"].items() if k != "geometry"),
+    }
     mat = model.material
     t0 = time.perf_counter()
     fm = from_shaft_mesh(sm)
@@ -157,15 +163,16 @@ def build_system(model: Model, mesh: str | M.Preset = "default", progress=None, 
     pats = {g: seat_patterns(quads[g], seat_by[g].x) for g in seat_by}
     t_w = time.perf_counter()
     contact.result()
-    timings["key_contact"] = t_c + time.perf_counter() - t_w    # the section meshes and the wait for the solve
+    timings["key_contact"] = t_c + time.perf_counter() - t_w  # the section meshes and the wait for the solve
     flanks = flank_loads(model, [s for s in seat_by.values() if s.kind == "hub"])
-    kq = {fl.keyseat.name: facet_quad(fm, fm.groups[G.KEYSEAT + fl.keyseat.name])
-          for fls in flanks.values() for fl in fls}
+    kq = {
+        fl.keyseat.name: facet_quad(fm, fm.groups[G.KEYSEAT + fl.keyseat.name]) for fls in flanks.values() for fl in fls
+    }
     keys, cols, torque_input = [], [], {}
     for n in _load_names(model):
         g = G.HUB + n
         for c in COMPONENTS:
-            if c == "T" and n in flanks:     # through its keys: a field for each sense of the torque
+            if c == "T" and n in flanks:  # through its keys: a field for each sense of the torque
                 for side, key in ((+1, "T"), (-1, "T-")):
                     cols.append(flank_torque_vector(fm, flanks[n], kq, quads[g], seat_by[g].x, side))
                     keys.append((n, key))
@@ -174,7 +181,7 @@ def build_system(model: Model, mesh: str | M.Preset = "default", progress=None, 
                 keys.append((n, c))
         if any(ld.name == n and ld.torque != 0 for cs in model.cases.values() for ld in cs.loads):
             torque_input[n] = describe(flanks[n]) if n in flanks else _seat_text(model, seat_by[g])
-    F = np.empty((fm.ndofs, len(cols)), order="F")   # column-major: the solver's right-hand sides
+    F = np.empty((fm.ndofs, len(cols)), order="F")  # column-major: the solver's right-hand sides
     for j, col in enumerate(cols):
         F[:, j] = col
     rows, row_names = [], []
@@ -185,8 +192,21 @@ def build_system(model: Model, mesh: str | M.Preset = "default", progress=None, 
             rows.append(load_vector(fm, quads[g], pats[g][c]))
             row_names.append((s.name, c))
     timings["assembly"] = time.perf_counter() - t0
-    return FESystem(model, sm, fm, Ku, F, keys, np.vstack(rows), row_names, quads, pats, timings, torque_input,
-                    started[0] if started else None)
+    return FESystem(
+        model,
+        sm,
+        fm,
+        Ku,
+        F,
+        keys,
+        np.vstack(rows),
+        row_names,
+        quads,
+        pats,
+        timings,
+        torque_input,
+        started[0] if started else None,
+    )
 
 
 def solve_system(system: FESystem, solver: str = "auto", progress=None, keep_loads: bool = True) -> FEField:
@@ -198,12 +218,13 @@ def solve_system(system: FESystem, solver: str = "auto", progress=None, keep_loa
     mat = model.material
     timings = dict(system.timings)
     say(f"solving {len(keys)} unit loads")
-    analysis, system.analysis = system.analysis, None      # one factorisation per analysis
+    analysis, system.analysis = system.analysis, None  # one factorisation per analysis
     F = system.F
     if not keep_loads:
         system.F = None
-    sol = solve_constrained(system.Ku, F, system.C, fm.nodes, solver=solver, analysis=analysis,
-                            overwrite_F=not keep_loads)
+    sol = solve_constrained(
+        system.Ku, F, system.C, fm.nodes, solver=solver, analysis=analysis, overwrite_F=not keep_loads
+    )
     del F
     timings["factor"] = sol.info["timings"]["factor"]
     timings["solve"] = sol.info["timings"]["solve"]
@@ -223,30 +244,61 @@ def solve_system(system: FESystem, solver: str = "auto", progress=None, keep_loa
         unit_reaction[key] = reac
     surface = fm.nodes_of(fm.boundary)
     regions = {g: fm.nodes_of(f) for g, f in fm.groups.items()}
-    info = {"nodes": int(N), "elements": int(len(fm.tets)), "dofs": int(fm.ndofs), "order": 2,
-            "preset": sm.info["preset"], "solver": sol.info["solver"],
-            "min_scaled_jacobian": sm.info["min_scaled_jacobian"],
-            "constraints": sol.info["constraints"], "timings": timings,
-            "torque_input": dict(system.torque_input)}
-    info.update({k: sm.info[k] for k in ("h_plain_mm", "rung", "fillet_h_over_r", "grading",
-                                          "straightened_nodes", "scaled_jacobian_p01", "min_gamma",
-                                          "end_rung", "end_fillet_h_over_r", "budget_limited",
-                                          "peak_tolerance")})
+    info = {
+        "nodes": int(N),
+        "elements": int(len(fm.tets)),
+        "dofs": int(fm.ndofs),
+        "order": 2,
+        "preset": sm.info["preset"],
+        "solver": sol.info["solver"],
+        "min_scaled_jacobian": sm.info["min_scaled_jacobian"],
+        "constraints": sol.info["constraints"],
+        "timings": timings,
+        "torque_input": dict(system.torque_input),
+    }
+    info.update(
+        {
+            k: sm.info[k]
+            for k in (
+                "h_plain_mm",
+                "rung",
+                "fillet_h_over_r",
+                "grading",
+                "straightened_nodes",
+                "scaled_jacobian_p01",
+                "min_gamma",
+                "end_rung",
+                "end_fillet_h_over_r",
+                "budget_limited",
+                "peak_tolerance",
+            )
+        }
+    )
     if "cg_iterations" in sol.info:
         info["cg_iterations"] = sol.info["cg_iterations"]
     info["warnings"] = mesh_warnings(model, sm) + ([sol.info["fallback"]] if "fallback" in sol.info else [])
     if "fallback" in sol.info:
         say(sol.info["fallback"])
-    return FEField(nodes=fm.nodes.copy(), surface=surface,
-                   unit_stress={k: St[i] for i, k in enumerate(keys)},
-                   unit_displacement={k: Ut[i] for i, k in enumerate(keys)},
-                   info=info, unit_reaction=unit_reaction, cells=_vtk_cells(fm), regions=regions)
+    return FEField(
+        nodes=fm.nodes.copy(),
+        surface=surface,
+        unit_stress={k: St[i] for i, k in enumerate(keys)},
+        unit_displacement={k: Ut[i] for i, k in enumerate(keys)},
+        info=info,
+        unit_reaction=unit_reaction,
+        cells=_vtk_cells(fm),
+        regions=regions,
+    )
 
 
 def _seat_text(model: Model, seat: G.Seat) -> str:
     """fe_loads.torque_input of a hub whose torque stays on its seat: why."""
-    keyed = [k.name for k in model.keys if k.fe_torque == "seat" and any(
-        model.shaft.keyseat(n).x1 > seat.x0 and model.shaft.keyseat(n).x0 < seat.x1 for n in k.keyseats)]
+    keyed = [
+        k.name
+        for k in model.keys
+        if k.fe_torque == "seat"
+        and any(model.shaft.keyseat(n).x1 > seat.x0 and model.shaft.keyseat(n).x0 < seat.x1 for n in k.keyseats)
+    ]
     why = f"{', '.join(keyed)}: fe_torque: seat" if keyed else "no key declared under this hub"
     return f"seat: tangential traction on the hub seat ({why})"
 
@@ -256,14 +308,18 @@ def mesh_warnings(model: Model, sm: M.ShaftMesh) -> list[str]:
     out = []
     i = sm.info
     if i.get("budget_limited"):
-        out.append(f"keyseat fillets meshed at {i['fillet_h_over_r']:g} x their radius along their length "
-                   f"and {i['end_fillet_h_over_r']:g} x at their ends (mesh ladder rung {i['rung']}/"
-                   f"{i['end_rung']}, the '{i['preset']}' budget's limit): fillet peaks not converged "
-                   f"to better than a few % (benchmarks/README.md)")
+        out.append(
+            f"keyseat fillets meshed at {i['fillet_h_over_r']:g} x their radius along their length "
+            f"and {i['end_fillet_h_over_r']:g} x at their ends (mesh ladder rung {i['rung']}/"
+            f"{i['end_rung']}, the '{i['preset']}' budget's limit): fillet peaks not converged "
+            f"to better than a few % (benchmarks/README.md)"
+        )
     for x, _a, b in model.shaft.steps:
         if b.fillet <= 0:
-            out.append(f"shoulder at {x * 1e3:g} mm has no fillet radius: the FE stress at its re-entrant "
-                       f"corner is not converged (it grows with refinement)")
+            out.append(
+                f"shoulder at {x * 1e3:g} mm has no fillet radius: the FE stress at its re-entrant "
+                f"corner is not converged (it grows with refinement)"
+            )
     return out
 
 
@@ -288,5 +344,3 @@ def run(model: Model, mesh: str = "default", progress=None, plan: memory.Plan | 
 def _vtk_cells(fm: FEMesh) -> np.ndarray:
     """(nel, 10) node indices in VTK tetra10 order (= scikit-fem's)."""
     return fm.tets.copy()
-
-

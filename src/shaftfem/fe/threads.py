@@ -5,12 +5,13 @@ elementwise arithmetic), so chunks of such work run in parallel in threads, shar
 arrays they read and writing disjoint slices. Results come back in submission order, so a
 sum over them is the same sum whatever the threads' timing.
 """
+
 from __future__ import annotations
 
 import os
 from concurrent.futures import ThreadPoolExecutor
 
-MAX_THREADS = 4   # the hot loops are memory-bound beyond a few cores
+MAX_THREADS = 4  # the hot loops are memory-bound beyond a few cores
 
 
 def workers() -> int:

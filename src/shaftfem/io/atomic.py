@@ -41,6 +41,7 @@ ends) and refuses with :class:`~shaftfem.model.OutputLocked` when another run ho
 >>> verify(folder, "record.json")
 []
 """
+
 from __future__ import annotations
 
 import errno
@@ -139,7 +140,7 @@ class _Lock:
         os.write(self.fd, (json.dumps(info) + "\n").encode())
 
     def _acquire(self) -> None:
-        if sys.platform == "win32":   # pragma: no cover - the project runs on Linux
+        if sys.platform == "win32":  # pragma: no cover - the project runs on Linux
             import msvcrt
 
             msvcrt.locking(self.fd, msvcrt.LK_NBLCK, 1)
@@ -153,11 +154,20 @@ class _Lock:
             info = json.loads(self.path.read_text() or "{}")
         except (OSError, ValueError):
             info = {}
-        who = ", ".join(str(v) for v in (f"pid {info['pid']}" if "pid" in info else None,
-                                         info.get("command"), f"since {info['started']}" if "started" in info else None)
-                        if v)
-        return (f"{self.path.parent}: another shaftfem run is writing this folder" + (f" ({who})" if who else "")
-                + "; wait for it to end or write elsewhere (--out)")
+        who = ", ".join(
+            str(v)
+            for v in (
+                f"pid {info['pid']}" if "pid" in info else None,
+                info.get("command"),
+                f"since {info['started']}" if "started" in info else None,
+            )
+            if v
+        )
+        return (
+            f"{self.path.parent}: another shaftfem run is writing this folder"
+            + (f" ({who})" if who else "")
+            + "; wait for it to end or write elsewhere (--out)"
+        )
 
     def release(self) -> None:
         if self.fd is not None:
@@ -193,7 +203,7 @@ class OutputSet:
         self.command = command
         self.run_id = new_run_id()
         self.staging = self.folder / f"{STAGING}{self.run_id}"
-        self.state = "new"        # new | open | committed | aborted
+        self.state = "new"  # new | open | committed | aborted
         self._lock: _Lock | None = None
         self._mutex = threading.Lock()
         self._on_abort: list = []
@@ -286,8 +296,10 @@ class OutputSet:
 
     def manifest(self) -> dict:
         """{rel: {"bytes", "sha256"}} of every staged file: the record's ``run.files``."""
-        return {rel: {"bytes": (self.staging / rel).stat().st_size, "sha256": sha256_of(self.staging / rel)}
-                for rel in self.staged()}
+        return {
+            rel: {"bytes": (self.staging / rel).stat().st_size, "sha256": sha256_of(self.staging / rel)}
+            for rel in self.staged()
+        }
 
     # -- publishing
     def commit(self, record: str | bytes) -> list[Path]:
@@ -335,8 +347,12 @@ class OutputSet:
             if isinstance(files, dict):
                 listed += list(files)
             else:
-                listed += [p.relative_to(self.folder).as_posix() for pat in self.legacy
-                           for p in self.folder.glob(pat) if p.is_file()]
+                listed += [
+                    p.relative_to(self.folder).as_posix()
+                    for pat in self.legacy
+                    for p in self.folder.glob(pat)
+                    if p.is_file()
+                ]
         return [rel for rel in dict.fromkeys(listed) if self._inside(rel)]
 
     def _inside(self, rel: str) -> bool:
@@ -381,4 +397,3 @@ def verify(folder, record: str = "results.json") -> list[str]:
         elif p.stat().st_size != want.get("bytes") or sha256_of(p) != want.get("sha256"):
             bad.append(f"{rel}: not the file the record lists")
     return bad
-

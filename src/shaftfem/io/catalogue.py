@@ -1,4 +1,5 @@
 """Stock tube lists for ``shaftfem size --catalogue`` (``data/tubes.yaml``, or a user's file)."""
+
 from __future__ import annotations
 
 from importlib import resources
@@ -23,7 +24,13 @@ def load_catalogue(path=None) -> list:
     for t in data["tubes"]:
         od = float(t["od"]) / 1e3
         wall = float(t["wall"]) / 1e3
-        out.append({"od": od, "wall": wall, "id": od - 2 * wall,
-                    "designation": t.get("designation", f"{t['od']} x {t['wall']}"),
-                    "source": t.get("source", data.get("source", ""))})
+        out.append(
+            {
+                "od": od,
+                "wall": wall,
+                "id": od - 2 * wall,
+                "designation": t.get("designation", f"{t['od']} x {t['wall']}"),
+                "source": t.get("source", data.get("source", "")),
+            }
+        )
     return out

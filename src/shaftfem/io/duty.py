@@ -7,6 +7,7 @@ products summed per load (superposition: Fy, Fz, Fx and torque add, load by load
 held from that row's time to the next one's, for rpm·Δt/60 revolutions (the last row only ends
 the series). Rows with the same weights are the same state. docs/DUTY.md has an example.
 """
+
 from __future__ import annotations
 
 import csv
@@ -19,7 +20,7 @@ from shaftfem.model import Case, Duty, DutyEvent, Load
 from shaftfem.strength.sn import MINER_RULES
 
 DUTY_KEYS = {"block", "distance_km", "duration_h", "miner", "events", "series"}
-MAX_SERIES_BYTES = 64 * 2**20   # a logged series at 1 kHz for over an hour; rainflow needs far fewer rows
+MAX_SERIES_BYTES = 64 * 2**20  # a logged series at 1 kHz for over an hour; rainflow needs far fewer rows
 
 
 def _weighted_state(name: str, weights: dict, cases: dict) -> Case:
@@ -42,8 +43,11 @@ def _read_series(path: Path, r: Reader, p: str, cases: dict):
         r.bad(p, f"file not found: {path}")
         return None
     if path.stat().st_size > MAX_SERIES_BYTES:
-        r.bad(p, f"{path.name}: larger than {MAX_SERIES_BYTES // 2**20} MB, the most a duty series may be "
-                 f"(resample it: rainflow counting needs the turning points, not every sample)")
+        r.bad(
+            p,
+            f"{path.name}: larger than {MAX_SERIES_BYTES // 2**20} MB, the most a duty series may be "
+            f"(resample it: rainflow counting needs the turning points, not every sample)",
+        )
         return None
     try:
         with path.open(newline="", encoding="utf-8-sig") as fh:
@@ -61,8 +65,9 @@ def _read_series(path: Path, r: Reader, p: str, cases: dict):
     bad_cols = [h for h in head if h not in ("time_s", "rpm") and not h.startswith("w:")]
     for what, items in (("missing column", missing), ("no case named", unknown), ("unknown column", bad_cols)):
         if items:
-            r.bad(p, f"{path.name}: {what} {', '.join(items)} (columns: time_s, rpm, w:<case>; cases: "
-                     f"{', '.join(cases)})")
+            r.bad(
+                p, f"{path.name}: {what} {', '.join(items)} (columns: time_s, rpm, w:<case>; cases: {', '.join(cases)})"
+            )
     if not wcols:
         r.bad(p, f"{path.name}: no w:<case> column")
     if missing or unknown or bad_cols or not wcols:
@@ -148,8 +153,19 @@ def read_duty(node, r: Reader, cases: dict | None, base: Path) -> Duty | None:
         if got is not None:
             events, states = got
             source = f"time series {m['series']}"
-    if events is None or None in (block, miner) or ("distance_km" in m and km is None) or \
-            ("duration_h" in m and hours is None):
+    if (
+        events is None
+        or None in (block, miner)
+        or ("distance_km" in m and km is None)
+        or ("duration_h" in m and hours is None)
+    ):
         return None
-    return Duty(block=block, events=events, miner=miner, distance=None if km is None else km * 1e3,
-                duration=None if hours is None else hours * 3600.0, states=states, source=source)
+    return Duty(
+        block=block,
+        events=events,
+        miner=miner,
+        distance=None if km is None else km * 1e3,
+        duration=None if hours is None else hours * 3600.0,
+        states=states,
+        source=source,
+    )

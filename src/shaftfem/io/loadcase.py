@@ -4,6 +4,7 @@ Every problem is collected, not just the first, and reported as one line naming 
 and the key path (``cases.braking.loads[2].x: 950 mm lies outside the shaft (0-880 mm)``).
 Values are converted to SI at this edge; nothing downstream sees file units.
 """
+
 from __future__ import annotations
 
 import difflib
@@ -50,11 +51,26 @@ from shaftfem.strength.support import FKM_GROUPS
 SURFACES = ("ground", "machined", "cold-drawn", "hot-rolled", "as-forged")
 PROFILES = ("end-milled", "sled-runner")
 NOTCH = ("gradient", "neuber", "full")
-FE_TORQUE = ("auto", "contact", "flank", "seat")   # how a keyed hub's torque enters the 3D model (fe.flank)
+FE_TORQUE = ("auto", "contact", "flank", "seat")  # how a keyed hub's torque enters the 3D model (fe.flank)
 
-TOP_KEYS = {"name", "description", "shaft", "material", "surface", "reliability", "supports",
-            "cases", "keys", "fatigue", "required_fos", "notes", "vehicle", "drivetrain", "duty",
-            "din743"}
+TOP_KEYS = {
+    "name",
+    "description",
+    "shaft",
+    "material",
+    "surface",
+    "reliability",
+    "supports",
+    "cases",
+    "keys",
+    "fatigue",
+    "required_fos",
+    "notes",
+    "vehicle",
+    "drivetrain",
+    "duty",
+    "din743",
+}
 SHAFT_KEYS = {"name", "description", "segments", "keyseats", "notes"}
 SEGMENT_KEYS = {"length", "od", "id", "fillet"}
 KEYSEAT_KEYS = {"name", "x", "length", "width", "depth", "angle", "profile", "fillet", "kt", "kts"}
@@ -63,20 +79,58 @@ SUPPORT_KEYS = {"name", "x", "width", "axial", "type", "slope_limit"}
 CASE_KEYS = {"loads", "description"}
 LOAD_KEYS = {"name", "x", "width", "force", "torque", "axial", "hub"}
 HUB_KEYS = {"od", "length", "friction"}
-KEY_KEYS = {"name", "keyseats", "height", "material", "sharing", "hub_depth", "standard", "hub_material",
-            "width", "t1", "form", "fe_torque"}
+KEY_KEYS = {
+    "name",
+    "keyseats",
+    "height",
+    "material",
+    "sharing",
+    "hub_depth",
+    "standard",
+    "hub_material",
+    "width",
+    "t1",
+    "form",
+    "fe_torque",
+}
 KEY_STANDARDS = ("DIN 6885 A", "DIN 6885 B", "DIN 6885 C")
-FATIGUE_KEYS = {"cycle", "rotating", "criterion", "design_life", "sn", "notch", "kd", "kf",
-                "temperature", "life", "damage_parameter", "notch_rule", "standards"}
+FATIGUE_KEYS = {
+    "cycle",
+    "rotating",
+    "criterion",
+    "design_life",
+    "sn",
+    "notch",
+    "kd",
+    "kf",
+    "temperature",
+    "life",
+    "damage_parameter",
+    "notch_rule",
+    "standards",
+}
 LIFE_METHODS = ("auto", "stress-life", "local-strain")
 FOS_KEYS = {"static", "fatigue", "key"}
-MATERIAL_KEYS = {"name", "E", "nu", "Sut", "Sy", "density", "sn_curve", "sources", "group", "cyclic", "din743", "basis",
-                 "minimum"}
+MATERIAL_KEYS = {
+    "name",
+    "E",
+    "nu",
+    "Sut",
+    "Sy",
+    "density",
+    "sn_curve",
+    "sources",
+    "group",
+    "cyclic",
+    "din743",
+    "basis",
+    "minimum",
+}
 DIN743_MATERIAL_KEYS = {"class", "sigma_B", "sigma_S", "d_B", "source"}
 DIN743_KEYS = {"case", "d_eff", "K_V", "hard_surface", "press_fits"}
 STANDARDS = ("shigley", "din743")
 FINISH_SPEC_KEYS = {"finish", "Rz"}
-BASES = ("minimum", "typical", "unstated")   # what a material's Sut and Sy are (model.Material.basis)
+BASES = ("minimum", "typical", "unstated")  # what a material's Sut and Sy are (model.Material.basis)
 
 DEFAULT_SUPPORT_WIDTH = 0.020  # m
 # a shaft's segments: the smallest od at least 1/50 of the largest (beyond, the beam's stiffness
@@ -121,13 +175,17 @@ def read_shaft(node, r: Reader, path: str, source: str) -> Shaft | None:
     big = max(s.od for s in segments)
     for i, b in enumerate(segments):
         if b.od < big / MAX_OD_RATIO:
-            r.bad(join(join(join(path, "segments"), i), "od"),
-                  f"od {fmt_mm(b.od)} is less than 1/{MAX_OD_RATIO:g} of the largest ({fmt_mm(big)}): not a step of "
-                  f"one shaft (check the units)")
+            r.bad(
+                join(join(join(path, "segments"), i), "od"),
+                f"od {fmt_mm(b.od)} is less than 1/{MAX_OD_RATIO:g} of the largest ({fmt_mm(big)}): not a step of "
+                f"one shaft (check the units)",
+            )
             return None
         if 0 < b.fillet < MIN_RADIUS:
-            r.bad(join(join(join(path, "segments"), i), "fillet"),
-                  f"fillet {fmt_mm(b.fillet)} is below {fmt_mm(MIN_RADIUS)}: give 0 for a sharp corner (check the units)")
+            r.bad(
+                join(join(join(path, "segments"), i), "fillet"),
+                f"fillet {fmt_mm(b.fillet)} is below {fmt_mm(MIN_RADIUS)}: give 0 for a sharp corner (check the units)",
+            )
             return None
     for i, b in enumerate(segments):
         step = abs(segments[i - 1].od - b.od) / 2 if i else 0.0
@@ -168,8 +226,12 @@ def _read_keyseats(m: dict, r: Reader, path: str, shaft: Shaft) -> list[Keyseat]
         )
         profile = r.text(km, "profile", p, default="end-milled", choices=PROFILES)
         required = ("x", "length", "width", "depth", "angle", "fillet")
-        if name is None or profile is None or any(vals[q] is None for q in required) \
-                or any(q in km and vals[q] is None for q in ("kt", "kts")):
+        if (
+            name is None
+            or profile is None
+            or any(vals[q] is None for q in required)
+            or any(q in km and vals[q] is None for q in ("kt", "kts"))
+        ):
             ok = False
             continue
         ks = Keyseat(name=name, profile=profile, **vals)
@@ -190,16 +252,21 @@ def _read_keyseats(m: dict, r: Reader, path: str, shaft: Shaft) -> list[Keyseat]
 def _check_keyseat(ks: Keyseat, r: Reader, p: str, shaft: Shaft) -> bool:
     L = shaft.length
     if 0 < ks.fillet < MIN_RADIUS:
-        r.bad(join(p, "fillet"), f"fillet {fmt_mm(ks.fillet)} is below {fmt_mm(MIN_RADIUS)}: give 0 for a sharp "
-                                 f"corner (check the units)")
+        r.bad(
+            join(p, "fillet"),
+            f"fillet {fmt_mm(ks.fillet)} is below {fmt_mm(MIN_RADIUS)}: give 0 for a sharp corner (check the units)",
+        )
         return False
     if ks.x0 < -1e-12 or ks.x1 > L + 1e-12:
         r.bad(join(p, "x"), f"keyseat spans {fmt_mm(ks.x0)} to {fmt_mm(ks.x1)}, outside the shaft (0-{L * 1e3:g} mm)")
         return False
     seg = shaft.segment_at(ks.x)
     if ks.x0 < seg.x0 - 1e-12 or ks.x1 > seg.x1 + 1e-12:
-        r.bad(p, f"keyseat ({fmt_mm(ks.x0)} to {fmt_mm(ks.x1)}) overhangs the end of its segment "
-                 f"({fmt_mm(seg.x0)} to {fmt_mm(seg.x1)})")
+        r.bad(
+            p,
+            f"keyseat ({fmt_mm(ks.x0)} to {fmt_mm(ks.x1)}) overhangs the end of its segment "
+            f"({fmt_mm(seg.x0)} to {fmt_mm(seg.x1)})",
+        )
         return False
     wall = (seg.od - seg.id) / 2
     if ks.depth >= wall - 1e-12:
@@ -212,8 +279,10 @@ def _check_keyseat(ks: Keyseat, r: Reader, p: str, shaft: Shaft) -> bool:
         r.bad(join(p, "length"), f"an end-milled keyseat is at least as long as it is wide ({fmt_mm(ks.width)})")
         return False
     if ks.fillet * 2 >= min(ks.width, ks.depth * 2):
-        r.bad(join(p, "fillet"), f"floor fillet {fmt_mm(ks.fillet)} does not fit a {fmt_mm(ks.width)} x "
-                                  f"{fmt_mm(ks.depth)} keyseat")
+        r.bad(
+            join(p, "fillet"),
+            f"floor fillet {fmt_mm(ks.fillet)} does not fit a {fmt_mm(ks.width)} x {fmt_mm(ks.depth)} keyseat",
+        )
         return False
     return True
 
@@ -229,8 +298,11 @@ def _check_keyseat_overlaps(kss: list[Keyseat], r: Reader, kp: str, shaft: Shaft
             od = shaft.segment_at(a.x).od
             half_a, half_b = (math.asin(min(1.0, k.width / od)) for k in (a, b))  # half-angles of the cuts
             if gap < half_a + half_b:
-                r.bad(join(kp, i), f"keyseat '{a.name}' overlaps keyseat '{b.name}' "
-                                    f"(same angular position, {fmt_mm(max(a.x0, b.x0))} to {fmt_mm(min(a.x1, b.x1))})")
+                r.bad(
+                    join(kp, i),
+                    f"keyseat '{a.name}' overlaps keyseat '{b.name}' "
+                    f"(same angular position, {fmt_mm(max(a.x0, b.x0))} to {fmt_mm(min(a.x1, b.x1))})",
+                )
 
 
 # ------------------------------------------------------------------ material
@@ -252,8 +324,11 @@ def read_material(node, r: Reader, path: str) -> Material | None:
     Sy = r.num(m, "Sy", "stress", path, positive=True)
     rho = r.num(m, "density", "density", path, positive=True)
     sn = _read_sn_curve(m.get("sn_curve"), r, join(path, "sn_curve")) if "sn_curve" in m else None
-    cyc = read_cyclic(m["cyclic"], r, join(path, "cyclic"), "given inline in the load-case file") \
-        if "cyclic" in m else None
+    cyc = (
+        read_cyclic(m["cyclic"], r, join(path, "cyclic"), "given inline in the load-case file")
+        if "cyclic" in m
+        else None
+    )
     if None in (E, nu, Sut, Sy, rho) or ("sn_curve" in m and sn is None) or ("cyclic" in m and cyc is None):
         return None
     if Sy > Sut:
@@ -261,9 +336,11 @@ def read_material(node, r: Reader, path: str) -> Material | None:
         return None
     if cyc is not None and cyc.sigma_f < (floor := float(specimen_endurance_limit(Sut))):
         # the strain-life curve's stress at one reversal below the S-N line's S'e: no curve through the knee
-        r.bad(join(join(path, "cyclic"), "sigma_f"),
-              f"fatigue strength coefficient {cyc.sigma_f / 1e6:.4g} MPa is below the endurance limit S'e "
-              f"{floor / 1e6:.4g} MPa (Shigley eq. 6-8): sigma_f is the fatigue strength at one reversal")
+        r.bad(
+            join(join(path, "cyclic"), "sigma_f"),
+            f"fatigue strength coefficient {cyc.sigma_f / 1e6:.4g} MPa is below the endurance limit S'e "
+            f"{floor / 1e6:.4g} MPa (Shigley eq. 6-8): sigma_f is the fatigue strength at one reversal",
+        )
         return None
     group = r.text(m, "group", path, default="steel", choices=tuple(FKM_GROUPS))
     din = read_din743_material(m["din743"], r, join(path, "din743")) if "din743" in m else None
@@ -275,12 +352,28 @@ def read_material(node, r: Reader, path: str) -> Material | None:
     if basis is None or ("minimum" in m and minimum is None):
         return None
     if minimum is not None and basis == "minimum":
-        r.bad(join(path, "minimum"), "a material whose values are the specified minimum (basis: minimum) has no "
-                                     "other minimum: give basis: typical")
+        r.bad(
+            join(path, "minimum"),
+            "a material whose values are the specified minimum (basis: minimum) has no "
+            "other minimum: give basis: typical",
+        )
         return None
-    return Material(str(m.get("name", "inline material")), E, nu, Sut, Sy, rho, srcs, sn, group=group, cyclic=cyc,
-                    din743=din, basis="typical" if minimum is not None and basis == "unstated" else basis,
-                    minimum=minimum, minimum_source=min_src)
+    return Material(
+        str(m.get("name", "inline material")),
+        E,
+        nu,
+        Sut,
+        Sy,
+        rho,
+        srcs,
+        sn,
+        group=group,
+        cyclic=cyc,
+        din743=din,
+        basis="typical" if minimum is not None and basis == "unstated" else basis,
+        minimum=minimum,
+        minimum_source=min_src,
+    )
 
 
 def _read_minimum(m: dict, r: Reader, path: str, Sut: float, Sy: float):
@@ -484,9 +577,12 @@ def _check_torque_balance(case: Case, r: Reader, p: str) -> None:
     if scale == 0 or abs(total) <= 1e-6 * scale:
         return
     given = ", ".join(f"{ld.name} {ld.torque:+g}" for ld in case.loads if ld.torque != 0)
-    r.bad(join(p, "loads"), f"torques do not balance: they sum to {total:+g} N·m ({given}); "
-                             f"a torque of {-total:+g} N·m is missing: give the load that reacts it "
-                             f"(wheel, sprocket, disc) its torque")
+    r.bad(
+        join(p, "loads"),
+        f"torques do not balance: they sum to {total:+g} N·m ({given}); "
+        f"a torque of {-total:+g} N·m is missing: give the load that reacts it "
+        f"(wheel, sprocket, disc) its torque",
+    )
 
 
 def read_cases(node, r: Reader, L: float | None, generated: dict | None = None) -> dict | None:
@@ -522,8 +618,11 @@ def read_cases(node, r: Reader, L: float | None, generated: dict | None = None) 
                 continue
             prev = seats.get(load.name)
             if prev and (abs(prev[0] - load.x) > 1e-9 or abs(prev[1] - load.width) > 1e-9):
-                r.bad(lp, f"load '{load.name}' sits at x {fmt_mm(load.x)}, width {fmt_mm(load.width)}, but at "
-                          f"{fmt_mm(prev[0])}, {fmt_mm(prev[1])} in {prev[2]}: a name means one hub seat")
+                r.bad(
+                    lp,
+                    f"load '{load.name}' sits at x {fmt_mm(load.x)}, width {fmt_mm(load.width)}, but at "
+                    f"{fmt_mm(prev[0])}, {fmt_mm(prev[1])} in {prev[2]}: a name means one hub seat",
+                )
                 ok = False
             elif prev and len(prev) > 3 and prev[3] != load.hub and load.hub is not None and prev[3] is not None:
                 r.bad(join(lp, "hub"), f"load '{load.name}' has another hub in {prev[2]}: a name means one hub")
@@ -541,9 +640,14 @@ def read_cases(node, r: Reader, L: float | None, generated: dict | None = None) 
         return None
     # a hub's geometry belongs to its seat: given in one case, it holds in every case
     hubs = {ld.name: ld.hub for c in out.values() for ld in c.loads if ld.hub is not None}
-    return {n: Case(c.name, tuple(Load(ld.name, ld.x, ld.width, ld.Fy, ld.Fz, ld.Fx, ld.torque,
-                                       hubs.get(ld.name)) for ld in c.loads), c.description)
-            for n, c in out.items()}
+    return {
+        n: Case(
+            c.name,
+            tuple(Load(ld.name, ld.x, ld.width, ld.Fy, ld.Fz, ld.Fx, ld.torque, hubs.get(ld.name)) for ld in c.loads),
+            c.description,
+        )
+        for n, c in out.items()
+    }
 
 
 def _check_hubs(cases: dict, shaft: Shaft, keys, r: Reader) -> None:
@@ -557,17 +661,24 @@ def _check_hubs(cases: dict, shaft: Shaft, keys, r: Reader) -> None:
             done.add(ld.name)
             d = shaft.segment_at(ld.x).od
             if ld.hub.od <= d + 1e-9:
-                r.bad(join(join(join("cases", cname), "loads"), i) + ".hub.od",
-                      f"hub od {fmt_mm(ld.hub.od)} is not larger than the shaft's {fmt_mm(d)} at its seat")
+                r.bad(
+                    join(join(join("cases", cname), "loads"), i) + ".hub.od",
+                    f"hub od {fmt_mm(ld.hub.od)} is not larger than the shaft's {fmt_mm(d)} at its seat",
+                )
     for i, k in enumerate(keys):
         if k.fe_torque != "contact":
             continue
         seats = [shaft.keyseat(n) for n in k.keyseats]
         x0, x1 = min(q.x0 for q in seats), max(q.x1 for q in seats)
-        if not any(ld.hub is not None and ld.x - ld.width / 2 < x1 and ld.x + ld.width / 2 > x0
-                   for c in cases.values() for ld in c.loads):
-            r.bad(join(join("keys", i), "fe_torque"), "contact needs the hub's geometry: give the hub's load "
-                                                       "hub: {od, length}")
+        if not any(
+            ld.hub is not None and ld.x - ld.width / 2 < x1 and ld.x + ld.width / 2 > x0
+            for c in cases.values()
+            for ld in c.loads
+        ):
+            r.bad(
+                join(join("keys", i), "fe_torque"),
+                "contact needs the hub's geometry: give the hub's load hub: {od, length}",
+            )
 
 
 # ------------------------------------------------------------------ keys, fatigue, fos
@@ -593,18 +704,36 @@ def read_keys(node, r: Reader, shaft: Shaft | None, notes: list | None = None) -
         t2 = r.num(km, "hub_depth", "length", p, positive=True)
         form = r.text(km, "form", p, choices=FORMS)
         fe_torque = r.text(km, "fe_torque", p, default="auto", choices=FE_TORQUE)
-        sharing = km.get("sharing")     # None: every key of the group, as DIN 6892 counts them
+        sharing = km.get("sharing")  # None: every key of the group, as DIN 6892 counts them
         mat = read_material(km["material"], r, join(p, "material")) if "material" in km else None
         hub = read_material(km["hub_material"], r, join(p, "hub_material")) if "hub_material" in km else None
         kss = r.seq(km.get("keyseats"), join(p, "keyseats"), 1) if "keyseats" in km else None
         if "height" not in km and "standard" not in km:
             r.bad(join(p, "height"), "missing required key (or a standard: DIN 6885 A|B|C to take it from)")
-        given = [q for q in ("standard", "height", "width", "t1", "hub_depth", "form", "hub_material", "fe_torque")
-                 if q in km]
-        if None in (name, mat, kss) or not kss or any({"standard": std, "height": h, "width": b, "t1": t1,
-                                                        "hub_depth": t2, "form": form, "hub_material": hub,
-                                                        "fe_torque": fe_torque}[q] is None
-                                                       for q in given) or ("height" not in km and std is None):
+        given = [
+            q
+            for q in ("standard", "height", "width", "t1", "hub_depth", "form", "hub_material", "fe_torque")
+            if q in km
+        ]
+        if (
+            None in (name, mat, kss)
+            or not kss
+            or any(
+                {
+                    "standard": std,
+                    "height": h,
+                    "width": b,
+                    "t1": t1,
+                    "hub_depth": t2,
+                    "form": form,
+                    "hub_material": hub,
+                    "fe_torque": fe_torque,
+                }[q]
+                is None
+                for q in given
+            )
+            or ("height" not in km and std is None)
+        ):
             ok = False
             continue
         if not all(isinstance(n, str) for n in kss):
@@ -643,10 +772,16 @@ def read_keys(node, r: Reader, shaft: Shaft | None, notes: list | None = None) -
             form = form or std[-1]
         for q, v, have, what in (("width", b, seat.width, "wide"), ("t1", t1, seat.depth, "deep")):
             if v is not None and abs(v - have) > 1e-9:
-                src = "" if q in km else f" (DIN 6885-1 for d {fmt_mm(d)}: {din.b * 1e3:g} × {din.h * 1e3:g}, " \
-                                            f"t1 {din.t1 * 1e3:g} mm)"
-                r.bad(join(p, q if q in km else "standard"), f"keyseat '{seat.name}' is {fmt_mm(have)} {what}, "
-                                                              f"the key {fmt_mm(v)}{src}: the key must fit its keyseat")
+                src = (
+                    ""
+                    if q in km
+                    else f" (DIN 6885-1 for d {fmt_mm(d)}: {din.b * 1e3:g} × {din.h * 1e3:g}, t1 {din.t1 * 1e3:g} mm)"
+                )
+                r.bad(
+                    join(p, q if q in km else "standard"),
+                    f"keyseat '{seat.name}' is {fmt_mm(have)} {what}, "
+                    f"the key {fmt_mm(v)}{src}: the key must fit its keyseat",
+                )
                 ok = False
         if not ok:
             continue
@@ -655,16 +790,28 @@ def read_keys(node, r: Reader, shaft: Shaft | None, notes: list | None = None) -
             ok = False
             continue
         if din is not None and notes is not None and (abs(seat.width - din.b) > 1e-9 or abs(h - din.h) > 1e-9):
-            what = f"a {std} {seat.width * 1e3:g} × {h * 1e3:g} key" if std else \
-                f"a {seat.width * 1e3:g} × {h * 1e3:g} key"
-            notes.append(f"keys[{i}] ({name}): {what} in a {d * 1e3:g} mm shaft is not the DIN 6885-1 key for "
-                         f"that diameter ({din.b * 1e3:g} × {din.h * 1e3:g}, t1 {din.t1 * 1e3:g} mm)")
-        if sharing is not None and (not isinstance(sharing, int) or isinstance(sharing, bool)
-                                    or not 1 <= sharing <= len(kss)):
-            what = (f"{sharing} keys cannot share the torque of a group of {len(kss)}" if isinstance(sharing, int)
-                    and not isinstance(sharing, bool) and sharing > len(kss) else f"got {describe(sharing)}")
-            r.bad(join(p, "sharing"), f"{what}: how many of the group's keys share the torque, a whole number "
-                                      f"from 1 to {len(kss)} (default all of them, as DIN 6892 counts them)")
+            what = (
+                f"a {std} {seat.width * 1e3:g} × {h * 1e3:g} key"
+                if std
+                else f"a {seat.width * 1e3:g} × {h * 1e3:g} key"
+            )
+            notes.append(
+                f"keys[{i}] ({name}): {what} in a {d * 1e3:g} mm shaft is not the DIN 6885-1 key for "
+                f"that diameter ({din.b * 1e3:g} × {din.h * 1e3:g}, t1 {din.t1 * 1e3:g} mm)"
+            )
+        if sharing is not None and (
+            not isinstance(sharing, int) or isinstance(sharing, bool) or not 1 <= sharing <= len(kss)
+        ):
+            what = (
+                f"{sharing} keys cannot share the torque of a group of {len(kss)}"
+                if isinstance(sharing, int) and not isinstance(sharing, bool) and sharing > len(kss)
+                else f"got {describe(sharing)}"
+            )
+            r.bad(
+                join(p, "sharing"),
+                f"{what}: how many of the group's keys share the torque, a whole number "
+                f"from 1 to {len(kss)} (default all of them, as DIN 6892 counts them)",
+            )
             ok = False
             continue
         out.append(Key(name, tuple(kss), h, mat, sharing, t2, std, form, hub, t1, fe_torque))
@@ -679,7 +826,7 @@ def read_fatigue(node, r: Reader, cases: dict | None) -> FatigueSettings | None:
     m = r.mapping(node, "fatigue", FATIGUE_KEYS)
     if m is None:
         return None
-    cyc = m.get("cycle", "all")          # the default: search every case
+    cyc = m.get("cycle", "all")  # the default: search every case
     if cyc == "all":
         cyc, ok = None, True
     else:
@@ -707,8 +854,9 @@ def read_fatigue(node, r: Reader, cases: dict | None) -> FatigueSettings | None:
         return None
     table = preset(sn) if sn not in ("shigley", "material") else None
     states = None if cyc is None else tuple(str(c) for c in cyc)
-    return FatigueSettings(states, rot, crit, life, sn, notch, kd, kf, temp, table, life=method,
-                           damage_parameter=dp, notch_rule=rule)
+    return FatigueSettings(
+        states, rot, crit, life, sn, notch, kd, kf, temp, table, life=method, damage_parameter=dp, notch_rule=rule
+    )
 
 
 def _finish_spec(parent: dict, key: str, r: Reader, parent_path: str):
@@ -776,8 +924,11 @@ def read_din743(node, r: Reader, cases: dict | None) -> Din743Settings | None:
         return None
     case = m.get("case", 2)
     if isinstance(case, bool) or case not in DIN743_CASES:
-        r.bad("din743.case", f"{case!r}: DIN 743-1 section 4.3 has the mean-stress cases 1 (the mean stays as the "
-                             "load grows) and 2 (mean and amplitude grow together)")
+        r.bad(
+            "din743.case",
+            f"{case!r}: DIN 743-1 section 4.3 has the mean-stress cases 1 (the mean stays as the "
+            "load grows) and 2 (mean and amplitude grow together)",
+        )
         case = None
     d_eff = r.num(m, "d_eff", "length", "din743", positive=True)
     K_V = r.num(m, "K_V", "dimensionless", "din743", default=1.0, lo=1.0, hi=3.0)
@@ -872,34 +1023,57 @@ def parse_model(data, path: Path, label: str | None = None) -> Model:
     cases = read_cases(m.get("cases"), r, L, gen_cases) if ("cases" in m or gen_cases) else None
     keys = read_keys(m["keys"], r, shaft, notes) if m.get("keys") is not None else []
     raw = m.get("cases")
-    case_names = cases if cases is not None else (
-        {**gen_cases, **raw} if isinstance(raw, dict) else (gen_cases or None))
+    case_names = (
+        cases if cases is not None else ({**gen_cases, **raw} if isinstance(raw, dict) else (gen_cases or None))
+    )
     fatigue = read_fatigue(m["fatigue"], r, case_names) if "fatigue" in m else None
     fos = read_required_fos(m["required_fos"], r) if "required_fos" in m else RequiredFos()
     duty = read_duty(m["duty"], r, cases, base) if "duty" in m else None
     if fatigue is not None and fatigue.sn == "material" and material is not None and material.sn_curve is None:
-        r.bad("fatigue.sn", f"'material' takes the material's S-N table, and {material.name} has none "
-                            f"(give material.sn_curve, or sn: {', '.join(c for c in _sn_choices() if c != 'material')})")
+        r.bad(
+            "fatigue.sn",
+            f"'material' takes the material's S-N table, and {material.name} has none "
+            f"(give material.sn_curve, or sn: {', '.join(c for c in _sn_choices() if c != 'material')})",
+        )
     finish = read_surface(m, r)
     reliability = r.num(m, "reliability", "dimensionless", "", default=0.99, lo=0.5, hi=0.999999)
     standards = read_standards(m.get("fatigue"), r)
     din743 = read_din743(m["din743"], r, cases) if "din743" in m else None
     if standards and "din743" in standards and material is not None and material.din743 is None:
-        r.bad("material", f"fatigue.standards lists din743, but {material.name!r} has no DIN 743-3 data: give "
-                          "material.din743: {class, sigma_B, sigma_S, d_B} inline, or a library steel that has "
-                          "them (`shaftfem materials`)")
+        r.bad(
+            "material",
+            f"fatigue.standards lists din743, but {material.name!r} has no DIN 743-3 data: give "
+            "material.din743: {class, sigma_B, sigma_S, d_B} inline, or a library steel that has "
+            "them (`shaftfem materials`)",
+        )
     if shaft is not None and cases is not None and keys is not None:
         _check_hubs(cases, shaft, keys, r)
     if r.problems:
         raise InputError(r.problems)
     if "din743" in m and "din743" not in standards:
         notes.append("din743: given, but fatigue.standards does not list din743: DIN 743 is not assessed")
-    notes += [f"{k} not given: assumed {v}" for k, v in
-              (("surface", "machined"), ("reliability", "0.99")) if k not in m]
-    return Model(name=str(m.get("name") or path.stem), source=path, shaft=shaft, material=material,
-                 finish=finish, reliability=reliability, supports=tuple(supports), cases=cases,
-                 keys=tuple(keys or ()), fatigue=fatigue, required_fos=fos, notes=tuple(notes),
-                 vehicle=veh, drivetrain=drv, duty=duty, standards=standards, din743=din743)
+    notes += [
+        f"{k} not given: assumed {v}" for k, v in (("surface", "machined"), ("reliability", "0.99")) if k not in m
+    ]
+    return Model(
+        name=str(m.get("name") or path.stem),
+        source=path,
+        shaft=shaft,
+        material=material,
+        finish=finish,
+        reliability=reliability,
+        supports=tuple(supports),
+        cases=cases,
+        keys=tuple(keys or ()),
+        fatigue=fatigue,
+        required_fos=fos,
+        notes=tuple(notes),
+        vehicle=veh,
+        drivetrain=drv,
+        duty=duty,
+        standards=standards,
+        din743=din743,
+    )
 
 
 def load_model(path) -> Model:

@@ -1,4 +1,5 @@
 """The shipped material library (data/materials.yaml) and inline material mappings."""
+
 from __future__ import annotations
 
 from functools import lru_cache
@@ -55,7 +56,7 @@ def from_library(name: str) -> Material:
         Sy=to_si(raw["Sy"], "stress"),
         density=float(raw["density"]),
         sources=dict(raw.get("sources", {})),
-        sn_curve=preset(raw["sn_preset"]) if "sn_preset" in raw else None,   # `fatigue.sn: material` uses it
+        sn_curve=preset(raw["sn_preset"]) if "sn_preset" in raw else None,  # `fatigue.sn: material` uses it
         group=raw.get("group", "steel"),
         basis=raw.get("basis", "unstated"),
         minimum=minimum_of(raw),
@@ -69,18 +70,28 @@ def _cyclic(raw: dict | None) -> CyclicProperties | None:
     """A library ``cyclic:`` block (K′ and σ′f in MPa) in SI."""
     if raw is None:
         return None
-    return CyclicProperties(K_prime=to_si(raw["K_prime"], "stress"), n_prime=float(raw["n_prime"]),
-                            sigma_f=to_si(raw["sigma_f"], "stress"), b=float(raw["b"]),
-                            eps_f=float(raw["eps_f"]), c=float(raw["c"]), source=str(raw.get("source", "")))
+    return CyclicProperties(
+        K_prime=to_si(raw["K_prime"], "stress"),
+        n_prime=float(raw["n_prime"]),
+        sigma_f=to_si(raw["sigma_f"], "stress"),
+        b=float(raw["b"]),
+        eps_f=float(raw["eps_f"]),
+        c=float(raw["c"]),
+        source=str(raw.get("source", "")),
+    )
 
 
 def din743_data(raw: dict | None) -> Din743Material | None:
     """A library entry's ``din743:`` block (file units: MPa, mm) as :class:`Din743Material`."""
     if raw is None:
         return None
-    return Din743Material(cls=raw["class"], sigma_B=to_si(raw["sigma_B"], "stress"),
-                          sigma_S=to_si(raw["sigma_S"], "stress"), d_B=to_si(raw.get("d_B", 16), "length"),
-                          source=str(raw.get("source", "")))
+    return Din743Material(
+        cls=raw["class"],
+        sigma_B=to_si(raw["sigma_B"], "stress"),
+        sigma_S=to_si(raw["sigma_S"], "stress"),
+        d_B=to_si(raw.get("d_B", 16), "length"),
+        source=str(raw.get("source", "")),
+    )
 
 
 def minimum_of(raw: dict) -> tuple[float, float] | None:

@@ -1,4 +1,5 @@
 """The shipped S-N tables (``data/sn_presets.yaml``), for ``fatigue.sn: <preset name>``."""
+
 from __future__ import annotations
 
 from functools import lru_cache
@@ -33,5 +34,8 @@ def preset(name: str) -> SNCurve:
         raise ValueError(f"S-N preset {name!r} unknown; presets: {', '.join(data)}")
     p = data[name]
     pts = p["points"]
-    return SNCurve(cycles=tuple(float(n) for n, _ in pts), amplitude=tuple(float(v) * MPA for _, v in pts),
-                   source=p.get("source", ""))
+    return SNCurve(
+        cycles=tuple(float(n) for n, _ in pts),
+        amplitude=tuple(float(v) * MPA for _, v in pts),
+        source=p.get("source", ""),
+    )

@@ -1,4 +1,5 @@
 """The one Reader of input files: values at key paths, converted to SI, every problem collected."""
+
 from __future__ import annotations
 
 import difflib
@@ -9,8 +10,16 @@ from shaftfem.io.units import UnitProblem, file_unit, to_si
 from shaftfem.model import Problem
 
 # Magnitudes (SI) beyond which a value is a typo, not a shaft: keeps overflow out of the solvers.
-PLAUSIBLE = {"length": 100.0, "roughness": 1e-3, "force": 1e8, "torque": 1e8, "stress": 1e12, "mass": 1e6, "density": 1e5,
-             "dimensionless": 1e15}
+PLAUSIBLE = {
+    "length": 100.0,
+    "roughness": 1e-3,
+    "force": 1e8,
+    "torque": 1e8,
+    "stress": 1e12,
+    "mass": 1e6,
+    "density": 1e5,
+    "dimensionless": 1e15,
+}
 
 
 def join(path: str, key) -> str:
@@ -59,8 +68,9 @@ class Reader:
     def bad(self, path: str, message: str) -> None:
         self.problems.append(Problem(self.label, path, message))
 
-    def mapping(self, node, path: str, allowed: set, required: set = frozenset(),
-                retired: dict | None = None) -> dict | None:
+    def mapping(
+        self, node, path: str, allowed: set, required: set = frozenset(), retired: dict | None = None
+    ) -> dict | None:
         """``node`` as a mapping of the ``allowed`` keys with the ``required`` ones; ``retired``:
         {key: why} of keys that once were read and no longer do anything (rejected with why)."""
         if not isinstance(node, dict):
@@ -86,8 +96,9 @@ class Reader:
             self.bad(path, f"needs at least {min_len} entr{'y' if min_len == 1 else 'ies'}, got {len(node)}")
         return node
 
-    def num(self, m: dict, key: str, dim: str, path: str, default=None, *, positive=False,
-            nonneg=False, lo=None, hi=None):
+    def num(
+        self, m: dict, key: str, dim: str, path: str, default=None, *, positive=False, nonneg=False, lo=None, hi=None
+    ):
         """A quantity in SI, or None (problem recorded) / default when absent."""
         p = join(path, key)
         if key not in m:
@@ -108,8 +119,13 @@ class Reader:
             self.bad(p, f"must not be negative, got {shown}")
             return None
         if lo is not None and v < lo or hi is not None and v > hi:
-            rng = (f"lie between {lo:g} and {hi:g}" if lo is not None and hi is not None
-                   else f"be at least {lo:g}" if lo is not None else f"be at most {hi:g}")
+            rng = (
+                f"lie between {lo:g} and {hi:g}"
+                if lo is not None and hi is not None
+                else f"be at least {lo:g}"
+                if lo is not None
+                else f"be at most {hi:g}"
+            )
             self.bad(p, f"must {rng}, got {shown}")
             return None
         return v
@@ -136,7 +152,6 @@ class Reader:
             self.bad(join(path, key), f"expected true or false, got {describe(m[key])}")
             return default
         return m[key]
-
 
     def section(self, node, path: str, allowed: set, retired: dict | None = None) -> dict | None:
         """An optional mapping: absent (None) reads as empty."""

@@ -7,6 +7,7 @@ units (a bare number is mm, N, N·m, MPa as the file reads it); ``od`` and ``id`
 segment's diameter. A design's identity is the SHA-256 of its resolved document (with the FE
 settings and the shaftfem version): the cache key that lets an interrupted sweep resume.
 """
+
 from __future__ import annotations
 
 import copy
@@ -24,8 +25,8 @@ from shaftfem.io.reader import named_file
 from shaftfem.io.yamlfile import read_yaml
 from shaftfem.model import InputError, Problem
 
-MAX_VALUES = 1000      # values of one --vary (a sweep of more is a typo in STEP)
-MAX_DESIGNS = 10_000   # designs of one sweep, all --vary combined
+MAX_VALUES = 1000  # values of one --vary (a sweep of more is a typo in STEP)
+MAX_DESIGNS = 10_000  # designs of one sweep, all --vary combined
 
 _STEP = re.compile(r"^\s*([-+0-9.eE]+)\s*:\s*([-+0-9.eE]+)\s*:\s*([-+0-9.eE]+)\s*$")
 _TOKEN = re.compile(r"([^.\[\]]+)|\[(\d+)\]")
@@ -95,14 +96,17 @@ def set_path(doc: dict, path: str, value: float) -> None:
         try:
             node = node[t]
         except (KeyError, IndexError, TypeError):
-            raise KeyError(f"{path}: the load-case file has no {_shown(toks[:k + 1])}") from None
+            raise KeyError(f"{path}: the load-case file has no {_shown(toks[: k + 1])}") from None
     last = toks[-1]
     try:
         old = node[last]
     except (KeyError, IndexError, TypeError):
         raise KeyError(f"{path}: no such key in the load-case file") from None
-    if isinstance(old, bool) or not isinstance(old, (int, float, str)) or \
-            (isinstance(old, str) and not re.match(r"^\s*[-+0-9.]", old)):
+    if (
+        isinstance(old, bool)
+        or not isinstance(old, (int, float, str))
+        or (isinstance(old, str) and not re.match(r"^\s*[-+0-9.]", old))
+    ):
         raise KeyError(f"{path}: not a number in the load-case file (it is {old!r})")
     node[last] = value
 
@@ -139,8 +143,9 @@ def designs(path: Path, varies: list[tuple[str, list[float]]]) -> list[tuple[dic
 
 def design_hash(doc: dict, fe: bool, mesh: str) -> str:
     """SHA-256 of the design's resolved document, the FE settings and the shaftfem version."""
-    blob = json.dumps({"doc": doc, "fe": fe, "mesh": mesh if fe else None, "version": __version__},
-                      sort_keys=True, default=str)
+    blob = json.dumps(
+        {"doc": doc, "fe": fe, "mesh": mesh if fe else None, "version": __version__}, sort_keys=True, default=str
+    )
     return hashlib.sha256(blob.encode()).hexdigest()
 
 
@@ -151,7 +156,7 @@ def read_cached(cache: Path, h: str) -> dict | None:
     try:
         return json.loads(p.read_text())
     except (OSError, ValueError):
-        return None                           # a half-written file of a killed sweep: run it again
+        return None  # a half-written file of a killed sweep: run it again
 
 
 def write_cached(cache: Path, h: str, row: dict) -> None:
@@ -159,7 +164,7 @@ def write_cached(cache: Path, h: str, row: dict) -> None:
     atomic_write(cache / f"{h}.json", json.dumps(row, indent=1))
 
 
-SWEEP_FILES = ("sweep.csv", "pareto.pdf", "pareto.png")   # the set beside sweep.json (io.atomic's legacy)
+SWEEP_FILES = ("sweep.csv", "pareto.pdf", "pareto.png")  # the set beside sweep.json (io.atomic's legacy)
 
 
 def write_outputs(outputs: OutputSet, rows: list[dict], meta: dict) -> tuple[Path, Path]:
@@ -168,20 +173,47 @@ def write_outputs(outputs: OutputSet, rows: list[dict], meta: dict) -> tuple[Pat
     record, last; whatever else was staged (the Pareto plot) is published with them. Returns
     the final (sweep.json, sweep.csv)."""
     paths = list(dict.fromkeys(p for r in rows for p in r["values"]))
-    cols = paths + ["verdict", "fos_static", "fos_fatigue", "fos_key", "din743_S_D", "din743_S_F",
-                    "governing_ratio", "life_cycles", "life_method", "mass_kg", "max_deflection_mm", "governed_by",
-                    "error", "hash"]
+    cols = paths + [
+        "verdict",
+        "fos_static",
+        "fos_fatigue",
+        "fos_key",
+        "din743_S_D",
+        "din743_S_F",
+        "governing_ratio",
+        "life_cycles",
+        "life_method",
+        "mass_kg",
+        "max_deflection_mm",
+        "governed_by",
+        "error",
+        "hash",
+    ]
     with outputs.path("sweep.csv").open("w", newline="") as fh:
         w = csv.writer(fh)
         w.writerow(cols)
         for r in rows:
             f = r.get("fos") or {}
             dn = r.get("din743") or {}
-            w.writerow([r["values"].get(p) for p in paths] + [
-                r.get("verdict"), f.get("static"), f.get("fatigue"), f.get("key"), dn.get("S_D"), dn.get("S_F"),
-                r.get("governing_ratio"), r.get("life_cycles"), r.get("life_method"), r.get("mass_kg"),
-                r.get("max_deflection_mm"), r.get("governed_by"),
-                r.get("error"), r.get("hash")])
+            w.writerow(
+                [r["values"].get(p) for p in paths]
+                + [
+                    r.get("verdict"),
+                    f.get("static"),
+                    f.get("fatigue"),
+                    f.get("key"),
+                    dn.get("S_D"),
+                    dn.get("S_F"),
+                    r.get("governing_ratio"),
+                    r.get("life_cycles"),
+                    r.get("life_method"),
+                    r.get("mass_kg"),
+                    r.get("max_deflection_mm"),
+                    r.get("governed_by"),
+                    r.get("error"),
+                    r.get("hash"),
+                ]
+            )
     record = {**meta, "rows": rows, "run": {"id": outputs.run_id, "files": outputs.manifest()}}
     outputs.commit(json.dumps(record, indent=1))
     return outputs.final("sweep.json"), outputs.final("sweep.csv")

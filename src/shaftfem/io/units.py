@@ -3,6 +3,7 @@
 File units (contract): lengths mm, forces N, moments N·m, stresses MPa, masses kg,
 angles degrees. Everything is returned in SI (m, N, N·m, Pa, kg, rad).
 """
+
 from __future__ import annotations
 
 import math
@@ -14,7 +15,7 @@ import pint
 # dimension name -> (file unit, SI unit)
 DIMENSIONS = {
     "length": ("mm", "m"),
-    "roughness": ("µm", "m"),          # Rz: a bare number is µm
+    "roughness": ("µm", "m"),  # Rz: a bare number is µm
     "force": ("N", "N"),
     "torque": ("N*m", "N*m"),
     "stress": ("MPa", "Pa"),
@@ -44,7 +45,7 @@ def file_unit(dim: str) -> str:
     return DIMENSIONS[dim][0]
 
 
-MAX_STRING = 80   # a number and a unit; longer text is not a quantity (and pint evaluates what it parses)
+MAX_STRING = 80  # a number and a unit; longer text is not a quantity (and pint evaluates what it parses)
 # an exponent of a number (pint would evaluate 9**9**9 exactly: minutes and gigabytes), or a
 # chained or many-digit exponent of a unit
 _NUMBER_POWER = re.compile(r"(\d|\.|\))\s*(\*\*|\^)")

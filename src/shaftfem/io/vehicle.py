@@ -4,6 +4,7 @@ Uses the load-case file's one :class:`~shaftfem.io.reader.Reader`, so every prob
 key the user wrote (``vehicle.wheel_hubs.right: ...``). A section may be given as the path of
 a YAML file, relative to the load-case file.
 """
+
 from __future__ import annotations
 
 import math
@@ -34,22 +35,75 @@ from shaftfem.model.vehicle import (
 )
 from shaftfem.strength.bearings import BEARING_SLOPE_LIMITS, bearing_type
 
-VEHICLE_KEYS = {"mass", "g", "rear_weight_fraction", "wheel_radius", "wheelbase", "cg_height",
-                "tyre_mu", "slip_ratio", "top_speed", "acceleration", "braking", "wheel_hubs",
-                "wheel_mass", "mounted_weights", "load_path", "cases", "rolling_resistance", "notes"}
+VEHICLE_KEYS = {
+    "mass",
+    "g",
+    "rear_weight_fraction",
+    "wheel_radius",
+    "wheelbase",
+    "cg_height",
+    "tyre_mu",
+    "slip_ratio",
+    "top_speed",
+    "acceleration",
+    "braking",
+    "wheel_hubs",
+    "wheel_mass",
+    "mounted_weights",
+    "load_path",
+    "cases",
+    "rolling_resistance",
+    "notes",
+}
 BRAKING_KEYS = {"deceleration", "deceleration_g", "torque"}
 # keys no load or check reads (rejected with the reason rather than silently accepted)
-BRAKING_RETIRED = {"from_speed": "no load or check uses the speed braking starts from (the lap's braking "
-                                 "starts at its own peak speed)"}
+BRAKING_RETIRED = {
+    "from_speed": "no load or check uses the speed braking starts from (the lap's braking starts at its own peak speed)"
+}
 HUB_KEYS = {"left", "right", "width"}
 ROLLING_KEYS = {"a0", "a2"}
-CASE_KEYS = {"kind", "gear", "ratio", "torque", "axle_load", "acceleration", "torque_wheel",
-             "inside", "lateral_g", "description"}
-DRIVETRAIN_KEYS = {"type", "shaft", "engine", "primary_reduction", "gears", "cvt_ratio",
-                   "sprocket_ratio", "chain", "sprocket", "disc", "cvt", "efficiency", "bike",
-                   "gear_accelerations", "shift_time", "bearings", "critical_speed_margin", "notes"}
-ENGINE_KEYS = {"max_torque", "max_torque_speed", "max_power", "max_power_speed", "max_speed",
-               "idle_speed", "power_curve", "name"}
+CASE_KEYS = {
+    "kind",
+    "gear",
+    "ratio",
+    "torque",
+    "axle_load",
+    "acceleration",
+    "torque_wheel",
+    "inside",
+    "lateral_g",
+    "description",
+}
+DRIVETRAIN_KEYS = {
+    "type",
+    "shaft",
+    "engine",
+    "primary_reduction",
+    "gears",
+    "cvt_ratio",
+    "sprocket_ratio",
+    "chain",
+    "sprocket",
+    "disc",
+    "cvt",
+    "efficiency",
+    "bike",
+    "gear_accelerations",
+    "shift_time",
+    "bearings",
+    "critical_speed_margin",
+    "notes",
+}
+ENGINE_KEYS = {
+    "max_torque",
+    "max_torque_speed",
+    "max_power",
+    "max_power_speed",
+    "max_speed",
+    "idle_speed",
+    "power_curve",
+    "name",
+}
 CHAIN_KEYS = {"pitch", "driver_teeth", "driven_teeth"}
 SPROCKET_KEYS = {"x", "width", "mass", "chain_angle"}
 DISC_KEYS = {"x", "width", "mass", "caliper_radius", "caliper_angle"}
@@ -59,7 +113,6 @@ BEARING_KEYS = {"type", "slope_limit"}
 CVT_RATIO_KEYS = {"max", "min"}
 
 
-
 def read_bearing_type(m: dict, path: str, r) -> str | None:
     """``type`` of a bearing as Shigley's Table 7-2 names it (strength.bearings.bearing_type: case,
     hyphens and underscores free), or None (absent, or a problem recorded at ``path.type``)."""
@@ -67,9 +120,12 @@ def read_bearing_type(m: dict, path: str, r) -> str | None:
         return None
     t = bearing_type(m["type"])
     if t is None:
-        r.bad(join(path, "type"), f"unknown bearing type {m['type']!r}: one of "
-              f"{', '.join(BEARING_SLOPE_LIMITS)} (Shigley 9th ed. Table 7-2)")
+        r.bad(
+            join(path, "type"),
+            f"unknown bearing type {m['type']!r}: one of {', '.join(BEARING_SLOPE_LIMITS)} (Shigley 9th ed. Table 7-2)",
+        )
     return t
+
 
 def _include(node, base_dir, path: str, r: Reader):
     """A section given as a path (relative to the load-case file) is read from that YAML file."""
@@ -89,12 +145,23 @@ def _include(node, base_dir, path: str, r: Reader):
 def _check_engine_speeds(e: Engine, r: Reader, ep: str) -> None:
     """idle <= peak torque <= peak power <= maximum speed, where given (regression, fuzz corpus:
     an idle speed of 1.6e12 rpm above the maximum sent the acceleration model's integrals astray)."""
-    order = [(k, v) for k, v in (("idle_speed", e.idle_speed), ("max_torque_speed", e.max_torque_speed),
-                                 ("max_power_speed", e.max_power_speed), ("max_speed", e.max_speed)) if v is not None]
+    order = [
+        (k, v)
+        for k, v in (
+            ("idle_speed", e.idle_speed),
+            ("max_torque_speed", e.max_torque_speed),
+            ("max_power_speed", e.max_power_speed),
+            ("max_speed", e.max_speed),
+        )
+        if v is not None
+    ]
     for (ka, a), (kb, b) in zip(order, order[1:]):
         if a > b:
-            r.bad(f"{ep}.{ka}", f"{a * 30 / math.pi:g} rpm exceeds {kb} ({b * 30 / math.pi:g} rpm): the engine's "
-                                f"speeds go idle <= max_torque_speed <= max_power_speed <= max_speed")
+            r.bad(
+                f"{ep}.{ka}",
+                f"{a * 30 / math.pi:g} rpm exceeds {kb} ({b * 30 / math.pi:g} rpm): the engine's "
+                f"speeds go idle <= max_torque_speed <= max_power_speed <= max_speed",
+            )
             return
 
 
@@ -206,15 +273,21 @@ def _read_cases(node, r: Reader, path: str) -> tuple:
         if gear is not None and ratio is not None:
             r.bad(p, "give gear (manual) or ratio (CVT), not both")
         desc = m.get("description", "")
-        out.append(CaseSpec(
-            name=str(name), kind=kind, gear=gear, ratio=ratio,
-            torque=r.num(m, "torque", "torque", p, positive=True),
-            axle_load=r.choice(m, "axle_load", p, AXLE_LOADS, default_load) or default_load,
-            acceleration=acc,
-            torque_wheel=r.choice(m, "torque_wheel", p, TORQUE_WHEELS, "far") or "far",
-            inside=r.choice(m, "inside", p, ("left", "right"), "left") or "left",
-            lateral_g=r.num(m, "lateral_g", "dimensionless", p, positive=True, hi=5.0),
-            description=str(desc) if desc is not None else ""))
+        out.append(
+            CaseSpec(
+                name=str(name),
+                kind=kind,
+                gear=gear,
+                ratio=ratio,
+                torque=r.num(m, "torque", "torque", p, positive=True),
+                axle_load=r.choice(m, "axle_load", p, AXLE_LOADS, default_load) or default_load,
+                acceleration=acc,
+                torque_wheel=r.choice(m, "torque_wheel", p, TORQUE_WHEELS, "far") or "far",
+                inside=r.choice(m, "inside", p, ("left", "right"), "left") or "left",
+                lateral_g=r.num(m, "lateral_g", "dimensionless", p, positive=True, hi=5.0),
+                description=str(desc) if desc is not None else "",
+            )
+        )
     return tuple(out)
 
 
@@ -238,7 +311,9 @@ def read_drivetrain(node, r: Reader, path: str = "drivetrain") -> Drivetrain | N
             max_power_speed=r.num(em, "max_power_speed", "angular_speed", ep, positive=True),
             max_speed=r.num(em, "max_speed", "angular_speed", ep, positive=True),
             idle_speed=r.num(em, "idle_speed", "angular_speed", ep, positive=True),
-            power_curve=curve, name=str(em.get("name", "")))
+            power_curve=curve,
+            name=str(em.get("name", "")),
+        )
         _check_engine_speeds(kw["engine"], r, ep)
     kw["primary_reduction"] = r.num(m, "primary_reduction", "dimensionless", path, 1.0, positive=True)
     kw["gears"] = r.numlist(m, "gears", "dimensionless", path) or ()
@@ -315,12 +390,15 @@ def _read_component(m: dict, key: str, allowed: set, r: Reader, path: str) -> Co
     if x is None:
         return None
     return Component(
-        name=key, x=x, width=r.num(cm, "width", "length", p, DEFAULT_SEAT_WIDTH, positive=True) or DEFAULT_SEAT_WIDTH,
+        name=key,
+        x=x,
+        width=r.num(cm, "width", "length", p, DEFAULT_SEAT_WIDTH, positive=True) or DEFAULT_SEAT_WIDTH,
         mass=r.num(cm, "mass", "mass", p, 0.0, nonneg=True) or 0.0,
         chain_angle=r.num(cm, "chain_angle", "angle", p),
         caliper_radius=r.num(cm, "caliper_radius", "length", p, positive=True),
         caliper_angle=r.num(cm, "caliper_angle", "angle", p),
-        carried=r.flag(cm, "carried", p, True))
+        carried=r.flag(cm, "carried", p, True),
+    )
 
 
 def read_sections(vehicle, drivetrain, r: Reader, base_dir=None, shaft_length: float | None = None):

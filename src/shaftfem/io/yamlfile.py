@@ -17,6 +17,7 @@ it, a file is refused, in one line naming the file, when it
 >>> read_yaml(p, "a.yaml")
 {'a': [1, 2], 'b': [1, 2]}
 """
+
 from __future__ import annotations
 
 from pathlib import Path
@@ -25,11 +26,11 @@ import yaml
 
 from shaftfem.model import InputError, Problem
 
-MAX_BYTES = 8 * 2**20      # a load-case or geometry file (the shipped ones are under 10 kB)
-MAX_NODES = 1_000_000      # values once every alias is expanded (the largest shipped file: under 2 000)
-MAX_DEPTH = 64             # nesting levels (the shipped files: 7)
+MAX_BYTES = 8 * 2**20  # a load-case or geometry file (the shipped ones are under 10 kB)
+MAX_NODES = 1_000_000  # values once every alias is expanded (the largest shipped file: under 2 000)
+MAX_DEPTH = 64  # nesting levels (the shipped files: 7)
 
-_Base = getattr(yaml, "CSafeLoader", yaml.SafeLoader)   # libyaml's parser when PyYAML has it: 10x faster
+_Base = getattr(yaml, "CSafeLoader", yaml.SafeLoader)  # libyaml's parser when PyYAML has it: 10x faster
 
 
 class _UniqueKeyLoader(_Base):
@@ -45,7 +46,7 @@ def _construct_mapping(loader, node, deep=False):
         try:
             dup = key in seen
             seen.add(key)
-        except TypeError:       # an unhashable key: the base constructor says so
+        except TypeError:  # an unhashable key: the base constructor says so
             continue
         if dup and k.tag != "tag:yaml.org,2002:merge":
             loader.duplicates.append((key, k.start_mark.line + 1))
@@ -73,17 +74,19 @@ def node_problem(root) -> str | None:
     >>> node_problem(yaml.compose(bomb))
     'line 6: its aliases expand to more than 1000000 values (an alias bomb?)'
     """
-    size: dict[int, int] = {}       # id(node) -> values it stands for, aliases expanded (done)
-    open_: set[int] = set()         # on the current path
+    size: dict[int, int] = {}  # id(node) -> values it stands for, aliases expanded (done)
+    open_: set[int] = set()  # on the current path
     stack = [(root, 0, None)]
     while stack:
         node, depth, kids = stack.pop()
         key = id(node)
-        if kids is not None:        # leaving: its children are done
+        if kids is not None:  # leaving: its children are done
             n = 1 + sum(size[id(c)] for c in kids)
             if n > MAX_NODES:
-                return (f"line {node.start_mark.line + 1}: its aliases expand to more than {MAX_NODES} values "
-                        f"(an alias bomb?)")
+                return (
+                    f"line {node.start_mark.line + 1}: its aliases expand to more than {MAX_NODES} values "
+                    f"(an alias bomb?)"
+                )
             size[key] = n
             open_.discard(key)
             continue
@@ -111,9 +114,17 @@ def read_yaml(path: Path, label: str):
     except OSError as e:
         raise InputError([Problem(label, "", f"cannot read file ({e.strerror})")]) from None
     if len(raw) > MAX_BYTES:
-        raise InputError([Problem(label, "", f"the file is larger than {MAX_BYTES // 2**20} MB, the most a "
-                                             f"load-case or geometry file may be (a logged time series goes "
-                                             f"into a CSV file: duty.series)")])
+        raise InputError(
+            [
+                Problem(
+                    label,
+                    "",
+                    f"the file is larger than {MAX_BYTES // 2**20} MB, the most a "
+                    f"load-case or geometry file may be (a logged time series goes "
+                    f"into a CSV file: duty.series)",
+                )
+            ]
+        )
     try:
         text = raw.decode("utf-8-sig")
     except UnicodeDecodeError as e:

@@ -18,6 +18,7 @@ CVT (eqs. 42-52): m·dv/dt = P(ωe)/v − m·ar(v) with v = ωe·rg/(C·Pr·Sr·
   Part C: C = Cmin, the engine runs up to ωez (only if the target speed is not reached in B).
 The paper's 7.71 s is ta + tb, the end of Part B (its 25.5 m/s lies past 90 km/h).
 """
+
 from __future__ import annotations
 
 import math
@@ -109,7 +110,7 @@ class Run:
                 i = int(np.argmax(p.v >= speed))
                 if i == 0:
                     return float(p.t[0])
-                return float(np.interp(speed, p.v[i - 1:i + 1], p.t[i - 1:i + 1]))
+                return float(np.interp(speed, p.v[i - 1 : i + 1], p.t[i - 1 : i + 1]))
         return math.inf
 
     def phase(self, name: str) -> Phase:
@@ -117,15 +118,22 @@ class Run:
 
 
 # ============================================================ manual gearbox
-def kart_gear_accelerations(bike_A, bike_sprocket_ratio: float, bike_wheel_radius: float,
-                            kart_sprocket_ratio: float, wheel_radius: float, slip: float = 1.0) -> tuple:
+def kart_gear_accelerations(
+    bike_A,
+    bike_sprocket_ratio: float,
+    bike_wheel_radius: float,
+    kart_sprocket_ratio: float,
+    wheel_radius: float,
+    slip: float = 1.0,
+) -> tuple:
     """Kart per-gear maximum accelerations a0_i = A_i·(Srb/rw)·rg/(Sr·S), m/s² (paper eqs. 16-17)."""
     k = bike_sprocket_ratio / bike_wheel_radius * wheel_radius / (kart_sprocket_ratio * slip)
     return tuple(a * k for a in bike_A)
 
 
-def bike_gear_accelerations(gears, top_speed: float, test_speed: float, test_time: float,
-                            shift_time: float = 0.5) -> tuple:
+def bike_gear_accelerations(
+    gears, top_speed: float, test_speed: float, test_time: float, shift_time: float = 0.5
+) -> tuple:
     """The bike's per-gear maxima A_i = k·G_i from its 0-to-test_speed time (paper eqs. 10-15).
 
     The bike's gear speeds are V_i = top_speed·G_last/G_i; it runs gear 1, 2, ... up to test_speed
@@ -156,8 +164,9 @@ def gear_end_speeds(gears, top_speed: float) -> tuple:
 def _gear_phase(name, a0, v0, v1, t0, rr: RollingResistance, ratio, n=200) -> Phase:
     A, c = a0 - rr.a0, rr.c
     if A <= 0 or (c > 0 and v1 >= math.sqrt(A / c)):
-        raise ValueError(f"{name}: the acceleration {a0:.3g} m/s² cannot overcome the rolling "
-                         f"resistance up to {v1 * 3.6:.4g} km/h")
+        raise ValueError(
+            f"{name}: the acceleration {a0:.3g} m/s² cannot overcome the rolling resistance up to {v1 * 3.6:.4g} km/h"
+        )
     v = np.linspace(v0, v1, n)
     if c == 0:
         t = (v - v0) / A
@@ -178,8 +187,13 @@ def _shift_phase(name, v0, duration, t0, rr: RollingResistance, n=50) -> Phase:
     return Phase(name, "shift", t0 + t, v)
 
 
-def manual_run(gear_accelerations, end_speeds, shift_time: float = 1.0,
-               rolling: RollingResistance = RollingResistance(), gears=None) -> Run:
+def manual_run(
+    gear_accelerations,
+    end_speeds,
+    shift_time: float = 1.0,
+    rolling: RollingResistance = RollingResistance(),
+    gears=None,
+) -> Run:
     """Gear by gear from rest: dv/dt = a0_i − ar(v) to v_i, then coast ``shift_time`` (paper eqs. 21-28)."""
     phases, v, t = [], 0.0, 0.0
     n = len(gear_accelerations)
@@ -209,8 +223,10 @@ def power_curve(engine) -> callable:
         return lambda om: float(np.interp(om, w, P))
     Te, wt, Pm, wp = engine.max_torque, engine.max_torque_speed, engine.max_power, engine.max_power_speed
     if None in (Te, wt, Pm, wp):
-        raise ValueError("the CVT model needs the engine's power_curve, or max_torque, max_torque_speed, "
-                         "max_power and max_power_speed")
+        raise ValueError(
+            "the CVT model needs the engine's power_curve, or max_torque, max_torque_speed, "
+            "max_power and max_power_speed"
+        )
     pts_w = [0.0, wt, wp]
     pts_P = [0.0, Te * wt, Pm]
     return lambda om: float(np.interp(om, pts_w, pts_P))
@@ -232,9 +248,18 @@ def _cvt_phase(name, kind, v0, v1, t0, accel, ratio, ratio_end, n=200) -> Phase:
     return Phase(name, kind, t0 + np.concatenate([[0.0], np.cumsum(dt)]), v, ratio, ratio_end)
 
 
-def cvt_run(mass: float, wheel_radius: float, engine, cvt_max: float, cvt_min: float,
-            sprocket_ratio: float, primary: float = 1.0, slip: float = 1.0,
-            rolling: RollingResistance = RollingResistance(), target_speed: float | None = None) -> Run:
+def cvt_run(
+    mass: float,
+    wheel_radius: float,
+    engine,
+    cvt_max: float,
+    cvt_min: float,
+    sprocket_ratio: float,
+    primary: float = 1.0,
+    slip: float = 1.0,
+    rolling: RollingResistance = RollingResistance(),
+    target_speed: float | None = None,
+) -> Run:
     """Parts A, B (and C when needed) of the paper's CVT model, from rest at the engine's idle speed."""
     P = power_curve(engine)
     we, wy = engine.idle_speed, engine.max_power_speed
@@ -278,15 +303,33 @@ def run_for(v, d) -> Run:
     _require(v, d)
     rr = RollingResistance(v.rolling_a0, v.rolling_a2)
     if d.type == "cvt":
-        return cvt_run(v.mass, v.wheel_radius, d.engine, d.cvt_max, d.cvt_min, d.sprocket_ratio,
-                       d.primary_reduction, v.slip_ratio, rr, v.top_speed)
+        return cvt_run(
+            v.mass,
+            v.wheel_radius,
+            d.engine,
+            d.cvt_max,
+            d.cvt_min,
+            d.sprocket_ratio,
+            d.primary_reduction,
+            v.slip_ratio,
+            rr,
+            v.top_speed,
+        )
     a0 = d.gear_accelerations
     if a0 is None:
         if d.bike_gear_accelerations is None:
-            raise ValueError("the manual model needs drivetrain.gear_accelerations (the kart's) or "
-                             "drivetrain.bike {gear_accelerations, sprocket_ratio, wheel_radius}")
-        a0 = kart_gear_accelerations(d.bike_gear_accelerations, d.bike_sprocket_ratio, d.bike_wheel_radius,
-                                     d.sprocket_ratio, v.wheel_radius, v.slip_ratio)
+            raise ValueError(
+                "the manual model needs drivetrain.gear_accelerations (the kart's) or "
+                "drivetrain.bike {gear_accelerations, sprocket_ratio, wheel_radius}"
+            )
+        a0 = kart_gear_accelerations(
+            d.bike_gear_accelerations,
+            d.bike_sprocket_ratio,
+            d.bike_wheel_radius,
+            d.sprocket_ratio,
+            v.wheel_radius,
+            v.slip_ratio,
+        )
     top = v.top_speed
     if top is None:
         w = d.engine.max_speed
@@ -297,8 +340,13 @@ def run_for(v, d) -> Run:
 def _require(v, d) -> None:
     need = {"vehicle.mass": v.mass, "vehicle.wheel_radius": v.wheel_radius}
     if d.type == "cvt":
-        need.update({"drivetrain.cvt_ratio.max": d.cvt_max, "drivetrain.cvt_ratio.min": d.cvt_min,
-                     "drivetrain.sprocket_ratio": d.sprocket_ratio})
+        need.update(
+            {
+                "drivetrain.cvt_ratio.max": d.cvt_max,
+                "drivetrain.cvt_ratio.min": d.cvt_min,
+                "drivetrain.sprocket_ratio": d.sprocket_ratio,
+            }
+        )
     else:
         need.update({"drivetrain.gears": d.gears or None, "drivetrain.sprocket_ratio": d.sprocket_ratio})
         if v.top_speed is None:
@@ -381,7 +429,7 @@ class RacingLife:
     """A fatigue life in hours of racing, and the duty cycle behind it (s, revolutions)."""
 
     hours: float
-    basis: str                  # "revolutions" (rotating bending) or "load-cycles"
+    basis: str  # "revolutions" (rotating bending) or "load-cycles"
     cycle_period_s: float
     accel_time_s: float
     brake_time_s: float
@@ -401,5 +449,12 @@ def life_hours(life_cycles, vehicle, drivetrain, rotating: bool = True) -> Racin
     except ValueError:  # the sections lack an input the model needs (named by run_for)
         return None
     basis = "revolutions" if rotating else "load-cycles"
-    return RacingLife(racing_hours(life_cycles, duty, basis), basis, duty.period, duty.accel_time,
-                      duty.brake_time, duty.shaft_revolutions, duty.revolutions_per_hour)
+    return RacingLife(
+        racing_hours(life_cycles, duty, basis),
+        basis,
+        duty.period,
+        duty.accel_time,
+        duty.brake_time,
+        duty.shaft_revolutions,
+        duty.revolutions_per_hour,
+    )

@@ -23,6 +23,7 @@ Axes and senses (contract: x along the shaft, y up, z = x × y): the shaft spins
 +x, so forward travel is +z (x points to the kart's left). Drive torque enters the sprocket as
 +T and leaves at the wheels as −T; the brake puts −Tb on the disc and the wheels +Tb.
 """
+
 from __future__ import annotations
 
 import math
@@ -37,7 +38,6 @@ def startup_cvt_ratio(v: Vehicle, d: Drivetrain) -> float:
     """CVT ratio that just spins the rear wheels from rest: m·g·wr·rg·μ / (Te·Pr·Sr)."""
     Tmax = v.mass * v.g * v.rear_weight_fraction * v.wheel_radius * v.tyre_mu
     return Tmax / (d.engine.max_torque * d.primary_reduction * d.sprocket_ratio)
-
 
 
 # ====================================================================== derived numbers
@@ -83,8 +83,7 @@ def _fmt(x: float, nd: int = 5) -> str:
 
 def default_specs(d: Drivetrain) -> tuple:
     """The cases generated when the vehicle section lists none."""
-    specs = [CaseSpec("acceleration", "acceleration", axle_load="accelerating"),
-             CaseSpec("top-speed", "top-speed")]
+    specs = [CaseSpec("acceleration", "acceleration", axle_load="accelerating"), CaseSpec("top-speed", "top-speed")]
     if d.shaft == "rear-axle":
         specs.append(CaseSpec("braking", "braking", axle_load="braking"))
     return tuple(specs)
@@ -117,12 +116,14 @@ def _case_acceleration(spec: CaseSpec, v: Vehicle, d: Drivetrain, sel, vp: str) 
     a = spec.acceleration if spec.acceleration is not None else v.acceleration
     if a == "model":
         return accel.model_acceleration(v, d, sel if spec.kind != "top-speed" else None, gear=spec.gear)
-    return _need(a, f"{vp}.acceleration", "missing: the design acceleration for the dynamic axle load "
-                                          "(m/s², {speed, time}, or 'model')")
+    return _need(
+        a,
+        f"{vp}.acceleration",
+        "missing: the design acceleration for the dynamic axle load (m/s², {speed, time}, or 'model')",
+    )
 
 
-def derive_case(spec: CaseSpec, v: Vehicle, d: Drivetrain, vp: str = "vehicle",
-                dp: str = "drivetrain") -> CaseLoads:
+def derive_case(spec: CaseSpec, v: Vehicle, d: Drivetrain, vp: str = "vehicle", dp: str = "drivetrain") -> CaseLoads:
     """The loads of one case (raises _Need for missing input)."""
     sel = _selected_ratio(spec, d, vp, dp)
     if d.shaft == "jackshaft":
@@ -236,14 +237,15 @@ def _split_torque(tau_out: float, how: str, comp: Component | None, hubs: dict) 
 
 
 def _chain_pull(out: CaseLoads, d: Drivetrain, T: float, default_angle: float, dp: str):
-    rp = _need(d.pitch_radius(), f"{dp}.chain",
-               "chain pull needs the chain pitch and this shaft's sprocket teeth")
+    rp = _need(d.pitch_radius(), f"{dp}.chain", "chain pull needs the chain pitch and this shaft's sprocket teeth")
     F = abs(T) / rp
     th = d.sprocket.chain_angle if d.sprocket.chain_angle is not None else default_angle
     out.chain_pull = F
-    out.notes.append(f"chain pull {_fmt(F)} N = {_fmt(abs(T))} N·m / pitch radius {_fmt(rp * 1e3)} mm "
-                     f"(p {_fmt(d.chain_pitch * 1e3, 4)} mm, N {d.sprocket_teeth()}), along the chain line at "
-                     f"{_fmt(math.degrees(th), 4)}° from +z (forward) toward +y")
+    out.notes.append(
+        f"chain pull {_fmt(F)} N = {_fmt(abs(T))} N·m / pitch radius {_fmt(rp * 1e3)} mm "
+        f"(p {_fmt(d.chain_pitch * 1e3, 4)} mm, N {d.sprocket_teeth()}), along the chain line at "
+        f"{_fmt(math.degrees(th), 4)}° from +z (forward) toward +y"
+    )
     return F * math.sin(th), F * math.cos(th)
 
 
@@ -253,13 +255,14 @@ def _caliper(out: CaseLoads, d: Drivetrain, tau_disc: float, dp: str):
     phi = disc.caliper_angle if disc.caliper_angle is not None else 0.0
     Ft = tau_disc / r  # tangential force along x̂ × p̂ gives the torque tau_disc
     out.caliper_force = abs(Ft)
-    out.notes.append(f"caliper reaction {_fmt(abs(Ft))} N = {_fmt(abs(tau_disc))} N·m / pad radius "
-                     f"{_fmt(r * 1e3)} mm, tangential at the caliper ({_fmt(math.degrees(phi), 4)}° about +x from +y)")
+    out.notes.append(
+        f"caliper reaction {_fmt(abs(Ft))} N = {_fmt(abs(tau_disc))} N·m / pad radius "
+        f"{_fmt(r * 1e3)} mm, tangential at the caliper ({_fmt(math.degrees(phi), 4)}° about +x from +y)"
+    )
     return -Ft * math.sin(phi), Ft * math.cos(phi)
 
 
-def _lateral_couple(out: CaseLoads, v: Vehicle, spec: CaseSpec, hubs: dict, outer: str, W: float,
-                    sgn: float) -> list:
+def _lateral_couple(out: CaseLoads, v: Vehicle, spec: CaseSpec, hubs: dict, outer: str, W: float, sgn: float) -> list:
     """The outer tyre's lateral force: axial force on the hub plus the moment rg·F about it.
 
     Returns (couple loads, {wheel: axial force on the shaft, N}).
@@ -277,12 +280,16 @@ def _lateral_couple(out: CaseLoads, v: Vehicle, spec: CaseSpec, hubs: dict, oute
     w = v.hub_width
     xa, xb = xo + s * w / 8, xo + s * 3 * w / 8
     Fb = Mz / (xb - xa)
-    out.notes.append(f"cornering: inside wheel ({spec.inside}) lifted; lateral tyre force {_fmt(F)} N = "
-                     f"min(m·wr·a_y, μ·W) with a_y {_fmt(ay, 4)} m/s²: axial {_fmt(s * F)} N and moment "
-                     f"rg·F = {_fmt(abs(Mz))} N·m about the {outer} hub (a couple of ±{_fmt(abs(Fb))} N "
-                     f"{_fmt(abs(xb - xa) * 1e3, 4)} mm apart on its inboard half)")
-    loads = [_load(f"wheel-{outer}-lateral-a", xa, w / 4, -Fb, 0.0, 0.0),
-             _load(f"wheel-{outer}-lateral-b", xb, w / 4, Fb, 0.0, 0.0)]
+    out.notes.append(
+        f"cornering: inside wheel ({spec.inside}) lifted; lateral tyre force {_fmt(F)} N = "
+        f"min(m·wr·a_y, μ·W) with a_y {_fmt(ay, 4)} m/s²: axial {_fmt(s * F)} N and moment "
+        f"rg·F = {_fmt(abs(Mz))} N·m about the {outer} hub (a couple of ±{_fmt(abs(Fb))} N "
+        f"{_fmt(abs(xb - xa) * 1e3, 4)} mm apart on its inboard half)"
+    )
+    loads = [
+        _load(f"wheel-{outer}-lateral-a", xa, w / 4, -Fb, 0.0, 0.0),
+        _load(f"wheel-{outer}-lateral-b", xb, w / 4, Fb, 0.0, 0.0),
+    ]
     return loads, {outer: s * F}
 
 
@@ -299,8 +306,10 @@ def _clean(x: float) -> float:
 
 def _jackshaft_case(spec: CaseSpec, v: Vehicle, d: Drivetrain, sel, vp: str, dp: str) -> CaseLoads:
     if spec.kind in ("braking", "cornering"):
-        raise _Need(f"{vp}.cases.{spec.name}.kind", f"a jackshaft has no {spec.kind} case (the CVT "
-                                                    "freewheels when braking; no wheels)")
+        raise _Need(
+            f"{vp}.cases.{spec.name}.kind",
+            f"a jackshaft has no {spec.kind} case (the CVT freewheels when braking; no wheels)",
+        )
     cvt = _need(d.cvt, f"{dp}.cvt", "missing: the CVT output hub {x, width, mass, carried}")
     spr = _need(d.sprocket, f"{dp}.sprocket", "missing: the driver sprocket hub {x, width, mass}")
     T = _drive(spec, d, sel, dp)
@@ -310,8 +319,10 @@ def _jackshaft_case(spec: CaseSpec, v: Vehicle, d: Drivetrain, sel, vp: str, dp:
     if v.load_path["chain_pull"] and T != 0:
         dy, dz = _chain_pull(out, d, T, math.pi, dp)  # the chain runs back to the axle
         Fy, Fz = Fy + dy, Fz + dz
-    out.loads = [_load(cvt.name, cvt.x, cvt.width, -cvt.mass * g if cvt.carried else 0.0, 0.0, T),
-                 _load(spr.name, spr.x, spr.width, Fy, Fz, -T)]
+    out.loads = [
+        _load(cvt.name, cvt.x, cvt.width, -cvt.mass * g if cvt.carried else 0.0, 0.0, T),
+        _load(spr.name, spr.x, spr.width, Fy, Fz, -T),
+    ]
     out.description = _describe(out, spec, v, d, sel)
     return out
 
@@ -331,17 +342,23 @@ def _describe(c: CaseLoads, spec: CaseSpec, v: Vehicle, d: Drivetrain, sel) -> s
         bits.append(f"brake torque {_fmt(c.brake_torque)} N·m at the disc ({src})")
     if d.shaft == "rear-axle":
         if c.kind == "cornering":
-            bits.append(f"inside ({spec.inside}) wheel lifted: the other wheel carries the whole axle load "
-                        f"{_fmt(c.axle_load)} N and torque")
+            bits.append(
+                f"inside ({spec.inside}) wheel lifted: the other wheel carries the whole axle load "
+                f"{_fmt(c.axle_load)} N and torque"
+            )
         else:
             tw = [w for w, t in c.wheel_torques.items() if t]
             if tw:
                 bits.append("torque reacted by " + (" and ".join(f"wheel-{w}" for w in tw)))
-            bits.append(f"rear-axle load {_fmt(c.axle_load)} N = m·g·wr + m·a·hcg/Lwb, a = {_fmt(c.acceleration, 4)} m/s²")
+            bits.append(
+                f"rear-axle load {_fmt(c.axle_load)} N = m·g·wr + m·a·hcg/Lwb, a = {_fmt(c.acceleration, 4)} m/s²"
+            )
         if v.mounted_weights == "as-paper":
             bits.append("wheel loads in the sense of the mounted weights (the paper's free body)")
     on = [k.replace("_", " ") for k, f in v.load_path.items() if f]
-    bits.append("load path: " + (", ".join(on) if on else "the paper's (no chain pull, tyre, caliper or lateral forces)"))
+    bits.append(
+        "load path: " + (", ".join(on) if on else "the paper's (no chain pull, tyre, caliper or lateral forces)")
+    )
     return head + "; ".join(bits)
 
 
@@ -388,42 +405,70 @@ def _notes(v: Vehicle, d: Drivetrain, cases: dict, vp: str) -> list:
     n = []
     g = v.g
     if d.shaft == "rear-axle" and v.mass and v.rear_weight_fraction:
-        n.append(f"{vp}: static rear-axle load m·g·wr = {_fmt(v.mass)}·{_fmt(g, 4)}·{_fmt(v.rear_weight_fraction, 4)} "
-                 f"= {_fmt(v.mass * g * v.rear_weight_fraction)} N")
+        n.append(
+            f"{vp}: static rear-axle load m·g·wr = {_fmt(v.mass)}·{_fmt(g, 4)}·{_fmt(v.rear_weight_fraction, 4)} "
+            f"= {_fmt(v.mass * g * v.rear_weight_fraction)} N"
+        )
         if isinstance(v.acceleration, float) and v.cg_height is not None and v.wheelbase:
             src = f" ({v.acceleration_note})" if v.acceleration_note else ""
-            n.append(f"{vp}: accelerating W_rA = m·g·wr + m·a·hcg/Lwb = {_fmt(v.rear_axle_load(v.acceleration))} N "
-                     f"(a = {_fmt(v.acceleration, 4)} m/s²{src})")
+            n.append(
+                f"{vp}: accelerating W_rA = m·g·wr + m·a·hcg/Lwb = {_fmt(v.rear_axle_load(v.acceleration))} N "
+                f"(a = {_fmt(v.acceleration, 4)} m/s²{src})"
+            )
         if v.brake_deceleration and v.cg_height is not None and v.wheelbase:
-            n.append(f"{vp}: braking W_rB = m·g·wr − m·d·hcg/Lwb = {_fmt(v.rear_axle_load(-v.brake_deceleration))} N "
-                     f"(d = {_fmt(v.brake_deceleration, 4)} m/s²; per wheel {_fmt(v.rear_axle_load(-v.brake_deceleration) / 2)} N)")
+            n.append(
+                f"{vp}: braking W_rB = m·g·wr − m·d·hcg/Lwb = {_fmt(v.rear_axle_load(-v.brake_deceleration))} N "
+                f"(d = {_fmt(v.brake_deceleration, 4)} m/s²; "
+                f"per wheel {_fmt(v.rear_axle_load(-v.brake_deceleration) / 2)} N)"
+            )
             mdr = v.mass * v.brake_deceleration * v.wheel_radius
             if v.brake_torque is not None:
                 n.append(f"{vp}: brake torque {_fmt(v.brake_torque)} N·m given (m·d·rg = {_fmt(mdr)} N·m)")
-    if d.type == "cvt" and v.mass and v.tyre_mu and d.engine.max_torque and d.sprocket_ratio and v.rear_weight_fraction \
-            and v.wheel_radius:
-        n.append(f"drivetrain: start-up CVT ratio needed m·g·wr·rg·μ/(Te·Pr·Sr) = {_fmt(startup_cvt_ratio(v, d), 4)} "
-                 f"(friction torque {_fmt(v.mass * g * v.rear_weight_fraction * v.wheel_radius * v.tyre_mu)} N·m; "
-                 f"the CVT gives {_fmt(d.cvt_max, 4) if d.cvt_max else '?'})")
+    if (
+        d.type == "cvt"
+        and v.mass
+        and v.tyre_mu
+        and d.engine.max_torque
+        and d.sprocket_ratio
+        and v.rear_weight_fraction
+        and v.wheel_radius
+    ):
+        n.append(
+            f"drivetrain: start-up CVT ratio needed m·g·wr·rg·μ/(Te·Pr·Sr) = {_fmt(startup_cvt_ratio(v, d), 4)} "
+            f"(friction torque {_fmt(v.mass * g * v.rear_weight_fraction * v.wheel_radius * v.tyre_mu)} N·m; "
+            f"the CVT gives {_fmt(d.cvt_max, 4) if d.cvt_max else '?'})"
+        )
     on = [k.replace("_", " ") for k, f in v.load_path.items() if f]
     wts = ""
     if d.shaft == "rear-axle":
-        wts = ("; mounted weights as the paper's free body (in the sense of the wheel loads)"
-               if v.mounted_weights == "as-paper" else "; mounted weights physical (down, wheel loads up)")
-    n.append("load path: " + (", ".join(on) + " included" if on else
-                              "the paper's hand calculation (no chain pull, tyre forces, caliper reaction "
-                              "or lateral tyre force)") + wts)
+        wts = (
+            "; mounted weights as the paper's free body (in the sense of the wheel loads)"
+            if v.mounted_weights == "as-paper"
+            else "; mounted weights physical (down, wheel loads up)"
+        )
+    n.append(
+        "load path: "
+        + (
+            ", ".join(on) + " included"
+            if on
+            else "the paper's hand calculation (no chain pull, tyre forces, caliper reaction or lateral tyre force)"
+        )
+        + wts
+    )
     ws = d.max_shaft_speed()
     if ws:
-        n.append(f"drivetrain: highest shaft speed {_fmt(ws * 30 / math.pi, 4)} rpm (engine maximum through the smallest ratio)")
+        n.append(
+            f"drivetrain: highest shaft speed {_fmt(ws * 30 / math.pi, 4)} rpm "
+            "(engine maximum through the smallest ratio)"
+        )
     for c in cases.values():
         n += [f"case {c.name}: {t}" for t in c.notes]
         if c.kind in ("acceleration", "cornering") and c.tyre_forces and v.tyre_mu:
             grip = v.tyre_mu * c.axle_load
             F = sum(abs(f) for f in c.tyre_forces.values())
             if F > grip:
-                n.append(f"case {c.name}: tractive force {_fmt(F)} N exceeds the grip μ·W = {_fmt(grip)} N: "
-                         f"the tyres would spin; the torque is kept as the engine delivers it (conservative)")
+                n.append(
+                    f"case {c.name}: tractive force {_fmt(F)} N exceeds the grip μ·W = {_fmt(grip)} N: "
+                    f"the tyres would spin; the torque is kept as the engine delivers it (conservative)"
+                )
     return n
-
-

@@ -5,6 +5,7 @@ Lengths in m, forces in N, moments and torques in N·m, stresses in Pa, masses i
 angles in rad, densities in kg/m³.
 Axes (contract): x along the shaft from its left end, y vertical up, z = x × y.
 """
+
 from __future__ import annotations
 
 import math
@@ -196,19 +197,25 @@ class Material:
     density: float
     sources: dict = field(default_factory=dict, compare=False, hash=False)
     sn_curve: SNCurve | None = None
-    group: str = "steel"          # FKM material group (strength.support.FKM_GROUPS): notch support
+    group: str = "steel"  # FKM material group (strength.support.FKM_GROUPS): notch support
     cyclic: CyclicProperties | None = None
     din743: Din743Material | None = None  # DIN 743-3 class and strengths (None: not given)
-    basis: str = "unstated"       # minimum | typical | unstated: what Sut, Sy are
-    minimum: tuple[float, float] | None = None   # (Sut, Sy) specified minimum, Pa, where the values are typical
+    basis: str = "unstated"  # minimum | typical | unstated: what Sut, Sy are
+    minimum: tuple[float, float] | None = None  # (Sut, Sy) specified minimum, Pa, where the values are typical
     minimum_source: str = ""
 
     def on_minimum(self) -> "Material":
         """This material with its specified minimum Sut and Sy (itself when it has none)."""
         if self.minimum is None:
             return self
-        return replace(self, name=f"{self.name} (specified minimum)", Sut=self.minimum[0], Sy=self.minimum[1],
-                       basis="minimum", minimum=None)
+        return replace(
+            self,
+            name=f"{self.name} (specified minimum)",
+            Sut=self.minimum[0],
+            Sy=self.minimum[1],
+            basis="minimum",
+            minimum=None,
+        )
 
     @property
     def G(self) -> float:
@@ -284,11 +291,11 @@ class Key:
     material: Material
     sharing: int | None = None
     hub_depth: float | None = None  # t2, m (default h - shaft keyseat depth)
-    standard: str | None = None     # "DIN 6885 A" | "DIN 6885 B" | "DIN 6885 C" (None: not declared)
-    form: str | None = None         # A | B | C: the ends, which set the bearing length (None: from the keyseat)
+    standard: str | None = None  # "DIN 6885 A" | "DIN 6885 B" | "DIN 6885 C" (None: not declared)
+    form: str | None = None  # A | B | C: the ends, which set the bearing length (None: from the keyseat)
     hub_material: Material | None = None  # None: the shaft's material
-    t1: float | None = None         # m, the key's depth in the shaft (None: the keyseat's depth)
-    fe_torque: str = "auto"         # 3D model: how the hub torque enters (fe.flank): "contact" (key, keyseat and
+    t1: float | None = None  # m, the key's depth in the shaft (None: the keyseat's depth)
+    fe_torque: str = "auto"  # 3D model: how the hub torque enters (fe.flank): "contact" (key, keyseat and
     #                                 hub bore in contact), "flank" (uniform flank pressure), "seat" (traction on the
     #                                 seat); "auto": contact where the hub's geometry is given, else flank
 
@@ -337,7 +344,7 @@ class FatigueSettings:
 class DutyEvent:
     """One event of a duty block: a load state held for a number of shaft revolutions."""
 
-    state: str          # a case name, or a state of the block's own (a time-series row)
+    state: str  # a case name, or a state of the block's own (a time-series row)
     revolutions: float
 
 
@@ -367,7 +374,7 @@ class Finish:
     outer: str = "machined"
     bore: str = "machined"
     keyseat: str = "machined"
-    Rz_outer: float | None = None     # mean roughness depth Rz (m) where given; None: the finish's default
+    Rz_outer: float | None = None  # mean roughness depth Rz (m) where given; None: the finish's default
     Rz_bore: float | None = None
     Rz_keyseat: float | None = None
 
@@ -383,7 +390,9 @@ class Finish:
     @property
     def uniform(self) -> bool:
         """Whether every surface has the same finish (and Rz)."""
-        return len({self.outer, self.bore, self.keyseat}) == 1 and len({self.Rz_outer, self.Rz_bore, self.Rz_keyseat}) == 1
+        return (
+            len({self.outer, self.bore, self.keyseat}) == 1 and len({self.Rz_outer, self.Rz_bore, self.Rz_keyseat}) == 1
+        )
 
     def of(self, where: str) -> str:
         """The finish of a kind of surface: "outer", "bore" or "keyseat"."""
@@ -423,7 +432,7 @@ class Model:
     source: Path
     shaft: Shaft
     material: Material
-    finish: Finish                  # per surface (Finish.everywhere: one finish on all)
+    finish: Finish  # per surface (Finish.everywhere: one finish on all)
     reliability: float
     supports: tuple[Support, ...]
     cases: dict  # name -> Case, in file order
@@ -433,6 +442,6 @@ class Model:
     notes: tuple[str, ...] = ()
     vehicle: Vehicle | None = None  # when the file has a vehicle: section
     drivetrain: Drivetrain | None = None  # when it has a drivetrain: section
-    duty: Duty | None = None          # a repeated block of operation (damage, life in blocks/km/hours)
+    duty: Duty | None = None  # a repeated block of operation (damage, life in blocks/km/hours)
     standards: tuple[str, ...] = ("shigley",)  # fatigue assessments reported; the first governs the verdict
-    din743: Din743Settings | None = None       # the din743: block (None: its defaults)
+    din743: Din743Settings | None = None  # the din743: block (None: its defaults)

@@ -1,4 +1,5 @@
 """Input problems that users can act on: one line each, naming the file and the key path."""
+
 from __future__ import annotations
 
 from dataclasses import dataclass

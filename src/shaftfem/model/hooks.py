@@ -4,11 +4,13 @@
 time (default the first) the process passes :func:`checkpoint` ``name``, it appends the line
 ``name pid`` to PATH and sleeps until a signal stops it (its handlers run: SIGINT and SIGTERM
 behave as anywhere else). ``name!`` only appends the line and goes on (a test that signals the
-process a moment later, inside the long call that follows). The tests of interrupted and killed runs use it (tests/test_reliability.py);
-without the variable (always, outside those tests) a checkpoint is one environment lookup.
+process a moment later, inside the long call that follows). The tests of interrupted and killed
+runs use it (tests/test_reliability.py); without the variable (always, outside those tests) a
+checkpoint is one environment lookup.
 
 >>> checkpoint("anything")   # SHAFTFEM_TEST_PAUSE unset: returns at once
 """
+
 from __future__ import annotations
 
 import os

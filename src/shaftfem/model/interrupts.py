@@ -23,6 +23,7 @@ what Python does by default and :func:`blocking` is a plain call.
 >>> blocking(sum, [1, 2, 3])
 6
 """
+
 from __future__ import annotations
 
 import signal
@@ -31,7 +32,7 @@ from contextlib import contextmanager
 from dataclasses import dataclass, field
 
 SIGNALS = tuple(s for s in (getattr(signal, n, None) for n in ("SIGINT", "SIGTERM", "SIGHUP")) if s is not None)
-EXIT = {int(s): 128 + int(s) for s in SIGNALS}   # SIGINT 130, SIGTERM 143, SIGHUP 129 (as a shell reports them)
+EXIT = {int(s): 128 + int(s) for s in SIGNALS}  # SIGINT 130, SIGTERM 143, SIGHUP 129 (as a shell reports them)
 
 
 class Terminated(BaseException):
@@ -45,16 +46,16 @@ class Terminated(BaseException):
 
 @dataclass
 class _State:
-    installed: dict = field(default_factory=dict)   # {signal: the handler before install()}
-    depth: int = 0                 # nesting of critical() sections
-    pending: int | None = None     # a signal held by critical()
-    fired: int | None = None       # the signal that stopped the run
-    abandoned: bool = False        # a blocking() call was left running in C
+    installed: dict = field(default_factory=dict)  # {signal: the handler before install()}
+    depth: int = 0  # nesting of critical() sections
+    pending: int | None = None  # a signal held by critical()
+    fired: int | None = None  # the signal that stopped the run
+    abandoned: bool = False  # a blocking() call was left running in C
 
 
 _state = _State()
 _stops: list = []
-_left_running: list = []     # (fn, args, kw) of the calls a signal left running (blocking)
+_left_running: list = []  # (fn, args, kw) of the calls a signal left running (blocking)
 
 
 def on_stop(fn) -> None:
@@ -96,7 +97,7 @@ def reassert() -> None:
     if faulthandler.is_enabled():
         try:
             faulthandler.enable(all_threads=True)
-        except (AttributeError, OSError, ValueError):   # stderr is not a file (a test's capture)
+        except (AttributeError, OSError, ValueError):  # stderr is not a file (a test's capture)
             pass
 
 
@@ -122,7 +123,7 @@ def stop(signum: int) -> None:
     for s in _state.installed or SIGNALS:
         try:
             signal.signal(s, signal.SIG_IGN)
-        except (ValueError, OSError):   # not the main thread: the hooks still run
+        except (ValueError, OSError):  # not the main thread: the hooks still run
             pass
     _state.fired = int(signum)
     for fn in list(_stops):

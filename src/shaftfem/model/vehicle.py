@@ -3,6 +3,7 @@
 Plain data with the derived quantities a designer writes by hand (axle load, overall ratio,
 pitch radius); the loads they generate are :mod:`shaftfem.loads.vehicle`'s.
 """
+
 from __future__ import annotations
 
 import math
@@ -18,7 +19,7 @@ LOAD_PATH = ("chain_pull", "tyre_forces", "caliper", "lateral")
 
 # the paper's rolling resistance a_r = Cr·g = a0 + a2·v² (eqs. 18-20, b = 20 psi; v in km/h):
 # shaftfem.loads.acceleration derives the numbers
-ROLLING_A0 = 0.562    # m/s²
+ROLLING_A0 = 0.562  # m/s²
 ROLLING_A2 = 6.75e-6  # m/s² per (km/h)²
 DEFAULT_G = 9.80665  # m/s², standard gravity (the paper uses 9.8: say so in the file)
 DEFAULT_HUB_WIDTH = 0.040  # m
@@ -87,8 +88,11 @@ class Vehicle:
         """Tb, N·m: given, or m·d·rg (all braking on the rear axle)."""
         if self.brake_torque is not None:
             return self.brake_torque
-        return (_given(self.mass, "vehicle.mass") * _given(self.brake_deceleration, "vehicle.brake_deceleration")
-                * _given(self.wheel_radius, "vehicle.wheel_radius"))
+        return (
+            _given(self.mass, "vehicle.mass")
+            * _given(self.brake_deceleration, "vehicle.brake_deceleration")
+            * _given(self.wheel_radius, "vehicle.wheel_radius")
+        )
 
 
 @dataclass(frozen=True)
@@ -192,7 +196,6 @@ def pitch_diameter(pitch: float, teeth: int) -> float:
     return pitch / math.sin(math.pi / teeth)
 
 
-
 def mounted_masses(v: Vehicle | None, d: Drivetrain) -> list:
     """[(name, x m, mass kg)] on the shaft: sprocket, disc, carried CVT, wheels (if given)."""
     out = []
@@ -202,4 +205,3 @@ def mounted_masses(v: Vehicle | None, d: Drivetrain) -> list:
     if d.shaft == "rear-axle" and v is not None and v.hubs and v.wheel_mass > 0:
         out += [(f"wheel-{w}", x, v.wheel_mass) for w, x in v.hubs.items()]
     return out
-

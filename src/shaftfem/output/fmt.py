@@ -3,6 +3,7 @@
 >>> f_fos(0.8761), f_fos(4.1), f_fos(250.4), f_life(345000.0)
 ('0.876', '4.10', '250', '345,000')
 """
+
 from __future__ import annotations
 
 import math

@@ -17,6 +17,7 @@ One entry per remedy, in the order computed (every failing check's, then ``check
 
 ``remedies_status``: "computed" | "not needed" (every check passes) | "skipped" (--no-remedy).
 """
+
 from __future__ import annotations
 
 import math
@@ -25,19 +26,28 @@ import math
 def remedy_json(r, base_mass: float, significant) -> dict:
     """One remedy (studies.remedy.Remedy, SI) in file units; ``significant`` rounds a number as
     the results file does (output.results.significant)."""
+
     def _value(v):
         return significant(v * 1e3) if isinstance(v, float) else v
 
     def _fos(v):
         return None if v is None or (isinstance(v, float) and math.isnan(v)) else significant(v)
 
-    return {"check": r.check, "change": r.change, "values": {k: _value(v) for k, v in r.values.items()},
-            "fos": _fos(r.fos), "kind": r.kind, "passes": r.passes,
-            "checks": {k: _fos(v) for k, v in r.checks.items()},
-            "mass_kg": significant(r.mass), "mass_change_kg": significant(r.mass - base_mass),
-            "method": r.method,
-            "fe_checks": None if r.fe_checks is None else {k: _fos(v) for k, v in r.fe_checks.items()},
-            "fe_passes": r.fe_passes, "note": r.note}
+    return {
+        "check": r.check,
+        "change": r.change,
+        "values": {k: _value(v) for k, v in r.values.items()},
+        "fos": _fos(r.fos),
+        "kind": r.kind,
+        "passes": r.passes,
+        "checks": {k: _fos(v) for k, v in r.checks.items()},
+        "mass_kg": significant(r.mass),
+        "mass_change_kg": significant(r.mass - base_mass),
+        "method": r.method,
+        "fe_checks": None if r.fe_checks is None else {k: _fos(v) for k, v in r.fe_checks.items()},
+        "fe_passes": r.fe_passes,
+        "note": r.note,
+    }
 
 
 def remedies_json(result, significant) -> tuple[list, str]:

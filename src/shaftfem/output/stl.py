@@ -1,4 +1,5 @@
 """STL of the shaft's surface (trimesh), in mm as CAD tools expect."""
+
 from __future__ import annotations
 
 from pathlib import Path
@@ -23,16 +24,23 @@ def write_stl(model_or_shaft, path, size: float | None = None) -> dict:
         mesh.invert()
     vol = float(mesh.volume)
     ref = shaft.volume()
-    out = {"path": str(path), "triangles": int(len(mesh.faces)),
-           "watertight": bool(mesh.is_watertight and mesh.is_winding_consistent),
-           "volume_m3": vol, "closed_form_volume_m3": ref, "rel_error": vol / ref - 1}
+    out = {
+        "path": str(path),
+        "triangles": int(len(mesh.faces)),
+        "watertight": bool(mesh.is_watertight and mesh.is_winding_consistent),
+        "volume_m3": vol,
+        "closed_form_volume_m3": ref,
+        "rel_error": vol / ref - 1,
+    }
     if density is not None:
         out["mass_kg"] = vol * density
     if not out["watertight"]:
         raise RuntimeError(f"{shaft.name}: the STL surface is not watertight")
     if abs(out["rel_error"]) > 0.005:
-        raise RuntimeError(f"{shaft.name}: STL volume {vol*1e9:.0f} mm³ is {out['rel_error']:+.2%} "
-                           f"off the closed form {ref*1e9:.0f} mm³")
+        raise RuntimeError(
+            f"{shaft.name}: STL volume {vol * 1e9:.0f} mm³ is {out['rel_error']:+.2%} "
+            f"off the closed form {ref * 1e9:.0f} mm³"
+        )
     Path(path).parent.mkdir(parents=True, exist_ok=True)
     mesh.apply_scale(1e3)
     mesh.export(str(path))

@@ -1,4 +1,5 @@
 """VTU files of the FE fields (meshio, tetra10): written for ParaView, read back for the report."""
+
 from __future__ import annotations
 
 import meshio
@@ -19,13 +20,13 @@ def write_vtu(path, model: Model, field: FEField, extra_point_data: dict | None 
         data[f"{name}/displacement_m"] = field.displacement(case)
         data[f"{name}/stress_MPa"] = s / 1e6
         data[f"{name}/von_mises_MPa"] = von_mises(s) / 1e6
-        data[f"{name}/principal_MPa"] = principal_closed_form(s) / 1e6   # eigvalsh to 1e-8 |σ|: float32 holds less
+        data[f"{name}/principal_MPa"] = principal_closed_form(s) / 1e6  # eigvalsh to 1e-8 |σ|: float32 holds less
     for k, v in (extra_point_data or {}).items():
         data[k] = np.asarray(v)
     # float32 halves the file; 7 digits are more than the stresses have
     data = {k: v.astype(np.float32) if v.dtype.kind == "f" else v for k, v in data.items()}
     meshio.write(str(path), meshio.Mesh(field.nodes, [("tetra10", field.cells)], point_data=data))
-    checkpoint("vtu:written")   # tests: killed with the VTU complete in the staging folder only
+    checkpoint("vtu:written")  # tests: killed with the VTU complete in the staging folder only
 
 
 def read_vtu(path):

@@ -4,6 +4,7 @@ The report's figures, its VTU and ``shaftfem check``'s STL are independent of ea
 the machines this runs on have two cores or more. Linux only (fork without re-importing
 __main__; macOS forbids fork under some GUI frameworks); off with SHAFTFEM_REPORT_PARALLEL=0.
 """
+
 from __future__ import annotations
 
 import multiprocessing
@@ -14,13 +15,16 @@ import threading
 import time
 import weakref
 
-TIMEOUT_S = 300.0   # the jobs take seconds; past this the child is presumed stuck
+TIMEOUT_S = 300.0  # the jobs take seconds; past this the child is presumed stuck
 
 
 def forking() -> bool:
     """Whether :class:`Background` forks here (else it runs its work in :meth:`~Background.finish`)."""
-    return sys.platform == "linux" and os.environ.get("SHAFTFEM_REPORT_PARALLEL", "1") != "0" \
+    return (
+        sys.platform == "linux"
+        and os.environ.get("SHAFTFEM_REPORT_PARALLEL", "1") != "0"
         and (os.cpu_count() or 1) >= 2
+    )
 
 
 class Background:
@@ -33,8 +37,9 @@ class Background:
         self.fn, self.args, self.proc = fn, args, None
         if forking():
             try:
-                self.proc = multiprocessing.get_context("fork").Process(target=_quietly, args=(fn, args, nice),
-                                                                        daemon=True)
+                self.proc = multiprocessing.get_context("fork").Process(
+                    target=_quietly, args=(fn, args, nice), daemon=True
+                )
                 self.proc.start()
                 _LIVE.add(self)
             except (OSError, ValueError):
@@ -72,7 +77,7 @@ class Background:
         self.fn(*self.args)
 
 
-_LIVE: weakref.WeakSet = weakref.WeakSet()   # Backgrounds whose child may still run
+_LIVE: weakref.WeakSet = weakref.WeakSet()  # Backgrounds whose child may still run
 
 
 def stop_all() -> None:
@@ -86,8 +91,7 @@ def _quietly(fn, args, nice: int = 0) -> None:
     """The child's run: a failure only sets the exit code; the parent redoes the work and reports.
     The child ends itself within :data:`ORPHAN_POLL_S` once its parent is gone (killed, even by
     SIGKILL): its work is the parent's, which nobody will collect."""
-    threading.Thread(target=_exit_with_parent, args=(os.getppid(),), name="shaftfem-orphan-watch",
-                     daemon=True).start()
+    threading.Thread(target=_exit_with_parent, args=(os.getppid(),), name="shaftfem-orphan-watch", daemon=True).start()
     try:
         if nice:
             os.nice(nice)

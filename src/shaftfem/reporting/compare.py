@@ -1,4 +1,5 @@
 """`shaftfem compare` outputs: the text table, compare.json, compare.pdf and the charts."""
+
 from __future__ import annotations
 
 import json
@@ -37,7 +38,7 @@ def _f(kind: str, v) -> str:
         return f_fos(v)
     if kind == "life":
         return f_life(v)
-    if kind == "blocks":          # a duty life: small numbers keep three significant digits
+    if kind == "blocks":  # a duty life: small numbers keep three significant digits
         return f_life(v) if isinstance(v, str) or v >= 1000 else f"{v:.3g}"
     if kind == "kg":
         return f"{v:.3f}"
@@ -55,18 +56,20 @@ def table_rows(cmp: dict) -> list[list[str]]:
     rows = [[lab] + [_f(kind, d.get(key)) for d in ds] for lab, key, kind in ROWS]
     if any(d.get("fe_max_von_mises_MPa") is not None for d in ds):
         rows.insert(7, ["max von Mises, 3D FE (MPa)"] + [_f("mpa", d.get("fe_max_von_mises_MPa")) for d in ds])
-    if all(d.get("duty") for d in ds):     # every design has a duty block: its life in blocks and km
+    if all(d.get("duty") for d in ds):  # every design has a duty block: its life in blocks and km
         blocks = {d["duty"]["block"] for d in ds}
         unit = blocks.pop() if len(blocks) == 1 else "blocks"
         rows.insert(3, [f"duty life ({unit}s)"] + [_f("blocks", d["duty"]["life_blocks"]) for d in ds])
         if all(d["duty"]["life_km"] is not None for d in ds):
             rows.insert(4, ["duty life (km)"] + [_f("blocks", d["duty"]["life_km"]) for d in ds])
-    if any(d.get("din743") for d in ds):   # DIN 743 beside Shigley: S_D and S_F (valid rows), what governs
+    if any(d.get("din743") for d in ds):  # DIN 743 beside Shigley: S_D and S_F (valid rows), what governs
         din = [d.get("din743") or {} for d in ds]
-        rows[2:2] = [["DIN 743 S_D"] + [_f("fos", x.get("S_D")) for x in din],
-                     ["DIN 743 S_F"] + [_f("fos", x.get("S_F")) for x in din],
-                     ["DIN 743 not valid at"] + [_features(x.get("not_valid")) if x else "-" for x in din]]
-    if any(d.get("remedies_status") == "computed" for d in ds):   # what passes every check (studies.remedy)
+        rows[2:2] = [
+            ["DIN 743 S_D"] + [_f("fos", x.get("S_D")) for x in din],
+            ["DIN 743 S_F"] + [_f("fos", x.get("S_F")) for x in din],
+            ["DIN 743 not valid at"] + [_features(x.get("not_valid")) if x else "-" for x in din],
+        ]
+    if any(d.get("remedies_status") == "computed" for d in ds):  # what passes every check (studies.remedy)
         rows.append(["remedy, every check"] + [_remedy(d) for d in ds])
     if any(d.get("paper") for d in ds):
         rows.append(["paper: static FOS"] + [_f("fos", (d.get("paper") or {}).get("static_fos")) for d in ds])
@@ -96,8 +99,12 @@ def _features(names) -> str:
 
 def text_table(cmp: dict, color: bool = False) -> str:
     ds = cmp["designs"]
-    L = [f"shaftfem compare: {len(ds)} designs ("
-         + ("closed form + 3D FE" if cmp["fe"] else "closed form only, 3D FE not run") + ")", ""]
+    L = [
+        f"shaftfem compare: {len(ds)} designs ("
+        + ("closed form + 3D FE" if cmp["fe"] else "closed form only, 3D FE not run")
+        + ")",
+        "",
+    ]
     wl = max(len(d["label"]) for d in ds)
     for i, d in enumerate(ds, 1):
         L.append(f"  {i}  {d['label']:{wl}s}  {d['file']}")
@@ -129,7 +136,7 @@ def _wrap(s: str, width: int = 100) -> list[str]:
     return textwrap.wrap(s, width)
 
 
-COMPARE_FILES = ("compare.pdf", "compare.png", "compare_moments.png")   # beside compare.json (io.atomic's legacy)
+COMPARE_FILES = ("compare.pdf", "compare.png", "compare_moments.png")  # beside compare.json (io.atomic's legacy)
 
 
 def write_outputs(cmp: dict, outputs: OutputSet) -> dict:
@@ -147,16 +154,25 @@ def write_outputs(cmp: dict, outputs: OutputSet) -> dict:
         doc = Doc(Header("design comparison", verdict="-", version=_version()))
         doc.new_page()
         doc.heading("Design comparison")
-        doc.para("Each design was run through the same pipeline as `shaftfem check` ("
-                 + ("closed form + 3D FE" if cmp["fe"] else "closed form only; 3D FE not run, add --fe for it") + ").")
-        doc.table([Col("#", "right"), Col("design", wrap=True), Col("input file", wrap=True),
-                   Col("sha256")],
-                  [[str(i + 1), d["label"], d["file"], (d.get("sha256") or "-")[:12]]
-                   for i, d in enumerate(cmp["designs"])], caption="Designs")
+        doc.para(
+            "Each design was run through the same pipeline as `shaftfem check` ("
+            + ("closed form + 3D FE" if cmp["fe"] else "closed form only; 3D FE not run, add --fe for it")
+            + ")."
+        )
+        doc.table(
+            [Col("#", "right"), Col("design", wrap=True), Col("input file", wrap=True), Col("sha256")],
+            [[str(i + 1), d["label"], d["file"], (d.get("sha256") or "-")[:12]] for i, d in enumerate(cmp["designs"])],
+            caption="Designs",
+        )
         nd = len(cmp["designs"])
-        doc.table([Col("quantity")] + [Col(str(i + 1), "right") for i in range(nd)], table_rows(cmp),
-                  caption="Side by side (required FOS: "
-                          + ", ".join(f"{k} {v}" for k, v in cmp["designs"][0]["required"].items()) + ")", size=7.5)
+        doc.table(
+            [Col("quantity")] + [Col(str(i + 1), "right") for i in range(nd)],
+            table_rows(cmp),
+            caption="Side by side (required FOS: "
+            + ", ".join(f"{k} {v}" for k, v in cmp["designs"][0]["required"].items())
+            + ")",
+            size=7.5,
+        )
         ans = cmp.get("answer") or {}
         if ans.get("text"):
             doc.heading("Answer", 2)
@@ -165,17 +181,37 @@ def write_outputs(cmp: dict, outputs: OutputSet) -> dict:
             doc.heading("Against the paper", 2)
             doc.para(ans["paper"]["text"])
             doc.para(f"Reference: {ans['paper']['reference']}.", size=7, color="0.35")
-        doc.figure_pages([FigItem("bars", "Safety factors against the required ones, life, mass and deflection.",
-                                     4.2, lambda fig: plots.fig_compare_bars(cmp, fig)),
-                          FigItem("moments", "Resultant bending moment along the shaft, every design and case.",
-                                     3.6, lambda fig: plots.fig_compare_moments(cmp, fig))])
+        doc.figure_pages(
+            [
+                FigItem(
+                    "bars",
+                    "Safety factors against the required ones, life, mass and deflection.",
+                    4.2,
+                    lambda fig: plots.fig_compare_bars(cmp, fig),
+                ),
+                FigItem(
+                    "moments",
+                    "Resultant bending moment along the shaft, every design and case.",
+                    3.6,
+                    lambda fig: plots.fig_compare_moments(cmp, fig),
+                ),
+            ]
+        )
         for i, p in enumerate(doc.pages, 1):
-            p.text(1 - MARGIN / PAGE_W, 0.42 / PAGE_H, f"page {i} of {len(doc.pages)}", fontsize=7,
-                   color="0.35", ha="right", va="top")
-            p.text(MARGIN / PAGE_W, 0.42 / PAGE_H, f"shaftfem {_version()} compare", fontsize=7, color="0.35",
-                   va="top")
-        with PdfPages(files["pdf"], metadata={"Title": "shaftfem design comparison", "Creator": "shaftfem",
-                                              "Subject": f"run {outputs.run_id}"}) as pdf:
+            p.text(
+                1 - MARGIN / PAGE_W,
+                0.42 / PAGE_H,
+                f"page {i} of {len(doc.pages)}",
+                fontsize=7,
+                color="0.35",
+                ha="right",
+                va="top",
+            )
+            p.text(MARGIN / PAGE_W, 0.42 / PAGE_H, f"shaftfem {_version()} compare", fontsize=7, color="0.35", va="top")
+        with PdfPages(
+            files["pdf"],
+            metadata={"Title": "shaftfem design comparison", "Creator": "shaftfem", "Subject": f"run {outputs.run_id}"},
+        ) as pdf:
             for p in doc.pages:
                 pdf.savefig(p)
     cmp["run"] = {"id": outputs.run_id, "files": outputs.manifest()}

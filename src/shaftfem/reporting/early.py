@@ -4,6 +4,7 @@ Apart from :mod:`shaftfem.reporting.pdf` so that starting them costs the check n
 imports the drawing (matplotlib and the report's modules, 0.5 s) itself, and this process imports
 them in a thread meanwhile, beside the fatigue stage's array work.
 """
+
 from __future__ import annotations
 
 import importlib
@@ -15,7 +16,7 @@ from pathlib import Path
 
 from shaftfem.reporting.background import Background
 
-NICE = 10   # the child yields the cores to the check's own threads (benchmarks/README.md)
+NICE = 10  # the child yields the cores to the check's own threads (benchmarks/README.md)
 
 
 def early_figure(stem: str) -> bool:
@@ -108,8 +109,9 @@ class Warmup:
 
     def __init__(self, after=None):
         self._stop = threading.Event()
-        self._thread = threading.Thread(target=_warm_up, args=(after, self._stop), name="shaftfem-report-warmup",
-                                        daemon=True)
+        self._thread = threading.Thread(
+            target=_warm_up, args=(after, self._stop), name="shaftfem-report-warmup", daemon=True
+        )
         self._thread.start()
 
     def join(self) -> None:

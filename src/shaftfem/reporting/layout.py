@@ -1,5 +1,6 @@
 """The report's layout engine: headings, paragraphs, tables and figure pages flowed down A4
 pages of matplotlib Figures (matplotlib is the only dependency; PdfPages writes them)."""
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -11,10 +12,10 @@ from matplotlib.figure import Figure
 from matplotlib.font_manager import FontProperties
 from matplotlib.patches import Rectangle
 
-PAGE_W, PAGE_H = 8.27, 11.69            # A4, inches
+PAGE_W, PAGE_H = 8.27, 11.69  # A4, inches
 MARGIN = 0.6
-TOP = PAGE_H - 0.85                     # below the running header
-BOTTOM = 0.7                            # above the footer
+TOP = PAGE_H - 0.85  # below the running header
+BOTTOM = 0.7  # above the footer
 TEXT_W = PAGE_W - 2 * MARGIN
 PASS_C, FAIL_C = "#009E73", "#D55E00"
 
@@ -29,13 +30,15 @@ def _width_pt(text: str, size: float, weight: str = "normal", family: str = "Dej
     """Rendered width of one line of text, points (2 % margin for kerning and hinting)."""
     global _RENDERER
     if _RENDERER is None:
-        _RENDERER = RendererAgg(10, 10, 720)   # high dpi: hinting at 72 dpi under-measures by 5 %
+        _RENDERER = RendererAgg(10, 10, 720)  # high dpi: hinting at 72 dpi under-measures by 5 %
     prop = FontProperties(family=family, size=size, weight=weight)
     w, _, _ = _RENDERER.get_text_width_height_descent(text, prop, ismath=False)
     return w / 10.0 * 1.02
 
 
-def wrap_text(text: str, width_pt: float, size: float, weight: str = "normal", family: str = "DejaVu Sans") -> list[str]:
+def wrap_text(
+    text: str, width_pt: float, size: float, weight: str = "normal", family: str = "DejaVu Sans"
+) -> list[str]:
     """Greedy word wrap; word widths measured once each (cached) and summed with spaces."""
     out = []
     sp = _width_pt("a a", size, weight, family) - _width_pt("aa", size, weight, family)
@@ -45,7 +48,7 @@ def wrap_text(text: str, width_pt: float, size: float, weight: str = "normal", f
             ww = _width_pt(w, size, weight, family) if w else 0.0
             if not line:
                 line, w_line = w, ww
-            elif w_line + sp + ww <= width_pt + 1.0:     # 1 pt slack: word sums vs whole-line widths
+            elif w_line + sp + ww <= width_pt + 1.0:  # 1 pt slack: word sums vs whole-line widths
                 line, w_line = f"{line} {w}", w_line + sp + ww
             else:
                 out.append(line)
@@ -56,10 +59,11 @@ def wrap_text(text: str, width_pt: float, size: float, weight: str = "normal", f
 
 # ---------------------------------------------------------------- page builder
 
+
 @dataclass
 class Col:
     title: str
-    align: str = "left"      # left | right | center
+    align: str = "left"  # left | right | center
     wrap: bool = False
 
 
@@ -81,9 +85,13 @@ class Header:
         """The header of a results-shaped dict {"name", "verdict", "shaftfem_version", "input": {"file",
         "sha256"}} (the form Doc took before; kept while callers move to :class:`Header`)."""
         inp = d.get("input") or {}
-        return cls(title=str(d.get("name", "")), verdict=str(d.get("verdict", "-")),
-                   version=str(d.get("shaftfem_version", "")), input_file=str(inp.get("file", "-")),
-                   sha256=inp.get("sha256"))
+        return cls(
+            title=str(d.get("name", "")),
+            verdict=str(d.get("verdict", "-")),
+            version=str(d.get("shaftfem_version", "")),
+            input_file=str(inp.get("file", "-")),
+            sha256=inp.get("sha256"),
+        )
 
 
 class Doc:
@@ -101,8 +109,8 @@ class Doc:
         self.fig_no = 0
         self.tab_no = 0
         self.shaft_done = False
-        self.sub_used = False                    # the current page already holds subfigures
-        self.placements: list[Placement] = []    # figures to merge in from their own PDFs (embed)
+        self.sub_used = False  # the current page already holds subfigures
+        self.placements: list[Placement] = []  # figures to merge in from their own PDFs (embed)
 
     # pages
     def decorate(self, date: str) -> None:
@@ -111,16 +119,38 @@ class Doc:
         h, n = self.header, len(self.pages)
         sha = (h.sha256 or "")[:12]
         for i, fig in enumerate(self.pages, 1):
-            fig.text(MARGIN / PAGE_W, (PAGE_H - 0.45) / PAGE_H, f"shaftfem {h.version} · {h.title}", fontsize=7,
-                     color="0.35", va="bottom")
-            fig.text(1 - MARGIN / PAGE_W, (PAGE_H - 0.45) / PAGE_H, f"verdict {h.verdict.upper()} · {date}",
-                     fontsize=7, color="0.35", ha="right", va="bottom")
+            fig.text(
+                MARGIN / PAGE_W,
+                (PAGE_H - 0.45) / PAGE_H,
+                f"shaftfem {h.version} · {h.title}",
+                fontsize=7,
+                color="0.35",
+                va="bottom",
+            )
+            fig.text(
+                1 - MARGIN / PAGE_W,
+                (PAGE_H - 0.45) / PAGE_H,
+                f"verdict {h.verdict.upper()} · {date}",
+                fontsize=7,
+                color="0.35",
+                ha="right",
+                va="bottom",
+            )
             fig.add_artist(hline(PAGE_H - 0.5, lw=0.4, color="0.5"))
             fig.add_artist(hline(0.5, lw=0.4, color="0.5"))
-            fig.text(MARGIN / PAGE_W, 0.42 / PAGE_H, f"input {h.input_file}" + (f" · sha256 {sha}…" if sha else "")
-                     + (f" · run {h.run_id}" if h.run_id else ""), fontsize=6.5, color="0.35", va="top")
-            fig.text(1 - MARGIN / PAGE_W, 0.42 / PAGE_H, f"page {i} of {n}", fontsize=7, color="0.35", ha="right",
-                     va="top")
+            fig.text(
+                MARGIN / PAGE_W,
+                0.42 / PAGE_H,
+                f"input {h.input_file}"
+                + (f" · sha256 {sha}…" if sha else "")
+                + (f" · run {h.run_id}" if h.run_id else ""),
+                fontsize=6.5,
+                color="0.35",
+                va="top",
+            )
+            fig.text(
+                1 - MARGIN / PAGE_W, 0.42 / PAGE_H, f"page {i} of {n}", fontsize=7, color="0.35", ha="right", va="top"
+            )
 
     def new_page(self) -> Figure:
         self.fig = Figure(figsize=(PAGE_W, PAGE_H))
@@ -141,7 +171,7 @@ class Doc:
     # blocks
     def heading(self, text: str, level: int = 1) -> None:
         size = {1: 12, 2: 9.5}[level]
-        self.need(0.75 if level == 1 else 0.6)       # keep a heading with what follows
+        self.need(0.75 if level == 1 else 0.6)  # keep a heading with what follows
         if level == 1 and self.y < TOP:
             self.y -= 0.12
         self._t(MARGIN, self.y, text, fontsize=size, fontweight="bold")
@@ -152,12 +182,20 @@ class Doc:
         else:
             self.y -= 0.04
 
-    def para(self, text: str, size: float = 8, indent: float = 0.0, color: str = "black", style: str = "normal",
-             weight: str = "normal", gap: float = 0.06) -> None:
+    def para(
+        self,
+        text: str,
+        size: float = 8,
+        indent: float = 0.0,
+        color: str = "black",
+        style: str = "normal",
+        weight: str = "normal",
+        gap: float = 0.06,
+    ) -> None:
         lines = wrap_text(text, (TEXT_W - indent) * 72, size, weight)
         lh = size / 72 * 1.35
         if len(lines) <= 6:
-            self.need(lh * len(lines))          # short paragraphs are not split across pages
+            self.need(lh * len(lines))  # short paragraphs are not split across pages
         for ln in lines:
             self.need(lh)
             self._t(MARGIN + indent, self.y, ln, fontsize=size, color=color, style=style, fontweight=weight)
@@ -202,8 +240,15 @@ class Doc:
                 self.y -= lh
         self.y -= 0.06
 
-    def table(self, cols: list[Col], rows: list[list[str]], caption: str | None = None, size: float = 7.0,
-              highlight: Callable[[int], str | None] | None = None, full_width: bool = False) -> None:
+    def table(
+        self,
+        cols: list[Col],
+        rows: list[list[str]],
+        caption: str | None = None,
+        size: float = 7.0,
+        highlight: Callable[[int], str | None] | None = None,
+        full_width: bool = False,
+    ) -> None:
         """A ruled table; columns sized to their content, wrapping columns share what is left;
         continues on the next page with the header repeated."""
         pad = 0.07
@@ -222,7 +267,7 @@ class Doc:
                 if c.wrap:
                     widths[j] = max(0.6, room * nat[j] / wrap_nat)
         total = sum(widths)
-        if total > TEXT_W:                            # still too wide: shrink all evenly
+        if total > TEXT_W:  # still too wide: shrink all evenly
             widths = [w * TEXT_W / total for w in widths]
         elif full_width and total < TEXT_W:
             widths = [w * TEXT_W / total for w in widths]
@@ -236,7 +281,7 @@ class Doc:
         row_h = [max(len(cell_lines(j, c)) for j, c in enumerate(r)) * lh + 0.04 for r in rows]
         total = 0.2 + 0.14 * (len(caption) // 100 + 1 if caption else 0) + head_h + sum(row_h) + 0.05
         if total <= TOP - BOTTOM - 0.3 and self.fig is not None and self.y - total < BOTTOM:
-            self.new_page()                   # a table that fits on one page is not split
+            self.new_page()  # a table that fits on one page is not split
         if caption:
             self.tab_no += 1
             cap = wrap_text(f"Table {self.tab_no}. {caption}", TEXT_W * 72, 7.5)
@@ -248,8 +293,16 @@ class Doc:
 
         def draw_head():
             x = MARGIN
-            self.fig.add_artist(Rectangle((MARGIN / PAGE_W, (self.y - head_h) / PAGE_H), sum(widths) / PAGE_W,
-                                          head_h / PAGE_H, transform=self.fig.transFigure, fc="0.9", ec="none"))
+            self.fig.add_artist(
+                Rectangle(
+                    (MARGIN / PAGE_W, (self.y - head_h) / PAGE_H),
+                    sum(widths) / PAGE_W,
+                    head_h / PAGE_H,
+                    transform=self.fig.transFigure,
+                    fc="0.9",
+                    ec="none",
+                )
+            )
             for j, c in enumerate(cols):
                 for i, ln in enumerate(head[j]):
                     self._cell(x, widths[j], self.y - 0.03 - i * lh, ln, c.align, size, bold=True)
@@ -271,9 +324,17 @@ class Doc:
                 draw_head()
             color = highlight(ri) if highlight else None
             if color:
-                self.fig.add_artist(Rectangle((MARGIN / PAGE_W, (self.y - h) / PAGE_H), sum(widths) / PAGE_W,
-                                              h / PAGE_H, transform=self.fig.transFigure, fc=color, ec="none",
-                                              alpha=0.18))
+                self.fig.add_artist(
+                    Rectangle(
+                        (MARGIN / PAGE_W, (self.y - h) / PAGE_H),
+                        sum(widths) / PAGE_W,
+                        h / PAGE_H,
+                        transform=self.fig.transFigure,
+                        fc=color,
+                        ec="none",
+                        alpha=0.18,
+                    )
+                )
             x = MARGIN
             for j, c in enumerate(cols):
                 for i, ln in enumerate(cl[j]):
@@ -313,7 +374,7 @@ class Doc:
                 self._place_figs(pg, on_text)
             else:
                 self._emit_figs(pg, spare, on_text)
-        self.fig = None                          # text continues on a fresh page
+        self.fig = None  # text continues on a fresh page
 
     def _place_figs(self, page: list, on_text: bool) -> None:
         if on_text:
@@ -326,8 +387,17 @@ class Doc:
             self.fig_no += 1
             y -= it.height
             self.placements.append(Placement(index, it.stem, (PAGE_W - it.width) / 2, y))
-            fig.text(0.5, (y - 0.075) / PAGE_H, f"Figure {self.fig_no}. {it.caption}", ha="center", va="top",
-                     fontsize=7.5, style="italic", color="0.2", wrap=True)
+            fig.text(
+                0.5,
+                (y - 0.075) / PAGE_H,
+                f"Figure {self.fig_no}. {it.caption}",
+                ha="center",
+                va="top",
+                fontsize=7.5,
+                style="italic",
+                color="0.2",
+                wrap=True,
+            )
             y -= 0.3
 
     def _emit_figs(self, page: list, spare: float, on_text: bool) -> None:
@@ -349,8 +419,17 @@ class Doc:
             self.fig_no += 1
             it.draw(subs[1 + 2 * k])
             cap = subs[2 + 2 * k]
-            cap.text(0.5, 0.75, f"Figure {self.fig_no}. {it.caption}", ha="center", va="top", fontsize=7.5,
-                     style="italic", color="0.2", wrap=True)
+            cap.text(
+                0.5,
+                0.75,
+                f"Figure {self.fig_no}. {it.caption}",
+                ha="center",
+                va="top",
+                fontsize=7.5,
+                style="italic",
+                color="0.2",
+                wrap=True,
+            )
 
 
 @dataclass
@@ -359,7 +438,7 @@ class FigItem:
     caption: str
     height: float
     draw: Callable
-    width: float = 7.0     # in: figures.WIDTH, the A4 text width
+    width: float = 7.0  # in: figures.WIDTH, the A4 text width
 
 
 @dataclass(frozen=True)
@@ -379,4 +458,3 @@ def hline(y, x0=MARGIN, x1=PAGE_W - MARGIN, lw=0.5, color="black"):
 
 
 # ---------------------------------------------------------------- content
-

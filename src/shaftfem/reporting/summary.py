@@ -19,6 +19,7 @@ It reads the typed outputs (SI) and converts to display units only where it form
 
 A safety factor that is infinite prints as 'infinite', one that is missing as '-'.
 """
+
 from __future__ import annotations
 
 import math
@@ -83,14 +84,18 @@ def summary_text(result: Result, color: bool = False) -> str:
     names = list(m.cases)
     fe = any(n in fe_cases for n in names)
     L = [f"shaftfem check: {m.name}", ""]
-    hdr = f"  {'case':14s} {'x mm':>6s} {'M N·m':>8s} {'T N·m':>8s} {'σb MPa':>7s} {'τ MPa':>7s} " \
-          f"{'σmnst':>7s} {'σvm MPa':>8s}" + (f" {'FE σvm max':>11s}" if fe else "")
+    hdr = (
+        f"  {'case':14s} {'x mm':>6s} {'M N·m':>8s} {'T N·m':>8s} {'σb MPa':>7s} {'τ MPa':>7s} "
+        f"{'σmnst':>7s} {'σvm MPa':>8s}" + (f" {'FE σvm max':>11s}" if fe else "")
+    )
     L += ["Critical sections (closed form, full section):", hdr]
     for name in names:
         k = result.closed.cases[name].critical()
-        row = f"  {name:14s} {_z(k.x * 1e3):6.1f} {_z(k.M):8.3f} {_z(abs(k.T)):8.3f} " \
-              f"{_z(k.sigma_b / MPA):7.2f} {_z(k.tau / MPA):7.2f} {_z(k.sigma_mnst / MPA):7.2f} " \
-              f"{_z(k.sigma_vm / MPA):8.2f}"
+        row = (
+            f"  {name:14s} {_z(k.x * 1e3):6.1f} {_z(k.M):8.3f} {_z(abs(k.T)):8.3f} "
+            f"{_z(k.sigma_b / MPA):7.2f} {_z(k.tau / MPA):7.2f} {_z(k.sigma_mnst / MPA):7.2f} "
+            f"{_z(k.sigma_vm / MPA):8.2f}"
+        )
         if name in fe_cases:
             row += f" {fe_cases[name].max_von_mises / MPA:11.1f}"
         L.append(row)
@@ -100,46 +105,72 @@ def summary_text(result: Result, color: bool = False) -> str:
         r = "  ".join(f"{s} [{_z(v[1]):.2f}, {_z(v[2]):.2f}]" for s, v in reac.items())
         L.append(f"  {name:14s} {r}")
     if result.keys:
-        L += ["", (f"Keys (worst case):  {'T N·m':>8s} {'τ MPa':>7s} {'σc hub':>7s} {'FOS τ':>6s} {'FOS σc':>6s} "
-                   f"{'DIN 6892 C':>10s}")]
+        L += [
+            "",
+            (
+                f"Keys (worst case):  {'T N·m':>8s} {'τ MPa':>7s} {'σc hub':>7s} {'FOS τ':>6s} {'FOS σc':>6s} "
+                f"{'DIN 6892 C':>10s}"
+            ),
+        ]
         for name, k in result.keys.items():
             w = k.worst
-            L.append(f"  {name:17s} {_z(w.torque):8.2f} {_z(w.shear / MPA):7.2f} {_z(w.crushing_hub / MPA):7.2f} "
-                     f"{_g(k.fos_shear):>6s} {_g(k.fos_crushing):>6s} {_g(k.fos_din):>10s}")
+            L.append(
+                f"  {name:17s} {_z(w.torque):8.2f} {_z(w.shear / MPA):7.2f} {_z(w.crushing_hub / MPA):7.2f} "
+                f"{_g(k.fos_shear):>6s} {_g(k.fos_crushing):>6s} {_g(k.fos_din):>10s}"
+            )
     if fe_cases:
         L += ["", "Keyseat factors, FE (Peterson's: max principal over nominal) against the charts, worst case:"]
         for ks in result.model.shaft.keyseats:
             feats = [fc.features[ks.name] for fc in fe_cases.values()]
             kt = max((f.kt_fe for f in feats if f.kt_fe is not None), default=None)
             kts = max((f.kts_fe for f in feats if f.kts_fe is not None), default=None)
-            L.append(f"  {ks.name:17s} Kt {_g(kt)} (chart {_g(feats[0].kt)})   Kts {_g(kts)} (chart {_g(feats[0].kts)})")
+            L.append(
+                f"  {ks.name:17s} Kt {_g(kt)} (chart {_g(feats[0].kt)})   Kts {_g(kts)} (chart {_g(feats[0].kts)})"
+            )
     L += ["", "Static checks (the smallest governs):"]
     for c in result.static:
         where = f"{c.feature}, " if c.feature else ""
         L.append(f"  {c.method:26s} {_g(c.fos):>7s}  {where}{c.case} at {_mm3(c.x)} mm" + _linearized_text(c))
     f = result.fatigue
     if f is not None:
-        L += ["", (f"Fatigue ({f.settings.criterion}): Se {_g(f.Se / MPA)} MPa, FOS {_g(f.fos)}, "
-                   f"life {_life(f)}, governed by {f.governed_by} "
-                   f"at {_mm3(f.at_x)} mm, cycle {' <-> '.join(f.cycle)}")]
+        L += [
+            "",
+            (
+                f"Fatigue ({f.settings.criterion}): Se {_g(f.Se / MPA)} MPa, FOS {_g(f.fos)}, "
+                f"life {_life(f)}, governed by {f.governed_by} "
+                f"at {_mm3(f.at_x)} mm, cycle {' <-> '.join(f.cycle)}"
+            ),
+        ]
         ls = f.local_strain
         if ls is not None:
             src = "estimated from Sut" if ls.estimated else "the material's cyclic constants"
-            L.append(f"  local strain ({ls.notch_rule}, {ls.damage_parameter.upper()}; {src}) at {ls.governed_by}, "
-                     f"{_mm3(ls.at_x)} mm: elastic notch stress {_g(ls.s_lo / MPA)} to {_g(ls.s_hi / MPA)} MPa, "
-                     f"local loop {_g(ls.sigma_min / MPA)} to {_g(ls.sigma_max / MPA)} MPa, strain amplitude "
-                     f"{ls.eps_a:.3g}, life {_cycles(ls.life)} cycles, FOS at the design life {_g(ls.fos)}")
+            L.append(
+                f"  local strain ({ls.notch_rule}, {ls.damage_parameter.upper()}; {src}) at {ls.governed_by}, "
+                f"{_mm3(ls.at_x)} mm: elastic notch stress {_g(ls.s_lo / MPA)} to {_g(ls.s_hi / MPA)} MPa, "
+                f"local loop {_g(ls.sigma_min / MPA)} to {_g(ls.sigma_max / MPA)} MPa, strain amplitude "
+                f"{ls.eps_a:.3g}, life {_cycles(ls.life)} cycles, FOS at the design life {_g(ls.fos)}"
+            )
     L += din743_lines(result)
     du = result.duty
     if du is not None:
+
         def lf(v, unit):
             return "" if v is None else (f", infinite {unit}" if math.isinf(v) else f", {_g(v)} {unit}")
+
         rule = "local-strain loops, Miner" if du.life_method == "local-strain" else f"{du.duty.miner} Miner"
-        L += ["", (f"Duty ({du.duty.block}, {rule}): damage {_g(du.damage_per_block)} per "
-                   f"{du.duty.block}, life {'infinite' if math.isinf(du.life_blocks) else _g(du.life_blocks)} "
-                   f"{du.duty.block}s" + lf(du.life_km, "km") + lf(du.life_hours, "h")
-                   + f", governed by {du.governed_by} at {_mm3(du.at_x)} mm ({du.method}"
-                   + (", local strain" if du.life_method == "local-strain" else "") + ")")]
+        L += [
+            "",
+            (
+                f"Duty ({du.duty.block}, {rule}): damage {_g(du.damage_per_block)} per "
+                f"{du.duty.block}, life {'infinite' if math.isinf(du.life_blocks) else _g(du.life_blocks)} "
+                f"{du.duty.block}s"
+                + lf(du.life_km, "km")
+                + lf(du.life_hours, "h")
+                + f", governed by {du.governed_by} at {_mm3(du.at_x)} mm ({du.method}"
+                + (", local strain" if du.life_method == "local-strain" else "")
+                + ")"
+            ),
+        ]
     L += ["", "Safety factors:"]
     for c in result.checks:
         mark = _c("pass" if c.passed else "FAIL", c.passed, color)
@@ -147,8 +178,12 @@ def summary_text(result: Result, color: bool = False) -> str:
     L += remedy_lines(result)
     if result.warnings:
         L += ["", "Warnings:"] + [f"  - {w}" for w in result.warnings]
-    L += ["", "Verdict: " + _c(result.verdict.upper(), result.verdict == "pass", color)
-          + (" (provisional: the 3D FE check is needed to confirm it)" if result.provisional else "")]
+    L += [
+        "",
+        "Verdict: "
+        + _c(result.verdict.upper(), result.verdict == "pass", color)
+        + (" (provisional: the 3D FE check is needed to confirm it)" if result.provisional else ""),
+    ]
     return "\n".join(L)
 
 
@@ -158,33 +193,42 @@ def din743_lines(result: Result) -> list[str]:
     if d is None:
         return []
     role = "governs the verdict" if d.governs else "second standard, reported beside Shigley"
-    head = (f"DIN 743 (case {d.settings.case}, {role}): S_D {_g(d.S_D)}"
-            + (f" ({d.governed_by} at {_mm3(d.at_x)} mm, cycle {' <-> '.join(d.cycle)})" if d.S_D is not None else "")
-            + f", S_F {_g(d.S_F)}"
-            + (f" ({d.S_F_governed_by} at {_mm3(d.S_F_at_x)} mm, {d.S_F_case})" if d.S_F is not None else "")
-            + (", over the valid rows" if d.invalid else ""))
-    L = ["", head,
-         f"  {'feature':20s} {'x mm':>6s} {'β_σ':>5s} {'β_τ':>5s} {'K_σ':>5s} {'K_τ':>5s} {'σ_ADK':>6s} "
-         f"{'τ_ADK':>6s} {'S_D':>6s} {'S_F':>6s} {'Shigley':>7s}  valid"]
+    head = (
+        f"DIN 743 (case {d.settings.case}, {role}): S_D {_g(d.S_D)}"
+        + (f" ({d.governed_by} at {_mm3(d.at_x)} mm, cycle {' <-> '.join(d.cycle)})" if d.S_D is not None else "")
+        + f", S_F {_g(d.S_F)}"
+        + (f" ({d.S_F_governed_by} at {_mm3(d.S_F_at_x)} mm, {d.S_F_case})" if d.S_F is not None else "")
+        + (", over the valid rows" if d.invalid else "")
+    )
+    L = [
+        "",
+        head,
+        f"  {'feature':20s} {'x mm':>6s} {'β_σ':>5s} {'β_τ':>5s} {'K_σ':>5s} {'K_τ':>5s} {'σ_ADK':>6s} "
+        f"{'τ_ADK':>6s} {'S_D':>6s} {'S_F':>6s} {'Shigley':>7s}  valid",
+    ]
     shig = {(round(s.x, 9), s.side, s.feature): s.fos for s in (result.fatigue.sections if result.fatigue else [])}
     rows: dict = {}
-    for s in d.sections:                       # one row per feature: its smallest S_D
+    for s in d.sections:  # one row per feature: its smallest S_D
         if s.feature not in rows or s.S_D < rows[s.feature].S_D:
             rows[s.feature] = s
     for s in rows.values():
         r, n = s.result, s.notch
         sh = shig.get((round(s.x, 9), s.side, s.feature))
-        L.append(f"  {s.governed_by:20s} {s.x * 1e3:6.1f} {n.beta['b']:5.3g} {n.beta['t']:5.3g} {r.K['b']:5.3g} "
-                 f"{r.K['t']:5.3g} {r.ADK['b'] / MPA:6.1f} {r.ADK['t'] / MPA:6.1f} {_g(s.S_D):>6s} {_g(s.S_F):>6s} "
-                 f"{_g(sh):>7s}  {'yes' if s.valid else 'NO'}")
+        L.append(
+            f"  {s.governed_by:20s} {s.x * 1e3:6.1f} {n.beta['b']:5.3g} {n.beta['t']:5.3g} {r.K['b']:5.3g} "
+            f"{r.K['t']:5.3g} {r.ADK['b'] / MPA:6.1f} {r.ADK['t'] / MPA:6.1f} {_g(s.S_D):>6s} {_g(s.S_F):>6s} "
+            f"{_g(sh):>7s}  {'yes' if s.valid else 'NO'}"
+        )
     seen = set()
     for s in d.invalid:
         if s.feature in seen:
             continue
         seen.add(s.feature)
         what, fos = s.fallback
-        L.append(f"  not valid at {s.governed_by}: {s.reasons[0]}; rely on {what}"
-                 + (f" (FOS {_g(fos)})" if fos is not None else ""))
+        L.append(
+            f"  not valid at {s.governed_by}: {s.reasons[0]}; rely on {what}"
+            + (f" (FOS {_g(fos)})" if fos is not None else "")
+        )
     return L
 
 

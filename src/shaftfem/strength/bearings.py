@@ -1,6 +1,7 @@
 """Bearings as the shaft checks see them: the slope a bearing type tolerates (Shigley 9th ed.
 Table 7-2) and the spellings of its types a user may write.
 """
+
 from __future__ import annotations
 
 # Shigley 9th ed. Table 7-2, typical maximum ranges for slopes at bearings (rad), by the table's names

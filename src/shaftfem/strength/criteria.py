@@ -2,6 +2,7 @@
 
 Shigley's Mechanical Engineering Design, 9th ed., section 6-12 (eqs. 6-45 to 6-49, Tables 6-6 to 6-8).
 """
+
 from __future__ import annotations
 
 import numpy as np

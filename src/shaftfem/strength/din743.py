@@ -15,6 +15,7 @@ Units: SI in and out (m, Pa). The standard writes its formulas in mm and N/mm² 
 and roots; the conversion happens here. Load kinds are ``"zd"`` (tension/compression), ``"b"``
 (bending) and ``"t"`` (torsion), as the standard's subscripts.
 """
+
 from __future__ import annotations
 
 import math
@@ -27,20 +28,19 @@ MPA = 1e6
 
 CLASSES = ("structural", "quenched and tempered", "case hardening", "case hardening CrNiMo", "nitriding")
 KINDS = ("zd", "b", "t")
-CASES = (1, 2)     # DIN 743-1 section 4.3 mean-stress cases
+CASES = (1, 2)  # DIN 743-1 section 4.3 mean-stress cases
 
 # Rz (m) taken for a finish name when none is given: the finish's usual mean roughness Ra (an
 # assumption: ground N6 Ra 0.8 µm, machined and cold-drawn N8 Ra 3.2 µm, hot-rolled N11 Ra 25 µm,
 # as-forged N12 Ra 50 µm) converted to Rz by the ISO 1302 roughness-grade table as Ceratizit prints it
 # ("Oberflächengüte", cuttingtools.ceratizit.com: Ra 0.8 -> Rz 4-6.3, 3.2 -> 16-25, 25 -> 100,
 # 50 -> 160 µm), the upper end where it gives a range (the rougher, the lower K_F: conservative).
-DEFAULT_RZ = {"ground": 6.3e-6, "machined": 25e-6, "cold-drawn": 25e-6, "hot-rolled": 100e-6,
-              "as-forged": 160e-6}
-D_MAX = 0.5        # m: K1 is given up to d_eff = 500 mm (DIN 743-2 section 6.2)
-ALPHA_MAX = 6.0    # DIN 743-2 Table 3 shoulder formula: alpha <= 6, r/t >= 0.03, d/D <= 0.98
+DEFAULT_RZ = {"ground": 6.3e-6, "machined": 25e-6, "cold-drawn": 25e-6, "hot-rolled": 100e-6, "as-forged": 160e-6}
+D_MAX = 0.5  # m: K1 is given up to d_eff = 500 mm (DIN 743-2 section 6.2)
+ALPHA_MAX = 6.0  # DIN 743-2 Table 3 shoulder formula: alpha <= 6, r/t >= 0.03, d/D <= 0.98
 R_OVER_T_MIN = 0.03
 D_OVER_D_MAX = 0.98
-SIGMA_B_HARD_CHECK = 1300e6   # above this (or with a hard surface layer) DIN 743-1 5.1.2 asks for a crack check
+SIGMA_B_HARD_CHECK = 1300e6  # above this (or with a hard surface layer) DIN 743-1 5.1.2 asks for a crack check
 
 # K1 laws, DIN 743-2 eqs. (10)-(14): K1 = 1 - a·lg(d_eff / ref) for ref < d_eff < d_high, 1 below
 # ref, the printed constant above d_high. ref "dB" is the strengths' reference diameter d_B, "2dB"
@@ -192,7 +192,8 @@ def shoulder_gradient(D: float, d: float, r: float, kind: str) -> float:
 
     Tension and bending 2.3·(1 + φ)/r, φ = 1/(4√(t/r) + 2) for d/D > 0.67, else 0; torsion 1.15/r.
 
-    >>> round(shoulder_gradient(0.050, 0.042, 0.005, "b") * 1e-3, 3), round(shoulder_gradient(0.050, 0.042, 0.005, "t") * 1e-3, 2)
+    >>> G = lambda kind: shoulder_gradient(0.050, 0.042, 0.005, kind) * 1e-3
+    >>> round(G("b"), 3), round(G("t"), 2)
     (0.542, 0.23)
     """
     if kind == "t":
@@ -272,7 +273,7 @@ def K2F(kind: str, hollow: bool, hard: bool) -> float:
     return {"b": 1.1, "t": 1.0}[kind] if hollow else 1.2
 
 
-W_FRACTION = {"zd": 0.4, "b": 0.5, "t": 0.3}   # DIN 743-3 eqs. (2), (1), (3): σ_W(d_B) / σ_B(d_B)
+W_FRACTION = {"zd": 0.4, "b": 0.5, "t": 0.3}  # DIN 743-3 eqs. (2), (1), (3): σ_W(d_B) / σ_B(d_B)
 
 
 def total_factor(beta: float, K2_: float, KF: float, KV: float = 1.0) -> float:
@@ -385,12 +386,12 @@ class Result:
 
     K1B: float
     K1S: float
-    sigma_B: float        # σ_B(d_eff) = K1B·σ_B(d_B)
-    sigma_S: float        # σ_S(d_eff) = K1S·σ_S(d_B)
+    sigma_B: float  # σ_B(d_eff) = K1B·σ_B(d_B)
+    sigma_S: float  # σ_S(d_eff) = K1S·σ_S(d_B)
     K2: dict
     KF: dict
     K: dict
-    W: dict               # material fatigue strengths at d_B
+    W: dict  # material fatigue strengths at d_B
     WK: dict
     psi: dict
     FK: dict
@@ -405,8 +406,19 @@ class Result:
     notes: list = field(default_factory=list)
 
 
-def assess(material: Material, notch: Notch, stresses: Stresses, d: float, d_eff: float, *, hollow: bool = False,
-           Rz: float = 25e-6, case: int = 2, K_V: float = 1.0, hard: bool = False) -> Result:
+def assess(
+    material: Material,
+    notch: Notch,
+    stresses: Stresses,
+    d: float,
+    d_eff: float,
+    *,
+    hollow: bool = False,
+    Rz: float = 25e-6,
+    case: int = 2,
+    K_V: float = 1.0,
+    hard: bool = False,
+) -> Result:
     """S_D and S_F of one section (DIN 743-1 sections 4 and 5) from its nominal stresses.
 
     Parameters
@@ -441,7 +453,8 @@ def assess(material: Material, notch: Notch, stresses: Stresses, d: float, d_eff
 
     >>> mat = Material("quenched and tempered", 1000e6, 800e6)
     >>> sS = K1(0.050, mat.cls, "S") * mat.sigma_S
-    >>> s = Stresses({"zd": 0, "b": 500e6, "t": 100e6}, {"zd": 0, "b": 50e6, "t": 30e6}, {"zd": 0, "b": 550e6, "t": 130e6})
+    >>> s = Stresses({"zd": 0, "b": 500e6, "t": 100e6}, {"zd": 0, "b": 50e6, "t": 30e6},
+    ...              {"zd": 0, "b": 550e6, "t": 130e6})
     >>> r = assess(mat, shoulder_notch(0.050, 0.042, 0.005, sS), s, 0.042, 0.050, Rz=5e-6, case=1)
     >>> round(r.S_D, 2), round(r.S_F, 2)
     (2.62, 1.4)
@@ -453,18 +466,19 @@ def assess(material: Material, notch: Notch, stresses: Stresses, d: float, d_eff
     KF = {k: (K_F(Rz, sB, k) if notch.roughness else 1.0) for k in KINDS}
     K = {k: total_factor(notch.beta[k], K2_[k], KF[k], K_V) for k in KINDS}
     W = {k: W_FRACTION[k] * material.sigma_B for k in KINDS}
-    WK = {k: W[k] * K1B / K[k] for k in KINDS}                       # DIN 743-1 eqs. (5) to (7)
+    WK = {k: W[k] * K1B / K[k] for k in KINDS}  # DIN 743-1 eqs. (5) to (7)
     psi = {k: mean_sensitivity(WK[k], sB) for k in KINDS}
     alpha = notch.alpha or notch.beta
     gF = {k: gamma_F(alpha[k], notch.circumferential, hard, k) for k in KINDS}
     k2f = {k: K2F(k, hollow, hard) for k in KINDS}
-    FK = {k: K1S * k2f[k] * gF[k] * material.sigma_S / (math.sqrt(3.0) if k == "t" else 1.0)
-          for k in KINDS}                                             # DIN 743-1 eqs. (31), (32)
+    FK = {
+        k: K1S * k2f[k] * gF[k] * material.sigma_S / (math.sqrt(3.0) if k == "t" else 1.0) for k in KINDS
+    }  # DIN 743-1 eqs. (31), (32)
     m = {k: abs(stresses.m.get(k, 0.0)) for k in KINDS}
     a = {k: abs(stresses.a.get(k, 0.0)) for k in KINDS}
     mx = {k: abs(stresses.max.get(k, 0.0)) for k in KINDS}
     sigma_mv = math.hypot(m["zd"] + m["b"], math.sqrt(3.0) * m["t"])  # DIN 743-1 eq. (23)
-    tau_mv = sigma_mv / math.sqrt(3.0)                                 # eq. (24)
+    tau_mv = sigma_mv / math.sqrt(3.0)  # eq. (24)
     ADK, branch = {}, {}
     for k in KINDS:
         ADK[k], branch[k] = amplitude_strength(case, WK[k], FK[k], psi[k], tau_mv if k == "t" else sigma_mv, a[k])
@@ -478,7 +492,29 @@ def assess(material: Material, notch: Notch, stresses: Stresses, d: float, d_eff
     S_F = interaction(mx["zd"] / FK["zd"], mx["b"] / FK["b"], mx["t"] / FK["t"])
     notes = []
     if hard or material.sigma_B > SIGMA_B_HARD_CHECK:
-        notes.append("a hard surface layer or σ_B > 1300 N/mm²: DIN 743-1 5.1.2's check against cracks of the "
-                     "surface layer is not included")
-    return Result(K1B, K1S, sB, sS, K2_, KF, K, W, WK, psi, FK, gF, k2f, sigma_mv, tau_mv, ADK, branch,
-                  S_D if math.isinf(S_D) else float(S_D), float(S_F), notes)
+        notes.append(
+            "a hard surface layer or σ_B > 1300 N/mm²: DIN 743-1 5.1.2's check against cracks of the "
+            "surface layer is not included"
+        )
+    return Result(
+        K1B,
+        K1S,
+        sB,
+        sS,
+        K2_,
+        KF,
+        K,
+        W,
+        WK,
+        psi,
+        FK,
+        gF,
+        k2f,
+        sigma_mv,
+        tau_mv,
+        ADK,
+        branch,
+        S_D if math.isinf(S_D) else float(S_D),
+        float(S_F),
+        notes,
+    )

@@ -21,6 +21,7 @@ on the order of the elastic values, so locations whose rotated histories rank al
 :class:`HCMPath`; the local stresses along it are then evaluated for all of them at once
 (:func:`local_loops`).
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -59,15 +60,16 @@ def hcm_path(values) -> HCMPath:
         vk = v[k]
         # the loop from point 0 closes only at the block's end: a later value equal to point 0's (a tie,
         # which ranks may order either way) reaches the envelope but does not pass it
-        while (len(stack) > 2 or (len(stack) == 2 and k == 0)) and \
-                abs(vk - v[stack[-1]]) >= abs(v[stack[-1]] - v[stack[-2]]):
+        while (len(stack) > 2 or (len(stack) == 2 and k == 0)) and abs(vk - v[stack[-1]]) >= abs(
+            v[stack[-1]] - v[stack[-2]]
+        ):
             cycles.append((stack[-2], stack[-1]))
             del stack[-2:]
         if k == 0:
             break
         parent[k] = stack[-1]
         nxt = v[(k + 1) % m]
-        if (vk - v[parent[k]]) * (nxt - vk) < 0:      # a reversal: a branch may start from it
+        if (vk - v[parent[k]]) * (nxt - vk) < 0:  # a reversal: a branch may start from it
             stack.append(k)
     return HCMPath(tuple(parent), tuple(cycles))
 
@@ -91,7 +93,7 @@ def unique_rows(ranks: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     ([[0, 1], [1, 0]], [1, 0, 1])
     """
     n, m = ranks.shape
-    if m < 2 or m ** m >= 2 ** 63 or n == 0:
+    if m < 2 or m**m >= 2**63 or n == 0:
         patterns, inverse = np.unique(ranks, axis=0, return_inverse=True)
         return patterns, inverse.ravel()
     weights = m ** np.arange(m - 1, -1, -1, dtype=np.int64)
@@ -112,7 +114,7 @@ class LocalLoops:
     sigma_min: np.ndarray
     eps_a: np.ndarray
     ds: np.ndarray
-    points: np.ndarray      # (n, n_loops, 2) int
+    points: np.ndarray  # (n, n_loops, 2) int
 
 
 def local_loops(s: np.ndarray, curve: CyclicCurve, rule: str = "neuber", Kp=None) -> LocalLoops:
@@ -129,15 +131,21 @@ def local_loops(s: np.ndarray, curve: CyclicCurve, rule: str = "neuber", Kp=None
     paths = [hcm_path(p) for p in patterns]
     width = max((len(p.cycles) for p in paths), default=0)
     sig_rot = np.zeros((n, m))
-    out = LocalLoops(np.zeros((n, m)), np.zeros((n, width)), np.zeros((n, width)), np.zeros((n, width)),
-                     np.zeros((n, width)), np.full((n, width, 2), -1, int))
+    out = LocalLoops(
+        np.zeros((n, m)),
+        np.zeros((n, width)),
+        np.zeros((n, width)),
+        np.zeros((n, width)),
+        np.zeros((n, width)),
+        np.full((n, width, 2), -1, int),
+    )
     kp = None if Kp is None else np.broadcast_to(np.asarray(Kp, float), (n,))
     for g, path in enumerate(paths):
         rows = np.flatnonzero(inverse == g)
         r, kr = rot[rows], (None if kp is None else kp[rows])
         sig = np.zeros((rows.size, m))
         sig[:, 0] = notch_stress(r[:, 0], curve, rule, kr)
-        for k in range(1, m):             # parents come before their children in block order
+        for k in range(1, m):  # parents come before their children in block order
             p = path.parent[k]
             ds = r[:, k] - r[:, p]
             dsig, _ = notch_range(np.abs(ds), curve, rule, kr)

@@ -6,6 +6,7 @@ pattern": key width b × height h, shaft keyway depth t1 and hub keyway depth t2
 Forms: A round ends, B square ends, C one round and one square end; the length that bears load
 is l − b (A), l (B), l − b/2 (C). A key's shear fatigue (:func:`key_fatigue`, Shigley 9th ed.).
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -15,12 +16,26 @@ from shaftfem.strength.sn import Marin, ShigleyCurve, fatigue_strength_fraction,
 
 # (d above mm, d up to mm, b, h, t1, t2), mm
 DIN6885_1 = (
-    (6, 8, 2, 2, 1.2, 1.0), (8, 10, 3, 3, 1.8, 1.4), (10, 12, 4, 4, 2.5, 1.8), (12, 17, 5, 5, 3.0, 2.3),
-    (17, 22, 6, 6, 3.5, 2.8), (22, 30, 8, 7, 4.0, 3.3), (30, 38, 10, 8, 5.0, 3.3), (38, 44, 12, 8, 5.0, 3.3),
-    (44, 50, 14, 9, 5.5, 3.8), (50, 58, 16, 10, 6.0, 4.3), (58, 65, 18, 11, 7.0, 4.4), (65, 75, 20, 12, 7.5, 4.9),
-    (75, 85, 22, 14, 9.0, 5.4), (85, 95, 25, 14, 9.0, 5.4), (95, 110, 28, 16, 10.0, 6.4),
-    (110, 130, 32, 18, 11.0, 7.4), (130, 150, 36, 20, 12.0, 8.4), (150, 170, 40, 22, 13.0, 9.4),
-    (170, 200, 45, 25, 15.0, 10.4), (200, 230, 50, 28, 17.0, 11.4),
+    (6, 8, 2, 2, 1.2, 1.0),
+    (8, 10, 3, 3, 1.8, 1.4),
+    (10, 12, 4, 4, 2.5, 1.8),
+    (12, 17, 5, 5, 3.0, 2.3),
+    (17, 22, 6, 6, 3.5, 2.8),
+    (22, 30, 8, 7, 4.0, 3.3),
+    (30, 38, 10, 8, 5.0, 3.3),
+    (38, 44, 12, 8, 5.0, 3.3),
+    (44, 50, 14, 9, 5.5, 3.8),
+    (50, 58, 16, 10, 6.0, 4.3),
+    (58, 65, 18, 11, 7.0, 4.4),
+    (65, 75, 20, 12, 7.5, 4.9),
+    (75, 85, 22, 14, 9.0, 5.4),
+    (85, 95, 25, 14, 9.0, 5.4),
+    (95, 110, 28, 16, 10.0, 6.4),
+    (110, 130, 32, 18, 11.0, 7.4),
+    (130, 150, 36, 20, 12.0, 8.4),
+    (150, 170, 40, 22, 13.0, 9.4),
+    (170, 200, 45, 25, 15.0, 10.4),
+    (200, 230, 50, 28, 17.0, 11.4),
 )
 FORMS = ("A", "B", "C")
 DIN_TWO_KEYS_SHARE = 0.75  # DIN 6892: several keys carry as n x 0.75 (FATIGUE-NOTES, method C)
@@ -92,7 +107,7 @@ def keyseats_under(model, key, x0: float, x1: float) -> list:
     """The keyseats of a key group under a hub seat [x0, x1] (m) that carry its torque: those the
     seat overlaps, the first ``key.n_sharing`` of them in the group's order."""
     seats = [model.shaft.keyseat(n) for n in key.keyseats]
-    return [ks for ks in seats if ks.x1 > x0 and ks.x0 < x1][:key.n_sharing]
+    return [ks for ks in seats if ks.x1 > x0 and ks.x0 < x1][: key.n_sharing]
 
 
 def key_shares(n: int) -> list[float]:
@@ -131,7 +146,7 @@ def flank_force(model, keyseat, case) -> float:
     for key in model.keys:
         if keyseat.name not in key.keyseats:
             continue
-        carrying = list(key.keyseats)[:key.n_sharing]
+        carrying = list(key.keyseats)[: key.n_sharing]
         if keyseat.name not in carrying:
             return 0.0
         share = key_shares(len(carrying))[carrying.index(keyseat.name)]
@@ -142,6 +157,7 @@ def flank_force(model, keyseat, case) -> float:
 
 
 # ---------------------------------------------------------------- key fatigue
+
 
 @dataclass(frozen=True)
 class KeyFatigue:
@@ -157,9 +173,20 @@ class KeyFatigue:
     marin: Marin
 
 
-def key_fatigue(tau_a, tau_m, material, criterion: str = "goodman", *, surface: str = "cold-drawn",
-                reliability: float = 0.5, kd: float = 1.0, temperature: float | None = None,
-                kf_misc: float = 1.0, kb: float = 1.0, design_life: float = 1.0e6) -> KeyFatigue:
+def key_fatigue(
+    tau_a,
+    tau_m,
+    material,
+    criterion: str = "goodman",
+    *,
+    surface: str = "cold-drawn",
+    reliability: float = 0.5,
+    kd: float = 1.0,
+    temperature: float | None = None,
+    kf_misc: float = 1.0,
+    kb: float = 1.0,
+    design_life: float = 1.0e6,
+) -> KeyFatigue:
     """Fatigue check of a key whose shear stress alternates (τa, τm in Pa).
 
     Torsional endurance Sse = ka·kb·kc·kd·ke·kf·S'e with kc = 0.59 (eq. 6-26, torsion alone);
@@ -168,14 +195,26 @@ def key_fatigue(tau_a, tau_m, material, criterion: str = "goodman", *, surface: 
     7.6 mm equivalent diameter eq. 6-20 would give kb > 1 (kb = 1 is conservative).
     Below 1e6 cycles the strength follows Shigley's line with Ssu in place of Sut (approximate).
     """
-    marin = marin_factors(material.Sut, surface, 0.0, reliability, kd=kd, temperature=temperature,
-                          kf_misc=kf_misc, load="torsion", kb=kb)
+    marin = marin_factors(
+        material.Sut, surface, 0.0, reliability, kd=kd, temperature=temperature, kf_misc=kf_misc, load="torsion", kb=kb
+    )
     Ssu, Ssy, Sse = 0.67 * material.Sut, 0.577 * material.Sy, marin.Se
-    Ssf = Sse if design_life >= 1e6 else float(
-        ShigleyCurve(Sut=Ssu, Se=Sse, f=fatigue_strength_fraction(material.Sut)).strength(design_life))
+    Ssf = (
+        Sse
+        if design_life >= 1e6
+        else float(ShigleyCurve(Sut=Ssu, Se=Sse, f=fatigue_strength_fraction(material.Sut)).strength(design_life))
+    )
     fos = float(criterion_fos(tau_a, tau_m, Ssf, Ssu, Ssy, criterion))
-    return KeyFatigue(fos=fos, fos_yield=float(langer_fos(tau_a, tau_m, Ssy)), Sse=Sse, Ssf=Ssf, Ssu=Ssu,
-                      Ssy=Ssy, criterion=criterion, marin=marin)
+    return KeyFatigue(
+        fos=fos,
+        fos_yield=float(langer_fos(tau_a, tau_m, Ssy)),
+        Sse=Sse,
+        Ssf=Ssf,
+        Ssu=Ssu,
+        Ssy=Ssy,
+        criterion=criterion,
+        marin=marin,
+    )
 
 
 def key_fatigue_fos(tau_a, tau_m, material, criterion: str = "goodman", **kw) -> float:

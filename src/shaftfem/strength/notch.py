@@ -21,6 +21,7 @@ SI inputs (m, Pa). Sources:
 The charts are for solid shafts; on a hollow shaft with a thin ligament under a keyseat
 they do not apply (the FE model must resolve that) and :func:`keyseat_notch` says so.
 """
+
 from __future__ import annotations
 
 import math
@@ -57,7 +58,7 @@ class NotchFactors:
     d: float
     source: str
     notes: tuple[str, ...] = ()
-    out_of_range: str = ""    # why the charts do not apply here ("" = they do)
+    out_of_range: str = ""  # why the charts do not apply here ("" = they do)
 
 
 def _power_fit(coef, rng, r_over_d: float) -> tuple[float, str]:
@@ -69,7 +70,8 @@ def _power_fit(coef, rng, r_over_d: float) -> tuple[float, str]:
     if r_over_d < lo:
         k_lo = c0 + c1 * lo**c2
         return 1.0 + (k_lo - 1.0) * math.sqrt(lo / max(r_over_d, 1e-12)), (
-            f"r/d {r_over_d:.4f} below the chart range {lo}: extrapolated as (r/d)^-1/2")
+            f"r/d {r_over_d:.4f} below the chart range {lo}: extrapolated as (r/d)^-1/2"
+        )
     if r_over_d > hi:
         return c0 + c1 * hi**c2, f"r/d {r_over_d:.4f} above the chart range {hi}: end value held"
     return c0 + c1 * r_over_d**c2, ""
@@ -121,17 +123,25 @@ def keyseat_notch(keyseat, shaft) -> NotchFactors:
         kts = keyseat.kts
         notes.append("Kts given by the user")
     why = []
-    if keyseat.kt is None and note_b.startswith("r/d") and "below" in note_b or \
-            keyseat.kts is None and "below" in note_t:
+    if (
+        keyseat.kt is None
+        and note_b.startswith("r/d")
+        and "below" in note_b
+        or keyseat.kts is None
+        and "below" in note_t
+    ):
         why.append("r/d below the chart")
     if seg.id > 0:
         ligament = (seg.od - seg.id) / 2 - keyseat.depth
         if ligament < keyseat.depth:
-            notes.append(f"ligament under the keyseat {ligament * 1e3:.2f} mm < keyseat depth: solid-shaft "
-                         "charts do not apply; rely on the FE check")
+            notes.append(
+                f"ligament under the keyseat {ligament * 1e3:.2f} mm < keyseat depth: solid-shaft "
+                "charts do not apply; rely on the FE check"
+            )
             why.append(f"ligament {ligament * 1e3:.2f} mm thinner than the keyseat depth")
-    return NotchFactors(Kt=float(kt), Kts=float(kts), r=r, d=d, source=source, notes=tuple(notes),
-                        out_of_range="; ".join(why))
+    return NotchFactors(
+        Kt=float(kt), Kts=float(kts), r=r, d=d, source=source, notes=tuple(notes), out_of_range="; ".join(why)
+    )
 
 
 def keyseat_factors(keyseat, shaft) -> tuple[float, float]:
@@ -147,18 +157,30 @@ def _shoulder_poly(c, x: float) -> float:
 def _shoulder_bending(t_r: float, x: float) -> float:
     s = math.sqrt(t_r)
     if t_r <= 2.0:
-        c = (0.947 + 1.206 * s - 0.131 * t_r, 0.022 - 3.405 * s + 0.915 * t_r,
-             0.869 + 1.777 * s - 0.555 * t_r, -0.810 + 0.422 * s - 0.260 * t_r)
+        c = (
+            0.947 + 1.206 * s - 0.131 * t_r,
+            0.022 - 3.405 * s + 0.915 * t_r,
+            0.869 + 1.777 * s - 0.555 * t_r,
+            -0.810 + 0.422 * s - 0.260 * t_r,
+        )
     else:
-        c = (1.232 + 0.832 * s - 0.008 * t_r, -3.813 + 0.968 * s - 0.260 * t_r,
-             7.423 - 4.868 * s + 0.869 * t_r, -3.839 + 3.070 * s - 0.600 * t_r)
+        c = (
+            1.232 + 0.832 * s - 0.008 * t_r,
+            -3.813 + 0.968 * s - 0.260 * t_r,
+            7.423 - 4.868 * s + 0.869 * t_r,
+            -3.839 + 3.070 * s - 0.600 * t_r,
+        )
     return _shoulder_poly(c, x)
 
 
 def _shoulder_torsion(t_r: float, x: float) -> float:
     s = math.sqrt(t_r)
-    c = (0.905 + 0.783 * s - 0.075 * t_r, -0.437 - 1.969 * s + 0.553 * t_r,
-         1.557 + 1.073 * s - 0.578 * t_r, -1.061 + 0.171 * s + 0.086 * t_r)
+    c = (
+        0.905 + 0.783 * s - 0.075 * t_r,
+        -0.437 - 1.969 * s + 0.553 * t_r,
+        1.557 + 1.073 * s - 0.578 * t_r,
+        -1.061 + 0.171 * s + 0.086 * t_r,
+    )
     return _shoulder_poly(c, x)
 
 
@@ -189,9 +211,15 @@ def shoulder_notch(r: float, D: float, d: float) -> NotchFactors:
         notes.append(f"t/r {t_r:.1f} beyond the torsion chart (4): Kts extrapolated")
         why = f"t/r {t_r:.1f} beyond the torsion chart"
     kt, kts = _shoulder_bending(tb, x), _shoulder_torsion(tt, x)
-    return NotchFactors(Kt=max(kt, 1.0), Kts=max(kts, 1.0), r=r, d=d,
-                        source="shoulder: Peterson charts 3.10 (bending), 3.12 (torsion) fits",
-                        notes=tuple(notes), out_of_range=why)
+    return NotchFactors(
+        Kt=max(kt, 1.0),
+        Kts=max(kts, 1.0),
+        r=r,
+        d=d,
+        source="shoulder: Peterson charts 3.10 (bending), 3.12 (torsion) fits",
+        notes=tuple(notes),
+        out_of_range=why,
+    )
 
 
 def shoulder_factors(r: float, D: float, d: float) -> tuple[float, float]:

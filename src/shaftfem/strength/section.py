@@ -4,6 +4,7 @@ Bending 32·M·Do/(π(Do⁴ − Di⁴)), torsion 16·T·Do/(π(Do⁴ − Di⁴))
 maximum-normal-stress equivalent and von Mises; the DE shaft equations of Shigley 9th ed. §7-4;
 the net section of a keyseated tube (:func:`net_section`).
 """
+
 from __future__ import annotations
 
 import math
@@ -65,8 +66,8 @@ def section_stresses(od: float, id: float, M: float, T: float, Fx: float = 0.0) 
     return SectionStress(sb, tau, sa, mnst, math.hypot(s, math.sqrt(3) * tau))
 
 
-N_THETA, N_R = 720, 40      # polar grid of the net section (Z, Zp within 1e-3 of a 4x finer grid; tests)
-N_PHI = 90                  # bending directions tried over 180°
+N_THETA, N_R = 720, 40  # polar grid of the net section (Z, Zp within 1e-3 of a 4x finer grid; tests)
+N_PHI = 90  # bending directions tried over 180°
 
 
 @dataclass(frozen=True)
@@ -96,8 +97,7 @@ class NetSection:
 
 
 @lru_cache(maxsize=64)
-def net_section(od: float, id: float, width: float, depth: float, n_theta: int = N_THETA,
-                n_r: int = N_R) -> NetSection:
+def net_section(od: float, id: float, width: float, depth: float, n_theta: int = N_THETA, n_r: int = N_R) -> NetSection:
     """The tube od/id less a keyseat ``width`` × ``depth`` (from the outer surface), on a polar grid.
 
     >>> s = net_section(0.032, 0.025, 1e-6, 1e-6)   # a vanishing keyseat: the plain tube
@@ -109,7 +109,7 @@ def net_section(od: float, id: float, width: float, depth: float, n_theta: int =
     r = Ri + (np.arange(n_r) + 0.5) * dr
     th = (np.arange(n_theta) + 0.5) * 2 * np.pi / n_theta
     R, TH = np.meshgrid(r, th, indexing="ij")
-    y, z = R * np.cos(TH), R * np.sin(TH)            # keyseat centred on +y
+    y, z = R * np.cos(TH), R * np.sin(TH)  # keyseat centred on +y
     cut = (np.abs(z) < width / 2) & (y > Ro - depth)
     keep = ~cut
     y, z, dA = y[keep], z[keep], (R * dr * 2 * np.pi / n_theta)[keep]
@@ -123,12 +123,12 @@ def net_section(od: float, id: float, width: float, depth: float, n_theta: int =
     A = dA.sum()
     yc, zc = (y * dA).sum() / A, (z * dA).sum() / A
     Z, Zp = [], []
-    for phi in np.arange(N_PHI) * np.pi / N_PHI:     # bending about the axis at φ: distance d
+    for phi in np.arange(N_PHI) * np.pi / N_PHI:  # bending about the axis at φ: distance d
         d = (y - yc) * np.cos(phi) + (z - zc) * np.sin(phi)
         c = np.abs((by - yc) * np.cos(phi) + (bz - zc) * np.sin(phi)).max()
         Z.append((d**2 * dA).sum() / c)
         order = np.argsort(d)
-        d0 = d[order][np.searchsorted(np.cumsum(dA[order]), A / 2)]   # the plastic neutral axis
+        d0 = d[order][np.searchsorted(np.cumsum(dA[order]), A / 2)]  # the plastic neutral axis
         Zp.append((np.abs(d - d0) * dA).sum())
     t = (Ro - Ri) - depth
     rm = (Ro + Ri) / 2

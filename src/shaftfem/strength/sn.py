@@ -8,7 +8,8 @@ Two kinds of curve share one interface (``strength(N)``, ``life(S)``, ``enduranc
 - :class:`ShigleyCurve`: the Basquin line from f·Sut at 10³ cycles to the Marin-corrected
   endurance limit Se at 10⁶ (eqs. 6-13 to 6-16), Sut N^(log f / 3) below 10³ (eq. 6-17).
 - :class:`TableCurve`: a user S-N table (cycles, amplitude at zero mean), interpolated
-  log-log, the way ANSYS users bring their curves; presets ship in ``data/sn_presets.yaml`` (read by :mod:`shaftfem.io.presets`).
+  log-log, the way ANSYS users bring their curves; presets ship in ``data/sn_presets.yaml`` (read by
+  :mod:`shaftfem.io.presets`).
 
 End-of-curve rule (both kinds): an equivalent fully reversed amplitude *below* the curve's
 endurance value (Se, or the table's last amplitude) has life ``inf``, reported as
@@ -16,6 +17,7 @@ endurance value (Se, or the table's last amplitude) has life ``inf``, reported a
 taken to be flat after its last point, which is what ANSYS does when it reports the last
 cycle count (1e6 for its default Structural Steel) as the life.
 """
+
 from __future__ import annotations
 
 import math
@@ -142,9 +144,20 @@ class Marin:
         """Marin-corrected endurance limit, Pa."""
         return self.product * self.Se_prime
 
-def marin_factors(Sut: float, surface: str, d: float, reliability: float = 0.5, *,
-                  kd: float = 1.0, temperature: float | None = None, kf_misc: float = 1.0,
-                  rotating: bool = True, load: str = "combined", kb: float | None = None) -> Marin:
+
+def marin_factors(
+    Sut: float,
+    surface: str,
+    d: float,
+    reliability: float = 0.5,
+    *,
+    kd: float = 1.0,
+    temperature: float | None = None,
+    kf_misc: float = 1.0,
+    rotating: bool = True,
+    load: str = "combined",
+    kb: float | None = None,
+) -> Marin:
     """Marin factors for a round section of outer diameter d (m) of a material with Sut (Pa).
 
     ``temperature`` (°C), when given, sets kd by eq. 6-27 and overrides ``kd``.
@@ -157,12 +170,20 @@ def marin_factors(Sut: float, surface: str, d: float, reliability: float = 0.5, 
             notes.append(note)
     if temperature is not None:
         kd = temperature_factor(temperature)
-    return Marin(ka=surface_factor(Sut, surface), kb=kb, kc=load_factor(load), kd=kd,
-                 ke=reliability_factor(reliability), kf=kf_misc,
-                 Se_prime=float(specimen_endurance_limit(Sut)), notes=tuple(notes))
+    return Marin(
+        ka=surface_factor(Sut, surface),
+        kb=kb,
+        kc=load_factor(load),
+        kd=kd,
+        ke=reliability_factor(reliability),
+        kf=kf_misc,
+        Se_prime=float(specimen_endurance_limit(Sut)),
+        notes=tuple(notes),
+    )
 
 
 # ---------------------------------------------------------------- S-N curves
+
 
 @dataclass(frozen=True)
 class ShigleyCurve:
@@ -209,6 +230,7 @@ class ShigleyCurve:
         N = np.where(S > self.f * self.Sut, low, mid)
         N = np.where(S >= self.Sut, 1.0, np.maximum(N, 1.0))
         return np.where(S < self.Se, np.inf, N)[()]
+
 
 @dataclass(frozen=True)
 class TableCurve:
@@ -302,8 +324,12 @@ def miner_life(curve, S, rule: str = "haibach"):
 
 def table_from_material(sn_curve, name: str = "material") -> TableCurve:
     """TableCurve from a :class:`shaftfem.model.SNCurve` (Pa)."""
-    return TableCurve(cycles=tuple(sn_curve.cycles), amplitude=tuple(sn_curve.amplitude),
-                      name=name, source=getattr(sn_curve, "source", ""))
+    return TableCurve(
+        cycles=tuple(sn_curve.cycles),
+        amplitude=tuple(sn_curve.amplitude),
+        name=name,
+        source=getattr(sn_curve, "source", ""),
+    )
 
 
 @dataclass(frozen=True)

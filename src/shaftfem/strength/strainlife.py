@@ -28,6 +28,7 @@ a log-sum-exp of affine functions, so convex and monotone, and Newton's method s
 convex side converges monotonically (:func:`log_sum_exp_root`, tested against scipy's bracketing
 ``find_root``: it is ten times faster on 10⁵ nodes).
 """
+
 from __future__ import annotations
 
 import math
@@ -39,7 +40,7 @@ from scipy.optimize import brentq
 MPA = 1.0e6
 NOTCH_RULES = ("neuber", "glinka", "extended-neuber")
 DAMAGE_PARAMETERS = ("swt", "morrow")
-YIELD_OFFSET = 0.002       # the 0.2 % plastic strain that defines the cyclic yield strength
+YIELD_OFFSET = 0.002  # the 0.2 % plastic strain that defines the cyclic yield strength
 
 
 @dataclass(frozen=True)
@@ -107,8 +108,11 @@ def component_curve(curve: CyclicCurve, S: float, N: float) -> CyclicCurve:
     if gap(lo) > 0 or gap(hi) < 0:
         raise ValueError(f"no fatigue strength exponent in (-1, 0) gives {S / MPA:.4g} MPa at {N:.3g} cycles")
     b = brentq(gap, lo, hi, xtol=1e-14, rtol=1e-13)
-    return replace(curve, b=b, source=f"{curve.source}; elastic line through {S / MPA:.4g} MPa at {N:.3g} cycles "
-                                      "(the S-N line's knee)")
+    return replace(
+        curve,
+        b=b,
+        source=f"{curve.source}; elastic line through {S / MPA:.4g} MPa at {N:.3g} cycles (the S-N line's knee)",
+    )
 
 
 def uniform_material_law(Rm: float, E: float) -> CyclicCurve:
@@ -133,13 +137,21 @@ def uniform_material_law(Rm: float, E: float) -> CyclicCurve:
     """
     ratio = Rm / E
     psi = 1.0 if ratio <= 0.003 else 1.375 - 125.0 * ratio
-    return CyclicCurve(E=E, K_prime=1.65 * Rm, n_prime=0.15, sigma_f=1.5 * Rm, b=-0.087,
-                       eps_f=0.59 * psi, c=-0.58,
-                       source=f"estimated from Rm {Rm / MPA:.0f} MPa by the uniform material law "
-                              "(Bäumel & Seeger 1990, unalloyed and low-alloy steels)")
+    return CyclicCurve(
+        E=E,
+        K_prime=1.65 * Rm,
+        n_prime=0.15,
+        sigma_f=1.5 * Rm,
+        b=-0.087,
+        eps_f=0.59 * psi,
+        c=-0.58,
+        source=f"estimated from Rm {Rm / MPA:.0f} MPa by the uniform material law "
+        "(Bäumel & Seeger 1990, unalloyed and low-alloy steels)",
+    )
 
 
 # ---------------------------------------------------------------- the kernel
+
 
 def log_sum_exp_root(c1, p1, c2, p2, y, u0, iters: int = 60, tol: float = 1e-13):
     """Solve c₁·e^(p₁u) + c₂·e^(p₂u) = y for u, elementwise (c₁, c₂ ≥ 0, y > 0, p₁, p₂ of one sign).
@@ -206,7 +218,7 @@ def notch_stress(s, curve: CyclicCurve, rule: str = "neuber", Kp: float | np.nda
         kp = np.broadcast_to(np.asarray(Kp, float), s.shape)[nz]
         an = a[nz]
         e = an / curve.E + kp * (an / (kp * curve.K_prime)) ** (1.0 / curve.n_prime)
-        rhs = curve.E * an * e                       # σ·ε = s·e(s), times E
+        rhs = curve.E * an * e  # σ·ε = s·e(s), times E
         coef = curve.E * curve.K_prime ** (-1.0 / curve.n_prime)
     else:
         rhs, coef = a[nz] ** 2, _rule_coefficient(curve, rule)
@@ -226,6 +238,7 @@ def notch_range(ds, curve: CyclicCurve, rule: str = "neuber", Kp: float | np.nda
 
 # ---------------------------------------------------------------- damage parameters
 
+
 def _reversals(rhs, c1, p1, c2, p2):
     """2N from c₁(2N)^p₁ + c₂(2N)^p₂ = rhs (p < 0: decreasing); 1 where rhs exceeds the curve at 2N = 1,
     inf where rhs ≤ 0."""
@@ -234,8 +247,9 @@ def _reversals(rhs, c1, p1, c2, p2):
     ok = (rhs > 0) & (rhs < first)
     v = np.zeros(rhs.shape)
     if np.any(ok):
-        v_ok = log_sum_exp_root(np.broadcast_to(c1, rhs.shape)[ok], p1,
-                                np.broadcast_to(c2, rhs.shape)[ok], p2, rhs[ok], 0.0)
+        v_ok = log_sum_exp_root(
+            np.broadcast_to(c1, rhs.shape)[ok], p1, np.broadcast_to(c2, rhs.shape)[ok], p2, rhs[ok], 0.0
+        )
         v[ok] = v_ok
     out = np.where(ok, np.exp(v), np.where(rhs <= 0, np.inf, 1.0))
     return out[()]
@@ -316,10 +330,27 @@ def is_plastic(s_max, curve: CyclicCurve):
 
 def describe(curve: CyclicCurve) -> str:
     """One line naming the constants (MPa) and their source."""
-    return (f"K' {curve.K_prime / MPA:.0f} MPa, n' {curve.n_prime:g}, sigma_f' {curve.sigma_f / MPA:.0f} MPa, "
-            f"b {curve.b:g}, eps_f' {curve.eps_f:g}, c {curve.c:g} ({curve.source or 'source not stated'})")
+    return (
+        f"K' {curve.K_prime / MPA:.0f} MPa, n' {curve.n_prime:g}, sigma_f' {curve.sigma_f / MPA:.0f} MPa, "
+        f"b {curve.b:g}, eps_f' {curve.eps_f:g}, c {curve.c:g} ({curve.source or 'source not stated'})"
+    )
 
 
-__all__ = ["CyclicCurve", "component_curve", "reversed_strength", "DAMAGE_PARAMETERS", "NOTCH_RULES", "damage_parameter_at", "describe", "is_plastic",
-           "log_sum_exp_root", "loop_life", "morrow_life", "notch_range", "notch_stress", "swt_life",
-           "two_point_loops", "uniform_material_law"]
+__all__ = [
+    "CyclicCurve",
+    "component_curve",
+    "reversed_strength",
+    "DAMAGE_PARAMETERS",
+    "NOTCH_RULES",
+    "damage_parameter_at",
+    "describe",
+    "is_plastic",
+    "log_sum_exp_root",
+    "loop_life",
+    "morrow_life",
+    "notch_range",
+    "notch_stress",
+    "swt_life",
+    "two_point_loops",
+    "uniform_material_law",
+]

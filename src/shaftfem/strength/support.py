@@ -14,6 +14,7 @@ exponent is what makes them continuous). G ≤ 0 (the stress rises into the mate
 n = 1; above 100 mm⁻¹ the value at 100 is held (the formula's range). The local stress is
 divided by n (equivalently, the local fatigue strength multiplied by it).
 """
+
 from __future__ import annotations
 
 import numpy as np
@@ -21,7 +22,7 @@ import numpy as np
 # FKM Guideline 6th ed., table of a_G, b_G (MPa) and f_W,τ per material group
 FKM_GROUPS = {
     "stainless steel": (0.40, 2400.0, 0.577),
-    "steel": (0.50, 2700.0, 0.577),          # steels other than stainless
+    "steel": (0.50, 2700.0, 0.577),  # steels other than stainless
     "cast steel": (0.25, 2000.0, 0.577),
     "nodular cast iron": (0.05, 3200.0, 0.65),
     "malleable cast iron": (-0.05, 3200.0, 0.75),
@@ -66,8 +67,9 @@ def fkm_support_factor(G, Rm: float, group: str = "steel", load: str = "normal")
         raise ValueError(f"load {load!r}: normal | shear")
     aG, bG, fwt = FKM_GROUPS[group]
     rm = Rm / 1e6 * (fwt if load == "shear" else 1.0)
-    g = np.clip(np.asarray(G, dtype=float) * 1e-3, 0.0, G_MAX_PER_MM)   # 1/mm
+    g = np.clip(np.asarray(G, dtype=float) * 1e-3, 0.0, G_MAX_PER_MM)  # 1/mm
     c = 10.0 ** -(aG + rm / bG)
-    n = np.where(g <= 0.1, 1.0 + g * 10.0 ** -(aG - 0.5 + rm / bG),
-                 np.where(g <= 1.0, 1.0 + np.sqrt(g) * c, 1.0 + g**0.25 * c))
+    n = np.where(
+        g <= 0.1, 1.0 + g * 10.0 ** -(aG - 0.5 + rm / bG), np.where(g <= 1.0, 1.0 + np.sqrt(g) * c, 1.0 + g**0.25 * c)
+    )
     return n if n.ndim else float(n)

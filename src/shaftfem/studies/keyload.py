@@ -13,6 +13,7 @@ pressure's profile over the flank's height (uniform flank only), the keys' shari
 of the contact (``hub.friction``). Used by benchmarks/key_load_models.py (the README's and
 docs/KEYS.md's tables) and tests/test_ligament.py.
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass, field, replace
@@ -47,13 +48,22 @@ class Variant:
 
     def apply(self, model: Model) -> Model:
         """The model with this variant's keys (fe_torque, sharing) and hubs (friction)."""
-        keys = tuple(replace(k, fe_torque=self.model, sharing=self.sharing if self.sharing is not None else k.sharing)
-                     for k in model.keys)
+        keys = tuple(
+            replace(k, fe_torque=self.model, sharing=self.sharing if self.sharing is not None else k.sharing)
+            for k in model.keys
+        )
         cases = model.cases
         if self.friction is not None:
-            cases = {n: replace(c, loads=tuple(replace(ld, hub=Hub(ld.hub.od, ld.hub.length, self.friction))
-                                               if ld.hub is not None else ld for ld in c.loads))
-                     for n, c in model.cases.items()}
+            cases = {
+                n: replace(
+                    c,
+                    loads=tuple(
+                        replace(ld, hub=Hub(ld.hub.od, ld.hub.length, self.friction)) if ld.hub is not None else ld
+                        for ld in c.loads
+                    ),
+                )
+                for n, c in model.cases.items()
+            }
         return replace(model, keys=keys, cases=cases)
 
 
@@ -115,8 +125,11 @@ def key_load_study(model: Model, variants, mesh: str = "default", progress=None)
             continue
         flanks = flank_loads(vm, hubs, height=v.height)
         names[v.label] = list(flanks)
-        kq = {fl.keyseat.name: facet_quad(fm, fm.groups[G.KEYSEAT + fl.keyseat.name])
-              for fls in flanks.values() for fl in fls}
+        kq = {
+            fl.keyseat.name: facet_quad(fm, fm.groups[G.KEYSEAT + fl.keyseat.name])
+            for fls in flanks.values()
+            for fl in fls
+        }
         for n, fls in flanks.items():
             g = G.HUB + n
             for side, comp in ((+1, "T"), (-1, "T-")):

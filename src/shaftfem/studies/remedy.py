@@ -29,6 +29,7 @@ the material grade. Where the check ran with FE it is confirmed with the 3D FE s
 ``coarse`` mesh (at most :data:`FE_CONFIRMATIONS` solves: the second with the targets raised by
 the first confirmation's closed-form/FE ratios); the per-check remedies are closed form only.
 """
+
 from __future__ import annotations
 
 import math
@@ -54,10 +55,10 @@ from shaftfem.studies.sizing import (
     with_section,
 )
 
-FE_MESH = "coarse"        # the FE confirmation's mesh preset
-FE_CONFIRMATIONS = 2      # at most this many FE solves confirm the all-checks remedy
-XTOL = 2e-5               # m: the continuous searches stop within 0.02 mm (then land on the passing side)
-OD_MAX_FACTOR = 2.0       # the od search stops at twice the checked od (as `size`'s default range)
+FE_MESH = "coarse"  # the FE confirmation's mesh preset
+FE_CONFIRMATIONS = 2  # at most this many FE solves confirm the all-checks remedy
+XTOL = 2e-5  # m: the continuous searches stop within 0.02 mm (then land on the passing side)
+OD_MAX_FACTOR = 2.0  # the od search stops at twice the checked od (as `size`'s default range)
 KEY_LENGTH_MAX_FACTOR = 4.0
 
 
@@ -65,17 +66,17 @@ KEY_LENGTH_MAX_FACTOR = 4.0
 class Remedy:
     """One change of the checked design and the re-run checks (SI; ``values`` lengths in m)."""
 
-    check: str                 # the check it remedies (a name of Assessment.checks) or "all"
-    kind: str                  # tube od | tube bore | catalogue tube | ligament bore | ligament depth |
+    check: str  # the check it remedies (a name of Assessment.checks) or "all"
+    kind: str  # tube od | tube bore | catalogue tube | ligament bore | ligament depth |
     # key length | DIN 6885 key | key material | bearing type | material | combined
-    change: str                # the change as a sentence
-    values: dict               # key path -> new value (lengths m, names str)
-    fos: float                 # the remedied check's FOS after the change (the smallest over "all")
-    passes: bool               # the remedied check (every check for "all") passes after it
-    checks: dict               # every check's FOS after the change
-    mass: float                # kg, the shaft after the change
+    change: str  # the change as a sentence
+    values: dict  # key path -> new value (lengths m, names str)
+    fos: float  # the remedied check's FOS after the change (the smallest over "all")
+    passes: bool  # the remedied check (every check for "all") passes after it
+    checks: dict  # every check's FOS after the change
+    mass: float  # kg, the shaft after the change
     method: str = "closed form"
-    fe_checks: dict | None = None   # with the FE confirmation: every check's FOS with the 3D FE stage
+    fe_checks: dict | None = None  # with the FE confirmation: every check's FOS with the 3D FE stage
     fe_passes: bool | None = None
     note: str = ""
     design: Model | None = field(default=None, repr=False, compare=False)
@@ -83,7 +84,7 @@ class Remedy:
 
 @dataclass
 class _Trial:
-    checks: dict   # name -> FOS
+    checks: dict  # name -> FOS
     required: dict
     mass: float
     model: Model
@@ -131,8 +132,9 @@ def apply(model: Model, values: dict) -> Model:
             keys[i] = replace(keys[i], **{attr: from_library(v) if attr == "material" else v})
         else:
             sups[i] = replace(sups[i], **{attr: v, "slope_limit": None})
-    return replace(out, shaft=replace(out.shaft, keyseats=tuple(seats)), keys=tuple(keys), supports=tuple(sups),
-                   cases=cases)
+    return replace(
+        out, shaft=replace(out.shaft, keyseats=tuple(seats)), keys=tuple(keys), supports=tuple(sups), cases=cases
+    )
 
 
 def hubs_for(model: Model, od: float) -> dict:
@@ -161,8 +163,9 @@ class _Evaluator:
                 self.cache[key] = None
             else:
                 a = pipeline.run(m, fe=False)
-                self.cache[key] = _Trial({c.name: float(c.fos) for c in a.checks},
-                                         {c.name: c.required for c in a.checks}, mass(m), m)
+                self.cache[key] = _Trial(
+                    {c.name: float(c.fos) for c in a.checks}, {c.name: c.required for c in a.checks}, mass(m), m
+                )
         return self.cache[key]
 
 
@@ -185,7 +188,7 @@ def _root(ev, make, names, targets, lo: float, hi: float, increasing: bool):
         return near
     x = brentq(lambda v: max(g(v), -1.0), lo, hi, xtol=XTOL)
     step = XTOL if increasing else -XTOL
-    while g(x) < 0:           # land on the passing side of the boundary
+    while g(x) < 0:  # land on the passing side of the boundary
         x += step
     return x
 
@@ -204,12 +207,14 @@ class _Remedies:
         self.scale = {}
         for c in a.checks:
             cf = self.base.checks.get(c.name)
-            self.scale[c.name] = (cf / c.fos if fe_ran and cf is not None and math.isfinite(cf)
-                                  and 0 < c.fos < cf else 1.0)
+            self.scale[c.name] = (
+                cf / c.fos if fe_ran and cf is not None and math.isfinite(cf) and 0 < c.fos < cf else 1.0
+            )
         self.targets = {n: req[n] * self.scale.get(n, 1.0) for n in req} | {
-            n: r for n, r in self.base.required.items() if n not in req}
-        self.no_material: set = set()    # the checks no library grade passes alone
-        self.designation: dict = {}      # (od, id) -> catalogue designation of the tubes found
+            n: r for n, r in self.base.required.items() if n not in req
+        }
+        self.no_material: set = set()  # the checks no library grade passes alone
+        self.designation: dict = {}  # (od, id) -> catalogue designation of the tubes found
         try:
             self.od0, self.id0 = uniform_section(self.model)
         except SizingError:
@@ -226,8 +231,10 @@ class _Remedies:
         fos = t.checks.get(worst, math.inf)
         ok = all(t.checks.get(n, math.inf) >= t.required.get(n, 0) for n in names)
         if check != "all" and self.scale.get(check, 1.0) > 1:
-            note = (note + "; " if note else "") + (f"closed-form target raised ×{self.scale[check]:.3g} "
-                                                    f"(the FE FOS of the checked design was that much lower)")
+            note = (note + "; " if note else "") + (
+                f"closed-form target raised ×{self.scale[check]:.3g} "
+                f"(the FE FOS of the checked design was that much lower)"
+            )
         return Remedy(check, kind, change, dict(values), fos, ok, dict(t.checks), t.mass, note=note, design=t.model)
 
     # ------------------------------------------------------------ tube
@@ -236,13 +243,26 @@ class _Remedies:
             return None
         fixed, names = fixed or {}, names or [check]
         K = self.id0 / self.od0
-        od = _root(self.ev, lambda x: fixed | {"od": x, "id": K * x} | hubs_for(self.model, x), names,
-                   self.targets, self.od0, OD_MAX_FACTOR * self.od0, True)
+        od = _root(
+            self.ev,
+            lambda x: fixed | {"od": x, "id": K * x} | hubs_for(self.model, x),
+            names,
+            self.targets,
+            self.od0,
+            OD_MAX_FACTOR * self.od0,
+            True,
+        )
         if od is None:
             return None
         v = fixed | {"od": od, "id": K * od} | hubs_for(self.model, od)
-        return self.remedy(check, "tube od", f"tube {_mm(od)} × {_mm(K * od)} (od at K = {K:.3g} held; "
-                                             f"was {_mm(self.od0)} × {_mm(self.id0)})" + _hub_text(v), v, names)
+        return self.remedy(
+            check,
+            "tube od",
+            f"tube {_mm(od)} × {_mm(K * od)} (od at K = {K:.3g} held; "
+            f"was {_mm(self.od0)} × {_mm(self.id0)})" + _hub_text(v),
+            v,
+            names,
+        )
 
     def tube_bore(self, check):
         if self.od0 is None or self.id0 <= 0:
@@ -250,8 +270,12 @@ class _Remedies:
         idd = _root(self.ev, lambda x: {"id": x}, [check], self.targets, 0.0, self.id0, False)
         if idd is None:
             return None
-        return self.remedy(check, "tube bore", f"bore {_mm(idd)} at od {_mm(self.od0)} held "
-                                               f"(was {_mm(self.id0)}; wall {_mm((self.od0 - idd) / 2)})", {"id": idd})
+        return self.remedy(
+            check,
+            "tube bore",
+            f"bore {_mm(idd)} at od {_mm(self.od0)} held (was {_mm(self.id0)}; wall {_mm((self.od0 - idd) / 2)})",
+            {"id": idd},
+        )
 
     def catalogue(self, names, fixed=None, check=None):
         """The lightest catalogue tube that passes ``names``: per catalogue od, the thinnest passing
@@ -272,19 +296,23 @@ class _Remedies:
 
         for od in sorted(by_od):
             area = lambda t: t["od"] ** 2 - t["id"] ** 2  # noqa: E731
-            walls = [t for t in sorted(by_od[od], key=lambda t: t["wall"])
-                     if best is None or area(t) < area(best)]
+            walls = [t for t in sorted(by_od[od], key=lambda t: t["wall"]) if best is None or area(t) < area(best)]
             if not walls or not passes(walls[-1]):
                 continue
-            lo, hi = -1, len(walls) - 1          # walls[hi] passes; walls[lo] fails (or none)
+            lo, hi = -1, len(walls) - 1  # walls[hi] passes; walls[lo] fails (or none)
             while hi - lo > 1:
                 mid = (lo + hi) // 2
                 lo, hi = (lo, mid) if passes(walls[mid]) else (mid, hi)
             best = walls[hi]
         if best is None:
             return None
-        r = self.remedy(check or names[0], "catalogue tube", f"catalogue tube {best['designation']}"
-                        + _hub_text(values(best)), values(best), names)
+        r = self.remedy(
+            check or names[0],
+            "catalogue tube",
+            f"catalogue tube {best['designation']}" + _hub_text(values(best)),
+            values(best),
+            names,
+        )
         self.designation[(round(best["od"], 9), round(best["id"], 9))] = best["designation"]
         return r
 
@@ -298,8 +326,14 @@ class _Remedies:
         wall = (self.od0 - self.id0) / 2
         if wall - t1 < t1:
             idd = max(self.od0 - 4 * t1, 0.0)
-            out.append(self.remedy(check, "ligament bore", f"bore {_mm(idd)} (wall {_mm((self.od0 - idd) / 2)}): "
-                                                           f"ligament {_mm(t1)} = keyseat depth t1", {"id": idd}))
+            out.append(
+                self.remedy(
+                    check,
+                    "ligament bore",
+                    f"bore {_mm(idd)} (wall {_mm((self.od0 - idd) / 2)}): ligament {_mm(t1)} = keyseat depth t1",
+                    {"id": idd},
+                )
+            )
             depth = wall / 2
             v = {}
             for i, k in enumerate(seats):
@@ -308,8 +342,14 @@ class _Remedies:
             for j, key in enumerate(self.model.keys):
                 if key.t1 is not None and key.t1 > depth:
                     v[f"keys[{j}].t1"] = depth
-            out.append(self.remedy(check, "ligament depth", f"keyseat depth (key t1) {_mm(depth)}: ligament "
-                                                            f"{_mm(wall - depth)} = depth", v))
+            out.append(
+                self.remedy(
+                    check,
+                    "ligament depth",
+                    f"keyseat depth (key t1) {_mm(depth)}: ligament {_mm(wall - depth)} = depth",
+                    v,
+                )
+            )
         return [r for r in out if r is not None]
 
     # ------------------------------------------------------------ material
@@ -326,8 +366,13 @@ class _Remedies:
                 continue
             v = fixed | {"material": m.name}
             if _ratio(self.ev(v), names, self.targets) >= 1:
-                return self.remedy(check, "material", f"shaft material {m.name} (Sut {m.Sut / 1e6:.4g}, Sy "
-                                                      f"{m.Sy / 1e6:.4g} MPa; was {cur.name})", v, names)
+                return self.remedy(
+                    check,
+                    "material",
+                    f"shaft material {m.name} (Sut {m.Sut / 1e6:.4g}, Sy {m.Sy / 1e6:.4g} MPa; was {cur.name})",
+                    v,
+                    names,
+                )
         if not fixed:
             self.no_material.add(check)
         return None
@@ -348,18 +393,37 @@ class _Remedies:
             return None
         idx = self._seat_indices(key)
         L0 = self.model.shaft.keyseats[idx[0]].length
-        L = _root(self.ev, lambda x: {f"shaft.keyseats[{i}].length": x for i in idx}, [check], self.targets,
-                  L0, KEY_LENGTH_MAX_FACTOR * L0, True)
+        L = _root(
+            self.ev,
+            lambda x: {f"shaft.keyseats[{i}].length": x for i in idx},
+            [check],
+            self.targets,
+            L0,
+            KEY_LENGTH_MAX_FACTOR * L0,
+            True,
+        )
         if L is None:
             return None
-        L = math.ceil(L * 1e3 - 1e-9) / 1e3          # whole millimetres, as keys are cut
+        L = math.ceil(L * 1e3 - 1e-9) / 1e3  # whole millimetres, as keys are cut
         note = ""
-        hub = max((ld.width for c in self.model.cases.values() for ld in c.loads
-                   if any(abs(ld.x - self.model.shaft.keyseats[i].x) < ld.width / 2 for i in idx)), default=None)
+        hub = max(
+            (
+                ld.width
+                for c in self.model.cases.values()
+                for ld in c.loads
+                if any(abs(ld.x - self.model.shaft.keyseats[i].x) < ld.width / 2 for i in idx)
+            ),
+            default=None,
+        )
         if hub is not None and L > hub + 1e-12:
             note = f"longer than its hub seat ({_mm(hub)}): the hub must be lengthened too"
-        return self.remedy(check, "key length", f"{key.name}: key and keyseats {_mm(L)} long (was {_mm(L0)})",
-                           {f"shaft.keyseats[{i}].length": L for i in idx}, note=note)
+        return self.remedy(
+            check,
+            "key length",
+            f"{key.name}: key and keyseats {_mm(L)} long (was {_mm(L0)})",
+            {f"shaft.keyseats[{i}].length": L for i in idx},
+            note=note,
+        )
 
     def din_key(self, check):
         j, key = self._key_of(check)
@@ -373,16 +437,25 @@ class _Remedies:
         except ValueError:
             return None
         if abs(din.b - seat.width) < 1e-9 and abs(din.h - key.height) < 1e-9:
-            return None                                 # it is the DIN key already
+            return None  # it is the DIN key already
         v = {f"shaft.keyseats[{i}].{a}": val for i in idx for a, val in (("width", din.b), ("depth", din.t1))}
         v |= {f"keys[{j}].height": din.h, f"keys[{j}].t1": din.t1}
         change = f"{key.name}: DIN 6885-1 key {din.b * 1e3:g} × {din.h * 1e3:g} (t1 {_mm(din.t1)}) for d {_mm(d)}"
         r = self.remedy(check, "DIN 6885 key", change, v)
-        if r is None:     # the keyseat does not fit the wall: say so, with no FOS
+        if r is None:  # the keyseat does not fit the wall: say so, with no FOS
             wall = (d - self.model.shaft.segment_at(seat.x).id) / 2
-            return Remedy(check, "DIN 6885 key", change, v, math.nan, False, {}, self.base.mass,
-                          note=f"does not fit: its keyseat depth {_mm(din.t1)} leaves less than "
-                               f"{_mm(MIN_LIGAMENT)} of the {_mm(wall)} wall")
+            return Remedy(
+                check,
+                "DIN 6885 key",
+                change,
+                v,
+                math.nan,
+                False,
+                {},
+                self.base.mass,
+                note=f"does not fit: its keyseat depth {_mm(din.t1)} leaves less than "
+                f"{_mm(MIN_LIGAMENT)} of the {_mm(wall)} wall",
+            )
         return r
 
     def key_material(self, check, names=None):
@@ -396,8 +469,13 @@ class _Remedies:
                 continue
             v = {f"keys[{j}].material": m.name}
             if _ratio(self.ev(v), names, self.targets) >= 1:
-                return self.remedy(check, "key material", f"{key.name}: key material {m.name} (Sy "
-                                                          f"{m.Sy / 1e6:.4g} MPa; was {key.material.name})", v, names)
+                return self.remedy(
+                    check,
+                    "key material",
+                    f"{key.name}: key material {m.name} (Sy {m.Sy / 1e6:.4g} MPa; was {key.material.name})",
+                    v,
+                    names,
+                )
         return None
 
     # ------------------------------------------------------------ bearings
@@ -408,8 +486,13 @@ class _Remedies:
             if all((s.type == btype) for s in self.model.supports):
                 continue
             if _ratio(self.ev(v), names, self.targets) >= 1:
-                return self.remedy(check, "bearing type", f"{btype} bearings (Shigley Table 7-2 slope limit "
-                                                          f"{hi:g} rad) at every support", v, names)
+                return self.remedy(
+                    check,
+                    "bearing type",
+                    f"{btype} bearings (Shigley Table 7-2 slope limit {hi:g} rad) at every support",
+                    v,
+                    names,
+                )
         return None
 
     # ------------------------------------------------------------ per check
@@ -438,7 +521,7 @@ class _Remedies:
     def for_all(self, failing: list[str], per_check: list[Remedy]) -> Remedy | None:
         names = list(self.base.checks)
         fixed: dict = {}
-        for c in failing:          # the fixes that leave the shaft's mass as it is
+        for c in failing:  # the fixes that leave the shaft's mass as it is
             if c == "bearing slope":
                 r = next((r for r in per_check if r.check == c and r.kind == "bearing type" and r.passes), None)
                 if r:
@@ -474,8 +557,11 @@ def _describe(rs: _Remedies, values: dict) -> list[str]:
     if "od" in values or "id" in values:
         od, idd = values.get("od", rs.od0), values.get("id", rs.id0)
         cat = rs.designation.get((round(od, 9), round(idd, 9)))
-        out.append((f"catalogue tube {cat}: " if cat else "tube ")
-                   + f"{_mm(od)} × {_mm(idd)} (was {_mm(rs.od0)} × {_mm(rs.id0)})" + _hub_text(values))
+        out.append(
+            (f"catalogue tube {cat}: " if cat else "tube ")
+            + f"{_mm(od)} × {_mm(idd)} (was {_mm(rs.od0)} × {_mm(rs.id0)})"
+            + _hub_text(values)
+        )
     if "material" in values:
         out.append(f"shaft material {values['material']} (was {m.material.name})")
     types = {v for k, v in values.items() if k.startswith("supports[")}
@@ -529,7 +615,7 @@ def _confirm(rs: _Remedies, best: Remedy, failing, per_check, say) -> Remedy:
         say(f"remedies: confirming with the 3D FE stage ({FE_MESH} mesh)")
         try:
             fa = pipeline.run(best.design, fe=True, mesh=FE_MESH)
-        except (InsufficientMemory, FoldedMesh) as e:   # the check's own result stands; say why it is not confirmed
+        except (InsufficientMemory, FoldedMesh) as e:  # the check's own result stands; say why it is not confirmed
             best.note = (best.note + "; " if best.note else "") + f"not confirmed with FE: {e}"
             return best
         best.fe_checks = {c.name: float(c.fos) for c in fa.checks}
@@ -539,7 +625,7 @@ def _confirm(rs: _Remedies, best: Remedy, failing, per_check, say) -> Remedy:
             if not best.fe_passes:
                 best.note = (best.note + "; " if best.note else "") + "fails the FE confirmation: size it with FE"
             return best
-        for c in fa.checks:         # raise the targets the FE found short, then solve again
+        for c in fa.checks:  # raise the targets the FE found short, then solve again
             cf = best.checks.get(c.name)
             if cf is not None and 0 < c.fos < c.required and cf > c.fos:
                 rs.targets[c.name] = max(rs.targets[c.name], c.required * cf / c.fos)

@@ -18,6 +18,7 @@ the 3D check must confirm).
 The paper's own sizing ("Do for 48 MPa at K 0.8") solves σmnst(Do) = 48 MPa at the section of
 the hand calculation: :func:`required_od` in closed form, or ``criterion='mnst'`` on a model.
 """
+
 from __future__ import annotations
 
 import math
@@ -75,8 +76,8 @@ def with_section(model: Model, od: float, id: float) -> Model:
     return replace(model, shaft=replace(model.shaft, segments=segs))
 
 
-HUB_OD_RATIO = 1.5   # a grown tube's keyed hubs keep at least this od/d (a choice: a keyed steel hub's
-                     # body is commonly 1.5-2 d; the 3D key contact needs a hub around the shaft)
+HUB_OD_RATIO = 1.5  # a grown tube's keyed hubs keep at least this od/d (a choice: a keyed steel hub's
+# body is commonly 1.5-2 d; the 3D key contact needs a hub around the shaft)
 
 
 def with_hubs(model: Model, od: float) -> Model:
@@ -84,8 +85,12 @@ def with_hubs(model: Model, od: float) -> Model:
     past its hubs' bore is checked with hubs around it (m)."""
     cases = {}
     for name, case in model.cases.items():
-        loads = tuple(replace(ld, hub=replace(ld.hub, od=HUB_OD_RATIO * od))
-                      if ld.hub is not None and ld.hub.od < HUB_OD_RATIO * od else ld for ld in case.loads)
+        loads = tuple(
+            replace(ld, hub=replace(ld.hub, od=HUB_OD_RATIO * od))
+            if ld.hub is not None and ld.hub.od < HUB_OD_RATIO * od
+            else ld
+            for ld in case.loads
+        )
         cases[name] = replace(case, loads=loads)
     return replace(model, cases=cases)
 
@@ -220,7 +225,8 @@ def _solve_od(ev: _Evaluator, K: float, lo: float, hi: float, xtol: float) -> tu
         t = ev(hi, K * hi)
         raise SizingError(
             f"no od up to {hi * 1e3:.4g} mm (K = {K:.4g}) meets the targets: there {_fos_text(t, ev.required)}; "
-            f"raise --od-max, lower the target or change the design")
+            f"raise --od-max, lower the target or change the design"
+        )
     if g(lo) >= 0:
         return ev(lo, K * lo), f"od lower bound {lo * 1e3:.4g} mm"
     od = brentq(g, lo, hi, xtol=xtol)
@@ -235,8 +241,11 @@ def _solve_id(ev: _Evaluator, od: float, id_max: float, xtol: float) -> tuple[Tr
     h = lambda idd: ev(od, idd).ratio - 1  # noqa: E731
     if id_max <= 0 or h(0.0) < 0:
         t = ev(od, 0.0)
-        why = (f"even a solid {od * 1e3:.4g} mm shaft fails: {_fos_text(t, ev.required)}" if t.fos else
-               f"the keyseats do not fit a {od * 1e3:.4g} mm shaft")
+        why = (
+            f"even a solid {od * 1e3:.4g} mm shaft fails: {_fos_text(t, ev.required)}"
+            if t.fos
+            else f"the keyseats do not fit a {od * 1e3:.4g} mm shaft"
+        )
         raise SizingError(f"no bore works at od {od * 1e3:.4g} mm: {why}; increase od (--vary od|both)")
     if h(id_max) >= 0:
         return ev(od, id_max), f"keyseat ligament (bore ≤ {id_max * 1e3:.4g} mm)"
@@ -255,10 +264,22 @@ def _fos_text(t: Trial, required: dict) -> str:
     return ", ".join(parts)
 
 
-def size(model: Model, target_fos=None, vary: str = "od", k: float | None = None,
-         criterion: str = "von-mises", checks=CHECKS, od_range=None, min_ligament: float = MIN_LIGAMENT,
-         catalogue=None, check_fn=None, xtol: float = 1e-6, confirm_fe: bool = False,
-         mesh: str = "coarse", fe_iterations: int = 2) -> SizingResult:
+def size(
+    model: Model,
+    target_fos=None,
+    vary: str = "od",
+    k: float | None = None,
+    criterion: str = "von-mises",
+    checks=CHECKS,
+    od_range=None,
+    min_ligament: float = MIN_LIGAMENT,
+    catalogue=None,
+    check_fn=None,
+    xtol: float = 1e-6,
+    confirm_fe: bool = False,
+    mesh: str = "coarse",
+    fe_iterations: int = 2,
+) -> SizingResult:
     """Lightest section of a uniform tube meeting the targets (SI in, SI out).
 
     target_fos: one number for every check, a {check: fos} mapping, or None (model.required_fos).
@@ -295,8 +316,22 @@ def size(model: Model, target_fos=None, vary: str = "od", k: float | None = None
         best, limited = _solve_id(ev, od0, _ligament_id_max(model, od0, min_ligament), xtol)
     else:
         best, limited = _solve_both(ev, model, lo, hi, min_ligament, xtol)
-    res = SizingResult(best.od, best.id, best.mass, best.fos, best.governing, required, vary, criterion,
-                       od0, id0, ref.mass, ref.fos, limited, notes=notes)
+    res = SizingResult(
+        best.od,
+        best.id,
+        best.mass,
+        best.fos,
+        best.governing,
+        required,
+        vary,
+        criterion,
+        od0,
+        id0,
+        ref.mass,
+        ref.fos,
+        limited,
+        notes=notes,
+    )
     if catalogue:
         passing = []
         for tube in catalogue:
@@ -306,14 +341,18 @@ def size(model: Model, target_fos=None, vary: str = "od", k: float | None = None
         passing.sort(key=lambda p: p[1].mass)
         res.catalogue = passing
         if not passing:
-            raise SizingError(f"no catalogue tube meets the targets ({len(catalogue)} tried); the continuous "
-                              f"optimum is {best.od * 1e3:.4g}/{best.id * 1e3:.4g} mm")
+            raise SizingError(
+                f"no catalogue tube meets the targets ({len(catalogue)} tried); the continuous "
+                f"optimum is {best.od * 1e3:.4g}/{best.id * 1e3:.4g} mm"
+            )
         tube, t = passing[0]
         res.chosen_tube = tube
         res.od, res.id, res.mass, res.fos, res.governing = t.od, t.id, t.mass, t.fos, t.governing
-        notes.append(f"catalogue: {len(passing)} of {len(catalogue)} tubes pass; lightest {tube['designation']} "
-                     f"({t.mass:.3g} kg); continuous optimum {best.od * 1e3:.4g}/{best.id * 1e3:.4g} mm "
-                     f"({best.mass:.3g} kg)")
+        notes.append(
+            f"catalogue: {len(passing)} of {len(catalogue)} tubes pass; lightest {tube['designation']} "
+            f"({t.mass:.3g} kg); continuous optimum {best.od * 1e3:.4g}/{best.id * 1e3:.4g} mm "
+            f"({best.mass:.3g} kg)"
+        )
     res.evaluations = ev.n
     final = ev(res.od, res.id)
     if final.ratio < 1 - 1e-9:  # pragma: no cover - guarded by the root-find
@@ -322,8 +361,10 @@ def size(model: Model, target_fos=None, vary: str = "od", k: float | None = None
         sized = with_section(model, res.od, res.id)
         res.confirm = confirm(with_hubs(sized, res.od), mesh=mesh)
         if with_hubs(sized, res.od) != sized:
-            notes.append(f"the FE re-check put the keyed hubs at {HUB_OD_RATIO:g} × od = "
-                         f"{HUB_OD_RATIO * res.od * 1e3:.4g} mm (the load case's are smaller): give them in the file")
+            notes.append(
+                f"the FE re-check put the keyed hubs at {HUB_OD_RATIO:g} × od = "
+                f"{HUB_OD_RATIO * res.od * 1e3:.4g} mm (the load case's are smaller): give them in the file"
+            )
         if res.confirm["fe"] and not res.confirm["pass"] and fe_iterations > 0:
             # the 3D check is stricter than the closed form: raise the failing targets by the
             # closed-form/FE ratio it found and size again
@@ -332,20 +373,42 @@ def size(model: Model, target_fos=None, vary: str = "od", k: float | None = None
                 if c in new and fe_fos < new[c] and res.fos.get(c):
                     new[c] = new[c] * res.fos[c] / fe_fos
             try:
-                again = size(model, new, vary, k, criterion, checks, od_range, min_ligament, catalogue, check_fn,
-                             xtol, True, mesh, fe_iterations - 1)
+                again = size(
+                    model,
+                    new,
+                    vary,
+                    k,
+                    criterion,
+                    checks,
+                    od_range,
+                    min_ligament,
+                    catalogue,
+                    check_fn,
+                    xtol,
+                    True,
+                    mesh,
+                    fe_iterations - 1,
+                )
             except SizingError as e:
-                fe_txt = ", ".join(f"{c} {v:.3g} (closed form {res.fos[c]:.3g})"
-                                   for c, v in _fe_fos_by_check(res.confirm).items()
-                                   if c in new and res.fos.get(c) and v < required.get(c, 0))
+                fe_txt = ", ".join(
+                    f"{c} {v:.3g} (closed form {res.fos[c]:.3g})"
+                    for c, v in _fe_fos_by_check(res.confirm).items()
+                    if c in new and res.fos.get(c) and v < required.get(c, 0)
+                )
                 steps = (f"at {res.od * 1e3:.4g}/{res.id * 1e3:.4g} mm {fe_txt}", *e.fe_steps)
-                raise SizingError(f"the 3D FE check failed the closed-form optimum {'; then '.join(steps)}; "
-                                  f"sized again to the targets raised by those ratios: {e.reason}",
-                                  steps, e.reason) from e
+                raise SizingError(
+                    f"the 3D FE check failed the closed-form optimum {'; then '.join(steps)}; "
+                    f"sized again to the targets raised by those ratios: {e.reason}",
+                    steps,
+                    e.reason,
+                ) from e
             again.required = required
-            again.notes.insert(0, f"the 3D FE check failed the closed-form optimum {res.od * 1e3:.4g}/"
-                                  f"{res.id * 1e3:.4g} mm; re-sized to closed-form targets "
-                                  + ", ".join(f"{c} {v:.3g}" for c, v in new.items()))
+            again.notes.insert(
+                0,
+                f"the 3D FE check failed the closed-form optimum {res.od * 1e3:.4g}/"
+                f"{res.id * 1e3:.4g} mm; re-sized to closed-form targets "
+                + ", ".join(f"{c} {v:.3g}" for c, v in new.items()),
+            )
             return again
     return res
 
@@ -375,15 +438,21 @@ def _solve_both(ev: _Evaluator, model: Model, lo: float, hi: float, min_ligament
     ok = [(od, t) for od, t in trials if t is not None]
     if not ok:
         t = ev(hi, 0.0)
-        raise SizingError(f"no section with od {lo * 1e3:.4g}-{hi * 1e3:.4g} mm meets the targets "
-                          f"(solid {hi * 1e3:.4g} mm: {_fos_text(t, ev.required)})")
+        raise SizingError(
+            f"no section with od {lo * 1e3:.4g}-{hi * 1e3:.4g} mm meets the targets "
+            f"(solid {hi * 1e3:.4g} mm: {_fos_text(t, ev.required)})"
+        )
     i = min(range(len(ok)), key=lambda j: ok[j][1].mass)
     a = ok[max(i - 1, 0)][0]
     b = ok[min(i + 1, len(ok) - 1)][0]
     limited = ""
     if b > a:
-        r = minimize_scalar(lambda od: (best_at(od).mass if best_at(od) else math.inf), bounds=(a, b),
-                            method="bounded", options={"xatol": 2e-5})
+        r = minimize_scalar(
+            lambda od: best_at(od).mass if best_at(od) else math.inf,
+            bounds=(a, b),
+            method="bounded",
+            options={"xatol": 2e-5},
+        )
         t = best_at(r.x)
         best = t if t is not None and t.mass < ok[i][1].mass else ok[i][1]
     else:
@@ -398,31 +467,49 @@ def _solve_both(ev: _Evaluator, model: Model, lo: float, hi: float, min_ligament
 def confirm(model: Model, mesh: str = "coarse") -> dict:
     """Re-check a sized model with the full pipeline, 3D FE included (a failure raises)."""
     a = pipeline.run(model, fe=True, mesh=mesh)
-    return {"fe": True, "note": "", "pass": a.verdict == "pass",
-            "checks": {c.name: {"fos": float(c.fos), "required": c.required, "pass": c.passed} for c in a.checks}}
+    return {
+        "fe": True,
+        "note": "",
+        "pass": a.verdict == "pass",
+        "checks": {c.name: {"fos": float(c.fos), "required": c.required, "pass": c.passed} for c in a.checks},
+    }
 
 
 def to_json(res: SizingResult) -> dict:
     """File units (mm, kg)."""
+
     def f(x):
         return None if x is None else (x if not isinstance(x, float) or math.isfinite(x) else "infinite")
 
     out = {
-        "vary": res.vary, "criterion": res.criterion, "required": res.required,
-        "od_mm": round(res.od * 1e3, 4), "id_mm": round(res.id * 1e3, 4),
-        "K": round(res.id / res.od, 5), "mass_kg": round(res.mass, 4),
-        "fos": {k: f(v) for k, v in res.fos.items()}, "governed_by": res.governing,
+        "vary": res.vary,
+        "criterion": res.criterion,
+        "required": res.required,
+        "od_mm": round(res.od * 1e3, 4),
+        "id_mm": round(res.id * 1e3, 4),
+        "K": round(res.id / res.od, 5),
+        "mass_kg": round(res.mass, 4),
+        "fos": {k: f(v) for k, v in res.fos.items()},
+        "governed_by": res.governing,
         "limited_by": res.limited_by or "the targets",
-        "reference": {"od_mm": round(res.reference_od * 1e3, 4), "id_mm": round(res.reference_id * 1e3, 4),
-                      "mass_kg": round(res.reference_mass, 4), "fos": {k: f(v) for k, v in res.reference_fos.items()}},
-        "mass_saving_kg": round(res.saving_kg, 4), "mass_saving_percent": round(res.saving_percent, 2),
-        "evaluations": res.evaluations, "notes": res.notes,
+        "reference": {
+            "od_mm": round(res.reference_od * 1e3, 4),
+            "id_mm": round(res.reference_id * 1e3, 4),
+            "mass_kg": round(res.reference_mass, 4),
+            "fos": {k: f(v) for k, v in res.reference_fos.items()},
+        },
+        "mass_saving_kg": round(res.saving_kg, 4),
+        "mass_saving_percent": round(res.saving_percent, 2),
+        "evaluations": res.evaluations,
+        "notes": res.notes,
     }
     if res.chosen_tube is not None:
-        out["catalogue_tube"] = {"designation": res.chosen_tube["designation"],
-                                 "od_mm": round(res.chosen_tube["od"] * 1e3, 4),
-                                 "wall_mm": round(res.chosen_tube["wall"] * 1e3, 4),
-                                 "source": res.chosen_tube["source"]}
+        out["catalogue_tube"] = {
+            "designation": res.chosen_tube["designation"],
+            "od_mm": round(res.chosen_tube["od"] * 1e3, 4),
+            "wall_mm": round(res.chosen_tube["wall"] * 1e3, 4),
+            "source": res.chosen_tube["source"],
+        }
         out["catalogue_passing"] = [t["designation"] for t, _ in res.catalogue]
     if res.confirm is not None:
         out["confirm"] = res.confirm
@@ -432,8 +519,10 @@ def to_json(res: SizingResult) -> dict:
 def allowable_stress_targets(model: Model, allowable: float, checks) -> dict:
     """Targets for sizing to an allowable stress (Pa, the paper's way): static FOS Sy/allowable,
     the other ``checks`` at the file's required FOS."""
-    return {"static": model.material.Sy / allowable,
-            **{c: getattr(model.required_fos, c) for c in checks if c != "static"}}
+    return {
+        "static": model.material.Sy / allowable,
+        **{c: getattr(model.required_fos, c) for c in checks if c != "static"},
+    }
 
 
 def only_cases(model: Model, names) -> Model:
@@ -460,5 +549,9 @@ def closed_form_confirm(model: Model, res: SizingResult) -> dict:
         if chk.get(c) is not None:
             r = getattr(model.required_fos, c)
             out[c] = {"fos": float(chk[c]), "required": r, "pass": bool(chk[c] >= r)}
-    return {"fe": False, "note": "closed form only (--no-fe)", "pass": all(v["pass"] for v in out.values()),
-            "checks": out}
+    return {
+        "fe": False,
+        "note": "closed form only (--no-fe)",
+        "pass": all(v["pass"] for v in out.values()),
+        "checks": out,
+    }

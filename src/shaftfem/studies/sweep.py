@@ -13,6 +13,7 @@ runs in this process. Every finished row is cached under ``out/cache/<hash>.json
 the resolved design, FE settings and version) as it arrives, so a killed sweep resumes with the
 designs it had finished.
 """
+
 from __future__ import annotations
 
 import math
@@ -31,8 +32,8 @@ from shaftfem.model import InputError, interrupts
 from shaftfem.model.hooks import checkpoint
 from shaftfem.output.results import Result, significant, write
 
-FE_WORKER_GB = 4.0     # one FE check at the default mesh, with margin (CVT axle: 2.45 GB peak, benchmarks/README.md)
-CF_WORKER_GB = 0.5     # a closed-form check
+FE_WORKER_GB = 4.0  # one FE check at the default mesh, with margin (CVT axle: 2.45 GB peak, benchmarks/README.md)
+CF_WORKER_GB = 0.5  # a closed-form check
 
 
 @dataclass
@@ -47,9 +48,22 @@ class SweepResult:
 
 
 def _empty_row(values: dict, h: str) -> dict:
-    return {"values": values, "hash": h, "verdict": None, "fos": {"static": None, "fatigue": None, "key": None},
-            "governing_check": None, "governing_ratio": None, "life_cycles": None, "life_method": None, "mass_kg": None,
-            "max_deflection_mm": None, "governed_by": None, "din743": None, "timings_s": {}, "error": None}
+    return {
+        "values": values,
+        "hash": h,
+        "verdict": None,
+        "fos": {"static": None, "fatigue": None, "key": None},
+        "governing_check": None,
+        "governing_ratio": None,
+        "life_cycles": None,
+        "life_method": None,
+        "mass_kg": None,
+        "max_deflection_mm": None,
+        "governed_by": None,
+        "din743": None,
+        "timings_s": {},
+        "error": None,
+    }
 
 
 def run_design(doc: dict, source: str, values: dict, fe: bool, mesh: str, h: str, write_dir: str | None = None) -> dict:
@@ -60,31 +74,47 @@ def run_design(doc: dict, source: str, values: dict, fe: bool, mesh: str, h: str
     try:
         model = parse_model(doc, Path(source))
     except InputError as e:
-        row["error"] = "input: " + "; ".join(str(p) for p in e.problems[:3]) + (
-            f" (+{len(e.problems) - 3} more)" if len(e.problems) > 3 else "")
+        row["error"] = (
+            "input: "
+            + "; ".join(str(p) for p in e.problems[:3])
+            + (f" (+{len(e.problems) - 3} more)" if len(e.problems) > 3 else "")
+        )
         return row
     try:
         a = pipeline.run(model, fe=fe, mesh=mesh)
-    except Exception as e:   # noqa: BLE001 - a design that fails is its row's error, the sweep goes on
+    except Exception as e:  # noqa: BLE001 - a design that fails is its row's error, the sweep goes on
         row["error"] = f"{type(e).__name__}: {e}"
         return row
-    res = Result.of(a, Path(source)).to_dict()        # the row's numbers are the results file's
+    res = Result.of(a, Path(source)).to_dict()  # the row's numbers are the results file's
     chk = res["checks"]
     keys = [v["fos"] for k, v in chk.items() if k.startswith("key ") and not k.endswith("fatigue")]
-    ratios = {k: (v["fos"] / v["required"] if isinstance(v["fos"], (int, float)) and v["required"] else math.inf)
-              for k, v in chk.items()}
+    ratios = {
+        k: (v["fos"] / v["required"] if isinstance(v["fos"], (int, float)) and v["required"] else math.inf)
+        for k, v in chk.items()
+    }
     gov = min(ratios, key=ratios.get)
     defl = max(float(np.max(np.hypot(cs.deflection_y, cs.deflection_z))) for cs in a.statics.cases.values())
     fat = res.get("fatigue") or {}
-    row.update(verdict=res["verdict"], governing_check=gov, governing_ratio=significant(ratios[gov]),
-               fos={"static": res["static"]["fos"], "fatigue": fat.get("fos"),
-                    "key": min(keys, key=lambda v: v if isinstance(v, (int, float)) else math.inf) if keys else None},
-               life_cycles=fat.get("life_cycles"), life_method=fat.get("life_method"),
-               mass_kg=significant(model.shaft.volume() * model.material.density),
-               max_deflection_mm=significant(defl * 1e3), governed_by=fat.get("governed_by"),
-               din743=_din743_row(res.get("din743")),
-               timings_s={"total": round(time.perf_counter() - t0, 3),
-                          **({"fe": a.timings["fe_total"]} if "fe_total" in a.timings else {})})
+    row.update(
+        verdict=res["verdict"],
+        governing_check=gov,
+        governing_ratio=significant(ratios[gov]),
+        fos={
+            "static": res["static"]["fos"],
+            "fatigue": fat.get("fos"),
+            "key": min(keys, key=lambda v: v if isinstance(v, (int, float)) else math.inf) if keys else None,
+        },
+        life_cycles=fat.get("life_cycles"),
+        life_method=fat.get("life_method"),
+        mass_kg=significant(model.shaft.volume() * model.material.density),
+        max_deflection_mm=significant(defl * 1e3),
+        governed_by=fat.get("governed_by"),
+        din743=_din743_row(res.get("din743")),
+        timings_s={
+            "total": round(time.perf_counter() - t0, 3),
+            **({"fe": a.timings["fe_total"]} if "fe_total" in a.timings else {}),
+        },
+    )
     if write_dir:
         write(res, Path(write_dir) / h / "results.json")
     return row
@@ -95,8 +125,13 @@ def _din743_row(d: dict | None) -> dict | None:
     governs them; None unless the design's fatigue.standards lists din743."""
     if d is None:
         return None
-    return {"S_D": d["S_D"], "S_F": d["S_F"], "governed_by": d["governed_by"], "governs": d["governs"],
-            "not_valid": sorted({v["feature"] for v in d["not_valid"]})}
+    return {
+        "S_D": d["S_D"],
+        "S_F": d["S_F"],
+        "governed_by": d["governed_by"],
+        "governs": d["governs"],
+        "not_valid": sorted({v["feature"] for v in d["not_valid"]}),
+    }
 
 
 def default_workers(fe: bool) -> int:
@@ -108,9 +143,17 @@ def default_workers(fe: bool) -> int:
     return max(1, min(cores, int(gb // (FE_WORKER_GB if fe else CF_WORKER_GB))))
 
 
-def sweep(path: Path, varies: list, fe: bool = False, mesh: str = "default", workers: int | None = None,
-          scheduler: str | None = None, out: Path = Path("reports/sweep"), write_designs: bool = False,
-          progress=None) -> SweepResult:
+def sweep(
+    path: Path,
+    varies: list,
+    fe: bool = False,
+    mesh: str = "default",
+    workers: int | None = None,
+    scheduler: str | None = None,
+    out: Path = Path("reports/sweep"),
+    write_designs: bool = False,
+    progress=None,
+) -> SweepResult:
     """Run every design (see the module doc); rows in the order of the Cartesian product."""
     say = progress or (lambda msg: None)
     items = designs(Path(path), varies)
@@ -148,23 +191,38 @@ def sweep(path: Path, varies: list, fe: bool = False, mesh: str = "default", wor
         # the worker processes ignore Ctrl-C (a terminal sends it to them too): the command stops
         # them itself, with one message (model.interrupts, cli.commands)
         with interrupts.children_ignore_sigint():
-            cluster = None if scheduler else LocalCluster(n_workers=n, threads_per_worker=1, processes=True,
-                                                          dashboard_address=None)
+            cluster = (
+                None
+                if scheduler
+                else LocalCluster(n_workers=n, threads_per_worker=1, processes=True, dashboard_address=None)
+            )
         client = Client(scheduler) if scheduler else Client(cluster)
         res.workers = f"scheduler {scheduler}" if scheduler else f"LocalCluster, {n} workers"
         try:
-            futs = {client.submit(run_design, doc, str(Path(path).resolve()), values, fe, mesh, h, wd,
-                                  key=f"shaftfem-design-{h}", pure=False): (i, values, h)
-                    for i, values, doc, h in todo}
+            futs = {
+                client.submit(
+                    run_design,
+                    doc,
+                    str(Path(path).resolve()),
+                    values,
+                    fe,
+                    mesh,
+                    h,
+                    wd,
+                    key=f"shaftfem-design-{h}",
+                    pure=False,
+                ): (i, values, h)
+                for i, values, doc, h in todo
+            }
             for k, fut in enumerate(as_completed(futs), 1):
                 i, values, h = futs[fut]
                 try:
                     row = fut.result()
-                except Exception as e:   # noqa: BLE001 - a worker lost mid-task: that design's error row
+                except Exception as e:  # noqa: BLE001 - a worker lost mid-task: that design's error row
                     row = {**_empty_row(values, h), "error": f"worker: {type(e).__name__}: {e}"}
                 done(i, row, k)
         finally:
-            with suppress(Exception):    # after an interrupt the workers are already gone
+            with suppress(Exception):  # after an interrupt the workers are already gone
                 client.close()
             if cluster is not None:
                 with suppress(Exception):
@@ -181,6 +239,9 @@ def lightest_feasible(rows: list) -> dict | None:
 
 def pareto_front(rows: list) -> list[int]:
     """Indices of the designs no other design beats on both mass (lower) and governing ratio (higher)."""
-    pts = [(i, r["mass_kg"], r["governing_ratio"]) for i, r in enumerate(rows)
-           if isinstance(r.get("mass_kg"), (int, float)) and isinstance(r.get("governing_ratio"), (int, float))]
+    pts = [
+        (i, r["mass_kg"], r["governing_ratio"])
+        for i, r in enumerate(rows)
+        if isinstance(r.get("mass_kg"), (int, float)) and isinstance(r.get("governing_ratio"), (int, float))
+    ]
     return [i for i, m, g in pts if not any((m2 <= m and g2 >= g) and (m2 < m or g2 > g) for _, m2, g2 in pts)]

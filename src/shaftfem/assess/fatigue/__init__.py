@@ -36,9 +36,10 @@ compressive means get no credit here (conservative).
 Notch support on the FE field. FE peaks already contain the local Kt. notch = "gradient" (the
 default): at the notch's own surface each load part of each state is divided by FKM's n(G, Rm),
 G the relative stress gradient of that part along the inward normal from the field itself
-(surface._GradientSupport; FKM Guideline 6th ed. section 4.3.1.3). notch = "neuber": Only the notch's own surface takes a notch sensitivity: a keyseat's floor,
-flanks and fillets (its FE groups), a shoulder's outer surface; the bore and the outer surface
-beside a keyseat are smooth and count in full (labelled "keyseat <name>, bore" / ", beside it").
+(surface._GradientSupport; FKM Guideline 6th ed. section 4.3.1.3). notch = "neuber": only the
+notch's own surface takes a notch sensitivity: a keyseat's floor, flanks and fillets (its FE
+groups), a shoulder's outer surface; the bore and the outer surface beside a keyseat are smooth and
+count in full (labelled "keyseat <name>, bore" / ", beside it").
 There, for each part of each state (bending, torque, axial) the node's FE equivalent stress v_FE
 is compared with the nominal stress of that part v_nom: at a keyseat the net section's (bending
 on the net section modulus, Bredt's torsion of the ligament: the wall that is left carries it),
@@ -59,6 +60,7 @@ fatigue.fos is the smaller of the closed-form and FE minima; ``method`` says whi
 Without a fatigue block every case is checked as steady loads on a rotating shaft
 (Goodman, 1e6 cycles) and the worst case is reported, with ``assumed`` saying so.
 """
+
 from shaftfem.assess.fatigue.chords import chord_rotating, chord_static, major_angle, sections_at
 from shaftfem.assess.fatigue.closed_form import ClosedFormCheck, SectionCheck
 from shaftfem.assess.fatigue.curves import SectionStrength
@@ -66,6 +68,24 @@ from shaftfem.assess.fatigue.cycles import SectionCycle, candidate_cycles, cycle
 from shaftfem.assess.fatigue.result import FIELD_FOS_CAP, LIFE_LOG10_INFINITE, FatigueResult, evaluate
 from shaftfem.assess.fatigue.surface import FEFatigue, FESurfaceCheck, NodeLocalStrain
 
-__all__ = ["FIELD_FOS_CAP", "LIFE_LOG10_INFINITE", "ClosedFormCheck", "FEFatigue", "FESurfaceCheck", "FatigueResult",
-           "NodeLocalStrain", "SectionCheck", "SectionCycle", "SectionStrength", "candidate_cycles", "chord_rotating",
-           "chord_static", "cycle_states", "evaluate", "major_angle", "notch_points", "section_cycle", "sections_at"]
+__all__ = [
+    "FIELD_FOS_CAP",
+    "LIFE_LOG10_INFINITE",
+    "ClosedFormCheck",
+    "FEFatigue",
+    "FESurfaceCheck",
+    "FatigueResult",
+    "NodeLocalStrain",
+    "SectionCheck",
+    "SectionCycle",
+    "SectionStrength",
+    "candidate_cycles",
+    "chord_rotating",
+    "chord_static",
+    "cycle_states",
+    "evaluate",
+    "major_angle",
+    "notch_points",
+    "section_cycle",
+    "sections_at",
+]

@@ -2,14 +2,15 @@
 ellipses a rotating shaft traces per state (a 36-angle grid polished by Newton), or of the points of
 steady states (module doc of :mod:`shaftfem.assess.fatigue`).
 """
+
 from __future__ import annotations
 
 import numpy as np
 
 from shaftfem.fe.threads import run_all, workers
 
-N_THETA = 36               # shaft angles sampled per state before the Newton polish
-GRID_CHUNK = 48            # nodes per grid product: their (48, 36, 36) squared chords stay in the
+N_THETA = 36  # shaft angles sampled per state before the Newton polish
+GRID_CHUNK = 48  # nodes per grid product: their (48, 36, 36) squared chords stay in the
 #                            core's cache (0.5 MB); much larger chunks spill it (benchmarks/bench_fe.py)
 
 
@@ -72,7 +73,7 @@ def _polish_chord(a1, b1, c1, a2, b2, c2, t1, t2, dmax, iters=8):
         h22 = 2 * ((d2 * d2).sum(-1) + (D * (Q - A2)).sum(-1))
         h12 = -2 * (d1 * d2).sum(-1)
         det = h11 * h22 - h12**2
-        ok = (h11 < 0) & (det > 0)            # negative definite: a maximum nearby
+        ok = (h11 < 0) & (det > 0)  # negative definite: a maximum nearby
         safe = np.where(ok, det, 1.0)
         s1 = np.clip(np.where(ok, -(h22 * g1 - h12 * g2) / safe, 0.0), -dmax, dmax)
         s2 = np.clip(np.where(ok, -(-h12 * g1 + h11 * g2) / safe, 0.0), -dmax, dmax)
@@ -95,7 +96,7 @@ def chord_rotating(a, b, c, n_theta=N_THETA, chunk=GRID_CHUNK):
     """
     n, k, _ = a.shape
     bb, cc, bc = (b * b).sum(-1), (c * c).sum(-1), (b * c).sum(-1)
-    t_major = 0.5 * np.arctan2(2 * bc, bb - cc)                            # (n, k)
+    t_major = 0.5 * np.arctan2(2 * bc, bb - cc)  # (n, k)
     E = b * np.cos(t_major)[..., None] + c * np.sin(t_major)[..., None]
     f_same = 4 * (E * E).sum(-1)
     best = f_same.argmax(1)
@@ -107,11 +108,11 @@ def chord_rotating(a, b, c, n_theta=N_THETA, chunk=GRID_CHUNK):
     ct, st = np.cos(th), np.sin(th)
     aa, ab, ac = (a * a).sum(-1), (a * b).sum(-1), (a * c).sum(-1)
     # |P(θ)|² = α·U(θ) in the degree-2 trigonometric basis U = (1, cos, sin, cos 2θ, sin 2θ)
-    alpha = np.stack([aa + 0.5 * (bb + cc), 2 * ab, 2 * ac, 0.5 * (bb - cc), bc], -1)   # (n, k, 5)
-    U = np.column_stack([np.ones(n_theta), ct, st, np.cos(2 * th), np.sin(2 * th)])     # (N, 5)
-    vmax = np.sqrt(np.maximum((alpha @ U.T).max(axis=(1, 2)), 0.0))                   # grid |P| max
+    alpha = np.stack([aa + 0.5 * (bb + cc), 2 * ab, 2 * ac, 0.5 * (bb - cc), bc], -1)  # (n, k, 5)
+    U = np.column_stack([np.ones(n_theta), ct, st, np.cos(2 * th), np.sin(2 * th)])  # (N, 5)
+    vmax = np.sqrt(np.maximum((alpha @ U.T).max(axis=(1, 2)), 0.0))  # grid |P| max
     for c1 in range(k):
-        B1 = np.stack([a[:, c1], b[:, c1], c[:, c1]], 1)                    # (n, 3, 6)
+        B1 = np.stack([a[:, c1], b[:, c1], c[:, c1]], 1)  # (n, 3, 6)
         for c2 in range(c1 + 1, k):
             B2 = np.stack([a[:, c2], b[:, c2], c[:, c2]], 1)
             # |P1(θi) - P2(θj)|² = U(θi)·Q·U(θj): |P1|² in the column of U(θj)'s constant,
@@ -134,8 +135,9 @@ def chord_rotating(a, b, c, n_theta=N_THETA, chunk=GRID_CHUNK):
             run_all(grid, parts)
 
             def polish(r, c1=c1, c2=c2, i=i, j=j):
-                return _polish_chord(a[r, c1], b[r, c1], c[r, c1], a[r, c2], b[r, c2], c[r, c2],
-                                     th[i[r]], th[j[r]], np.pi / n_theta)
+                return _polish_chord(
+                    a[r, c1], b[r, c1], c[r, c1], a[r, c2], b[r, c2], c[r, c2], th[i[r]], th[j[r]], np.pi / n_theta
+                )
 
             done = run_all(polish, parts)
             pc, qc, fc = (np.concatenate([d[m] for d in done]) for m in range(3))

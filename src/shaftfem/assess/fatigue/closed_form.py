@@ -1,6 +1,7 @@
 """The closed-form fatigue check per section: DE shaft equations with Kf, Kfs (Shigley 9th ed.
 §7-4), the thin-wall estimate where the charts do not apply, first-cycle yield (eq. 7-15/7-16).
 """
+
 from __future__ import annotations
 
 import math
@@ -32,8 +33,8 @@ class SectionCheck:
 
     x: float
     side: int
-    feature: str          # "keyseat <name>" | "shoulder" | "plain"
-    where: str            # "centre" | "end" | "step" | "max moment" | "worst plain" ...
+    feature: str  # "keyseat <name>" | "shoulder" | "plain"
+    where: str  # "centre" | "end" | "step" | "max moment" | "worst plain" ...
     od: float
     id: float
     Kt: float
@@ -47,26 +48,29 @@ class SectionCheck:
     sigma_m: float
     sigma_max: float
     Se: float
-    Sf: float             # fatigue strength at the design life (used in the criterion)
+    Sf: float  # fatigue strength at the design life (used in the criterion)
     kb: float
     fos: float
     fos_yield: float
-    life: float           # cycles, inf = infinite
+    life: float  # cycles, inf = infinite
     r: float = 0.0
     cases: tuple[str, ...] = ()
     notes: tuple[str, ...] = ()
-    out_of_range: str = ""   # why the charts behind Kt, Kts do not apply ("" = they do)
+    out_of_range: str = ""  # why the charts behind Kt, Kts do not apply ("" = they do)
     nominal: str = "full section"  # the section whose nominal stresses Kf, Kfs multiply
     full_section: tuple | None = None  # thin-wall estimate: (FOS, life) the charts give on the full section
-    moduli: tuple | None = None        # thin-wall estimate: (σ per N·m bending, τ per N·m torque, area) used
-    life_method: str = "stress-life"   # "local-strain" where the elastic notch stress yields the root
-    local: tuple | None = None         # local strain: (s_hi, s_lo, σ_max, σ_min Pa, ε_a) of the governing loop
-    Kp: float | None = None            # extended Neuber: FKM-nonlinear's plastic notch factor used
-    fos_stress_life: float | None = None  # the criterion's FOS on the S-N line (the Haigh diagram's), before local strain
+    moduli: tuple | None = None  # thin-wall estimate: (σ per N·m bending, τ per N·m torque, area) used
+    life_method: str = "stress-life"  # "local-strain" where the elastic notch stress yields the root
+    local: tuple | None = None  # local strain: (s_hi, s_lo, σ_max, σ_min Pa, ε_a) of the governing loop
+    Kp: float | None = None  # extended Neuber: FKM-nonlinear's plastic notch factor used
+    fos_stress_life: float | None = (
+        None  # the criterion's FOS on the S-N line (the Haigh diagram's), before local strain
+    )
 
     @property
     def governed_by(self) -> str:
         return "plain section" if self.feature == "plain" else self.feature
+
 
 class ClosedFormCheck:
     def __init__(self, model, statics, settings: FatigueSettings, strength: SectionStrength):
@@ -96,13 +100,13 @@ class ClosedFormCheck:
         crit = self.st.criterion
         at = {c: self.statics.cases[c].at(x, side) for c in self.states}
         best = chart = None
-        for states in self.cycles:       # the safety factor of each candidate; the rest for the worst only
+        for states in self.cycles:  # the safety factor of each candidate; the rest for the worst only
             cyc = section_cycle([at[c] for c in states], self.st.rotating)
             sa, sm = de_stresses(seg.od, seg.id, cyc.Ma, cyc.Mm, cyc.Ta, cyc.Tm, Kf, Kfs, cyc.Fa, cyc.Fm, moduli)
             fos = float(criterion_fos(sa, sm, Sf, self.Sut, self.Sy, crit))
             if best is None or fos < best[0]:
                 best = (fos, states, cyc, sa, sm)
-            if moduli is not None:       # the charts as they read, on the full section (for comparison)
+            if moduli is not None:  # the charts as they read, on the full section (for comparison)
                 s0 = de_stresses(seg.od, seg.id, cyc.Ma, cyc.Mm, cyc.Ta, cyc.Tm, Kf, Kfs, cyc.Fa, cyc.Fm)
                 f0 = float(criterion_fos(*s0, Sf, self.Sut, self.Sy, crit))
                 if chart is None or f0 < chart[0]:
@@ -123,13 +127,41 @@ class ClosedFormCheck:
             life = float(ls.sn_floor(life))
         if chart is not None:
             chart = (chart[0], float(ls.sn_floor(chart[1])))
-        return SectionCheck(x=x, side=side, feature=feature, where=where, od=seg.od, id=seg.id,
-                            Kt=Kt, Kts=Kts, q=q, qs=qs, Kf=Kf, Kfs=Kfs, cycle=cyc, sigma_a=sa,
-                            sigma_m=sm, sigma_max=smax, Se=curve.endurance, Sf=Sf, kb=marin.kb,
-                            fos=fos, fos_yield=fy, life=life, r=r, cases=tuple(states),
-                            notes=tuple(notes) + marin.notes, out_of_range=why, nominal=nominal,
-                            full_section=chart, moduli=moduli, life_method=method, local=local, Kp=kp_used,
-                            fos_stress_life=fos_sl)
+        return SectionCheck(
+            x=x,
+            side=side,
+            feature=feature,
+            where=where,
+            od=seg.od,
+            id=seg.id,
+            Kt=Kt,
+            Kts=Kts,
+            q=q,
+            qs=qs,
+            Kf=Kf,
+            Kfs=Kfs,
+            cycle=cyc,
+            sigma_a=sa,
+            sigma_m=sm,
+            sigma_max=smax,
+            Se=curve.endurance,
+            Sf=Sf,
+            kb=marin.kb,
+            fos=fos,
+            fos_yield=fy,
+            life=life,
+            r=r,
+            cases=tuple(states),
+            notes=tuple(notes) + marin.notes,
+            out_of_range=why,
+            nominal=nominal,
+            full_section=chart,
+            moduli=moduli,
+            life_method=method,
+            local=local,
+            Kp=kp_used,
+            fos_stress_life=fos_sl,
+        )
 
     def points(self, loads, Kf, Kfs, seg, moduli) -> np.ndarray:
         """:func:`notch_points` of the cycle's states on this shaft."""
@@ -156,12 +188,14 @@ class ClosedFormCheck:
             P = self.points([at[c] for c in states], Kf, Kfs, seg, moduli)
             d = np.linalg.norm(P[:, None, :] - P[None, :, :], axis=-1)
             i, j = np.unravel_index(np.argmax(d), d.shape)
-            ends.append(ls.chord_ends(P[i:i + 1], P[j:j + 1]))
+            ends.append(ls.chord_ends(P[i : i + 1], P[j : j + 1]))
         hi, lo = np.concatenate([e[0] for e in ends]), np.concatenate([e[1] for e in ends])
-        kp = self.plastic_notch_factor(at, seg, keyseat, Kf, Kfs, moduli) if st.notch_rule == "extended-neuber" else None
+        kp = (
+            self.plastic_notch_factor(at, seg, keyseat, Kf, Kfs, moduli) if st.notch_rule == "extended-neuber" else None
+        )
         f = ls.cycle_fos(hi, lo, curve, st.damage_parameter, st.notch_rule, st.design_life, kp)
         k = int(np.argmin(f))
-        states, hi, lo, f = self.cycles[k], hi[k:k + 1], lo[k:k + 1], float(f[k])
+        states, hi, lo, f = self.cycles[k], hi[k : k + 1], lo[k : k + 1], float(f[k])
         loops = ls.cycle_loops(hi, lo, curve, st.damage_parameter, st.notch_rule, kp)
         local = tuple(float(v[0]) for v in (loops.s_hi, loops.s_lo, loops.sigma_max, loops.sigma_min, loops.eps_a))
         self.last_kp = kp
@@ -186,8 +220,10 @@ class ClosedFormCheck:
             return None, "full section"
         ns = net_section(seg.od, seg.id, keyseat.width, keyseat.depth)
         cb, ct, _ = section_moduli(seg.od, seg.id)
-        return ((max(cb, 1.0 / (ns.Z_min * Kf)), max(ct, ns.torsion_stress(1.0) / Kfs), ns.area),
-                "net section (thin-wall estimate: max(K·σ_full, σ_net))")
+        return (
+            (max(cb, 1.0 / (ns.Z_min * Kf)), max(ct, ns.torsion_stress(1.0) / Kfs), ns.area),
+            "net section (thin-wall estimate: max(K·σ_full, σ_net))",
+        )
 
     def keyseats(self) -> list[SectionCheck]:
         out = []

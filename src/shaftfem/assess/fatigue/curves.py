@@ -1,6 +1,7 @@
 """The fatigue strength per section: S-N curve, Marin factors and the fatigue strength at the
 design life by outer diameter and kind of surface (the local strain approach's cyclic curve too).
 """
+
 from __future__ import annotations
 
 import shaftfem.assess.local_strain as ls
@@ -21,7 +22,7 @@ class SectionStrength:
         self.model, self.settings = model, settings
         self.spec = sn_spec(settings.sn, model.material, settings.sn_curve)
         self._cache: dict = {}
-        self.estimated = model.material.cyclic is None   # the cyclic curve comes from the uniform material law
+        self.estimated = model.material.cyclic is None  # the cyclic curve comes from the uniform material law
 
     def finish(self, where: str = "outer") -> str:
         """The finish of a kind of surface (outer, bore, keyseat)."""
@@ -33,8 +34,16 @@ class SectionStrength:
         key = (round(od, 9), surface)
         if key not in self._cache:
             m, st = self.model.material, self.settings
-            marin = marin_factors(m.Sut, surface, od, self.model.reliability, kd=st.kd,
-                                  temperature=st.temperature, kf_misc=st.kf_misc, rotating=True)
+            marin = marin_factors(
+                m.Sut,
+                surface,
+                od,
+                self.model.reliability,
+                kd=st.kd,
+                temperature=st.temperature,
+                kf_misc=st.kf_misc,
+                rotating=True,
+            )
             if self.spec.kind == "shigley":
                 curve = ShigleyCurve(Sut=m.Sut, Se=marin.Se, f=fatigue_strength_fraction(m.Sut))
             else:

@@ -1,6 +1,7 @@
 """The load cycle a section or a surface node sees: the states ``fatigue.cycle`` names, the
 candidate cycles among them, the section's cycle of internal loads and its elastic notch stress points.
 """
+
 from __future__ import annotations
 
 import math
@@ -25,7 +26,7 @@ def candidate_cycles(states) -> list[tuple[str, ...]]:
     [('a',), ('b',), ('c',), ('a', 'b'), ('a', 'c'), ('b', 'c')]
     """
     states = list(dict.fromkeys(states))
-    return [(s,) for s in states] + [(a, b) for i, a in enumerate(states) for b in states[i + 1:]]
+    return [(s,) for s in states] + [(a, b) for i, a in enumerate(states) for b in states[i + 1 :]]
 
 
 @dataclass(frozen=True)
@@ -59,8 +60,14 @@ def section_cycle(loads, rotating: bool) -> SectionCycle:
         i, j = np.unravel_index(np.argmax(d), d.shape)
         Ma = float(d[i, j]) / 2
         Mm = max(float(np.linalg.norm(M[i] + M[j])) / 2, float(mag.max()) - Ma)
-    return SectionCycle(Ma=Ma, Mm=Mm, Ta=float(T.max() - T.min()) / 2, Tm=float(T.max() + T.min()) / 2,
-                        Fa=float(F.max() - F.min()) / 2, Fm=float(F.max() + F.min()) / 2)
+    return SectionCycle(
+        Ma=Ma,
+        Mm=Mm,
+        Ta=float(T.max() - T.min()) / 2,
+        Tm=float(T.max() + T.min()) / 2,
+        Fa=float(F.max() - F.min()) / 2,
+        Fm=float(F.max() + F.min()) / 2,
+    )
 
 
 def notch_points(loads, Kf, Kfs, seg, moduli=None, rotating=True) -> np.ndarray:

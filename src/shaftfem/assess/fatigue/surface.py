@@ -1,6 +1,7 @@
 """The FE surface check: every outer-surface node's worst cycle, with notch support (FKM's
 gradient or Neuber's q against the net section) and the local strain approach where it governs.
 """
+
 from __future__ import annotations
 
 import math
@@ -27,19 +28,19 @@ from shaftfem.strength.notch import (
 from shaftfem.strength.section import NetSection, net_section, section_moduli
 from shaftfem.strength.support import fkm_support_factor
 
-PRUNE_PAIRS = True         # skip a pair of states at nodes it provably cannot govern (exact; tests compare)
+PRUNE_PAIRS = True  # skip a pair of states at nodes it provably cannot govern (exact; tests compare)
 
 
 @dataclass
 class _Zone:
-    label: str       # governed_by text
+    label: str  # governed_by text
     x0: float
     x1: float
     q: float
     qs: float
-    od: float        # nominal section
+    od: float  # nominal section
     id: float
-    points: tuple = ()   # feature sections inside the zone (keyseat ends and centre, step)
+    points: tuple = ()  # feature sections inside the zone (keyseat ends and centre, step)
     surfaces: tuple = ()  # FE groups of the notch's own surface (keyseat floor, flanks, fillets)
     net: NetSection | None = None  # the nominal is the net section's (keyseats)
     angle: float | None = None  # a keyseat's angle about x (rad): its bore and sides are the nearer half
@@ -56,7 +57,7 @@ class NodeLocalStrain:
     sigma_max: np.ndarray
     sigma_min: np.ndarray
     eps_a: np.ndarray
-    Kp: np.ndarray | None = None   # extended Neuber: FKM-nonlinear's plastic notch factor per node
+    Kp: np.ndarray | None = None  # extended Neuber: FKM-nonlinear's plastic notch factor per node
 
 
 @dataclass
@@ -71,8 +72,8 @@ class FEFatigue:
     fos_yield: np.ndarray
     life: np.ndarray
     Sf: np.ndarray
-    zone: list            # zone label per node ("plain section", "keyseat a", "shoulder")
-    coords: np.ndarray    # (n, 3) m
+    zone: list  # zone label per node ("plain section", "keyseat a", "shoulder")
+    coords: np.ndarray  # (n, 3) m
     cycle: list = field(default_factory=list)  # per node, the states of its worst cycle
     surface: list = field(default_factory=list)  # per node, its kind of surface: outer, bore, keyseat
     support: dict | None = None  # notch: gradient: per part (bending, torsion, axial) G (1/m) and n per node
@@ -87,10 +88,11 @@ class FEFatigue:
     def min_fos(self) -> float:
         return float(self.fos[self.imin])
 
+
 class FESurfaceCheck:
     def __init__(self, model, statics, settings, strength: SectionStrength, fe_field):
         self.model, self.statics, self.st, self.strength, self.field = model, statics, settings, strength, fe_field
-        self._parts = {}    # state name -> (case, statics, its parts): the duty stage asks again
+        self._parts = {}  # state name -> (case, statics, its parts): the duty stage asks again
 
     def zones(self) -> list[_Zone]:
         shaft, Sut = self.model.shaft, self.model.material.Sut
@@ -101,9 +103,21 @@ class FESurfaceCheck:
             seg = shaft.segment_at(ks.x)
             m = ks.zone_margin
             q, qs = (1.0, 1.0) if full else (neuber_q(Sut, nf.r, "bending"), neuber_q(Sut, nf.r, "torsion"))
-            out.append(_Zone(f"keyseat {ks.name}", ks.x0 - m, ks.x1 + m, q, qs, seg.od, seg.id,
-                             (ks.x0, ks.x, ks.x1), (KEYSEAT + ks.name, FILLET + ks.name, FILLET_END + ks.name),
-                             net_section(seg.od, seg.id, ks.width, ks.depth), ks.angle))
+            out.append(
+                _Zone(
+                    f"keyseat {ks.name}",
+                    ks.x0 - m,
+                    ks.x1 + m,
+                    q,
+                    qs,
+                    seg.od,
+                    seg.id,
+                    (ks.x0, ks.x, ks.x1),
+                    (KEYSEAT + ks.name, FILLET + ks.name, FILLET_END + ks.name),
+                    net_section(seg.od, seg.id, ks.width, ks.depth),
+                    ks.angle,
+                )
+            )
         for x, a, b in shaft.steps:
             small = a if a.od < b.od else b
             nf = shoulder_notch(b.fillet, max(a.od, b.od), small.od)
@@ -122,11 +136,14 @@ class FESurfaceCheck:
         self.q = np.array([zones[j].q if j >= 0 else 1.0 for j in zone_of])
         self.qs = np.array([zones[j].qs if j >= 0 else 1.0 for j in zone_of])
         self.notched = notched = (zone_of >= 0) & (st.notch != "full")
-        self.gradient = _GradientSupport(fld, idx, notched, self.model.material, st.rotating) \
-            if st.notch == "gradient" and notched.any() else None
+        self.gradient = (
+            _GradientSupport(fld, idx, notched, self.model.material, st.rotating)
+            if st.notch == "gradient" and notched.any()
+            else None
+        )
         od = sections_at(shaft, X[:, 0])[0]
         self.Sf = np.empty(idx.size)
-        self.curves = {}          # (od, surface kind) -> (S-N curve, node mask)
+        self.curves = {}  # (od, surface kind) -> (S-N curve, node mask)
         for d in np.unique(od):
             for w in np.unique(where):
                 mask = (od == d) & (where == w)
@@ -152,14 +169,18 @@ class FESurfaceCheck:
         uT = von_mises_coordinates(fld.stress(case, parts=("T",), nodes=idx))
         uX = von_mises_coordinates(fld.stress(case, parts=("Fx",), nodes=idx))
         uB = von_mises_coordinates(fld.stress(case, 0.0, parts=("Fy", "Fz"), nodes=idx))
-        uC = (von_mises_coordinates(fld.stress(case, np.pi / 2, parts=("Fy", "Fz"), nodes=idx)) if st.rotating
-              else np.zeros_like(uB))
+        uC = (
+            von_mises_coordinates(fld.stress(case, np.pi / 2, parts=("Fy", "Fz"), nodes=idx))
+            if st.rotating
+            else np.zeros_like(uB)
+        )
         if self.gradient is not None:
             eT, eX, eB = self.gradient.scales(case, uT, uX, uB, uC)
             uT, uX, uB, uC = uT * eT[:, None], uX * eX[:, None], uB * eB[:, None], uC * eB[:, None]
         elif self.notched.any():
-            eT, eX, eB = self._neuber_scales(cname, self.zone_of, self.zone_list, self.notched, self.q, self.qs,
-                                             uT, uX, uB, uC)
+            eT, eX, eB = self._neuber_scales(
+                cname, self.zone_of, self.zone_list, self.notched, self.q, self.qs, uT, uX, uB, uC
+            )
             uT, uX, uB, uC = uT * eT[:, None], uX * eX[:, None], uB * eB[:, None], uC * eB[:, None]
         return uT + uX, uB, uC
 
@@ -191,7 +212,7 @@ class FESurfaceCheck:
         R = {s: np.linalg.norm(parts[s][0], axis=1) + ellipse_semi_major(parts[s][1], parts[s][2]) for s in states}
         best = None
         for k, cyc in enumerate(cycles):
-            if best is None or len(cyc) == 1 or not PRUNE_PAIRS:   # states alone everywhere: cheap, the yield bound
+            if best is None or len(cyc) == 1 or not PRUNE_PAIRS:  # states alone everywhere: cheap, the yield bound
                 sub = np.arange(n)
             else:
                 ub = sum(R[s] for s in cyc) / len(cyc)
@@ -210,9 +231,9 @@ class FESurfaceCheck:
             if best is None:
                 best = {"sa": sa, "sm": sm, "fos": fos, "life": life, "vmax": vmax, "k": np.zeros(n, int)}
                 continue
-            worse = fos < best["fos"][sub]   # (the single states come first in candidate_cycles)
+            worse = fos < best["fos"][sub]  # (the single states come first in candidate_cycles)
             w = sub[worse]
-            for key, val in (("sa", sa), ("sm", sm), ("fos", fos), ("life", life)):   # life: the governing cycle's
+            for key, val in (("sa", sa), ("sm", sm), ("fos", fos), ("life", life)):  # life: the governing cycle's
                 best[key][w] = val[worse]
             best["k"][w] = k
             best["vmax"][sub] = np.maximum(best["vmax"][sub], vmax)
@@ -222,10 +243,23 @@ class FESurfaceCheck:
         local = self._local_strain(parts, cycles, best, R)
         sa, sm, vmax, fos, life = best["sa"], best["sm"], best["vmax"], best["fos"], best["life"]
         cycle_of = [cycles[k] for k in best["k"]]
-        return FEFatigue(nodes=idx, sigma_a=sa, sigma_m=sm, sigma_max=vmax, fos=np.asarray(fos, float),
-                         fos_yield=fy, life=life, Sf=Sf, zone=labels, coords=X, cycle=cycle_of,
-                         surface=list(where), support=None if gradient is None else gradient.record,
-                         local=local, fos_stress_life=fos_sl)
+        return FEFatigue(
+            nodes=idx,
+            sigma_a=sa,
+            sigma_m=sm,
+            sigma_max=vmax,
+            fos=np.asarray(fos, float),
+            fos_yield=fy,
+            life=life,
+            Sf=Sf,
+            zone=labels,
+            coords=X,
+            cycle=cycle_of,
+            surface=list(where),
+            support=None if gradient is None else gradient.record,
+            local=local,
+            fos_stress_life=fos_sl,
+        )
 
     def plastic_notch_factors(self, R: dict, rows: np.ndarray) -> np.ndarray:
         """FKM-nonlinear's K_p at the nodes ``rows`` (extended Neuber): per state the section's plastic
@@ -264,9 +298,14 @@ class FESurfaceCheck:
         mask = np.zeros(n, bool)
         for curve, m in groups:
             mask[m] = ls.applies(st.life, best["vmax"][m], best["life"][m], curve)
-        out = NodeLocalStrain(mask=mask, s_hi=np.full(n, np.nan), s_lo=np.full(n, np.nan),
-                              sigma_max=np.full(n, np.nan), sigma_min=np.full(n, np.nan),
-                              eps_a=np.full(n, np.nan))
+        out = NodeLocalStrain(
+            mask=mask,
+            s_hi=np.full(n, np.nan),
+            s_lo=np.full(n, np.nan),
+            sigma_max=np.full(n, np.nan),
+            sigma_min=np.full(n, np.nan),
+            eps_a=np.full(n, np.nan),
+        )
         best["life"][~mask] = ls.sn_floor(best["life"][~mask])
         sub_all = np.flatnonzero(mask)
         if sub_all.size == 0:
@@ -281,15 +320,21 @@ class FESurfaceCheck:
         if st.notch_rule == "extended-neuber":
             kp[sub_all] = self.plastic_notch_factors(R, sub_all)
         out.Kp = kp
-        for curve, m in groups:         # every (node, cycle) of a curve in one search
+        for curve, m in groups:  # every (node, cycle) of a curve in one search
             r = np.flatnonzero(m & mask)
             if r.size == 0:
                 continue
             k_r = None if st.notch_rule != "extended-neuber" else kp[r]
-            f = ls.cycle_fos(hi[r].ravel(), lo[r].ravel(), curve, st.damage_parameter, st.notch_rule,
-                             st.design_life, None if k_r is None else np.repeat(k_r, len(cycles))
-                             ).reshape(r.size, len(cycles))
-            k = np.argmin(f, axis=1)     # ties: the first candidate, like the stress-life search
+            f = ls.cycle_fos(
+                hi[r].ravel(),
+                lo[r].ravel(),
+                curve,
+                st.damage_parameter,
+                st.notch_rule,
+                st.design_life,
+                None if k_r is None else np.repeat(k_r, len(cycles)),
+            ).reshape(r.size, len(cycles))
+            k = np.argmin(f, axis=1)  # ties: the first candidate, like the stress-life search
             h, l_ = hi[r, k], lo[r, k]
             loops = ls.cycle_loops(h, l_, curve, st.damage_parameter, st.notch_rule, k_r)
             fos[r], best["k"][r], best["life"][r] = f[np.arange(r.size), k], k, loops.life
@@ -315,19 +360,19 @@ class FESurfaceCheck:
         # ascending q: a node in two zones ends up in the one with the larger q (conservative)
         theta = np.arctan2(X[:, 2], X[:, 1])
 
-        def gap(z):        # angle from a keyseat zone's keyseat (0 for a shoulder: it goes all round)
+        def gap(z):  # angle from a keyseat zone's keyseat (0 for a shoulder: it goes all round)
             return np.zeros_like(theta) if z.angle is None else np.abs(np.angle(np.exp(1j * (theta - z.angle))))
 
         for zi in sorted(range(len(zones)), key=lambda j: zones[j].q):
             z = zones[zi]
             near = (x >= z.x0) & (x <= z.x1)
-            for o in zones:    # keyseats side by side at one x: a node belongs to the nearer one
+            for o in zones:  # keyseats side by side at one x: a node belongs to the nearer one
                 if o is not z and o.angle is not None and z.angle is not None and o.x0 < z.x1 and z.x0 < o.x1:
                     near &= ~((x >= o.x0) & (x <= o.x1) & (gap(o) < gap(z)))
             if z.surfaces:
                 own = np.isin(idx, np.concatenate([np.asarray(regions.get(g, []), int) for g in z.surfaces]))
             else:
-                own = r > (z.od + z.id) / 4          # a shoulder: its outer surface, not the bore
+                own = r > (z.od + z.id) / 4  # a shoulder: its outer surface, not the bore
             inner = r < (z.od + z.id) / 4
             labels[near & ~own] = np.where(inner[near & ~own], f"{z.label}, bore", f"{z.label}, beside it")
             labels[near & own] = z.label
@@ -346,13 +391,12 @@ class FESurfaceCheck:
         lowers the reduction (conservative); at the governing section the two coincide.
         """
         cs = self.statics.cases[cname]
-        xs = [z.x0, z.x1, *z.points] + [v for v in np.asarray(getattr(cs, "x", []), float).ravel()
-                                        if z.x0 < v < z.x1]
+        xs = [z.x0, z.x1, *z.points] + [v for v in np.asarray(getattr(cs, "x", []), float).ravel() if z.x0 < v < z.x1]
         secs = [cs.at(float(v), side) for v in xs for side in (-1, +1)]
         M = max(math.hypot(s.My, s.Mz) for s in secs)
         T = max(abs(s.T) for s in secs)
         F = max(abs(getattr(s, "Fx", 0.0)) for s in secs)
-        if z.net is not None:   # a keyseat: the wall that is left carries the nominal stress
+        if z.net is not None:  # a keyseat: the wall that is left carries the nominal stress
             return M / z.net.Z_min, math.sqrt(3.0) * z.net.torsion_stress(T), F / z.net.area
         cb, ct, A = section_moduli(z.od, z.id)
         return cb * M, math.sqrt(3.0) * ct * T, F / A
@@ -369,7 +413,7 @@ class FESurfaceCheck:
             with np.errstate(divide="ignore", invalid="ignore"):
                 K = v_fe / v_nom
                 s = np.where(K > 1.0, (1.0 + qq * (K - 1.0)) / K, 1.0)
-            s = np.where(v_nom > 0, s, qq)      # FE stress where the nominal is zero: all of it is excess
+            s = np.where(v_nom > 0, s, qq)  # FE stress where the nominal is zero: all of it is excess
             return np.where(notched & (v_fe > 0), s, 1.0)
 
         return scale(vT, nom[:, 1], qs), scale(vX, nom[:, 2], q), scale(vB, nom[:, 0], q)
@@ -393,8 +437,7 @@ class _GradientSupport:
         self.rows = np.searchsorted(self.ng.nodes, idx[notched])
         self.Rm, self.group = material.Sut, material.group
         n = idx.size
-        self.record = {p: {"G": np.full(n, np.nan), "n": np.full(n, np.nan), "v": np.zeros(n)}
-                       for p, _ in self.PARTS}
+        self.record = {p: {"G": np.full(n, np.nan), "n": np.full(n, np.nan), "v": np.zeros(n)} for p, _ in self.PARTS}
 
     def _d(self, case, parts, rotate=0.0):
         return von_mises_coordinates(self.ng.of(case, rotate, parts, rows=self.rows))
@@ -404,10 +447,13 @@ class _GradientSupport:
         dB = self._d(case, ("Fy", "Fz"))
         dC = self._d(case, ("Fy", "Fz"), np.pi / 2) if self.rotating else np.zeros_like(dB)
         b, c = uB[m], uC[m]
-        th = major_angle(b, c)                     # the shaft angle of the largest bending
+        th = major_angle(b, c)  # the shaft angle of the largest bending
         cs, sn = np.cos(th)[:, None], np.sin(th)[:, None]
-        pairs = {"torsion": (uT[m], self._d(case, ("T",))), "axial": (uX[m], self._d(case, ("Fx",))),
-                 "bending": (cs * b + sn * c, cs * dB + sn * dC)}
+        pairs = {
+            "torsion": (uT[m], self._d(case, ("T",))),
+            "axial": (uX[m], self._d(case, ("Fx",))),
+            "bending": (cs * b + sn * c, cs * dB + sn * dC),
+        }
         out = []
         for part, load in self.PARTS:
             u, du = pairs[part]
