@@ -7,6 +7,7 @@ stresses) and the FE post-processing (crosscheck.fe_case_results), then writes t
 and the STL, and prints each stage's wall time and the process's peak resident memory.
 Target for the CVT axle at the default mesh: under 60 s, under 4 GB.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -16,12 +17,12 @@ import tempfile
 import time
 from pathlib import Path
 
-from shaftfem.fe import crosscheck
 from shaftfem import fe
-from shaftfem.io.stl import write_stl
-from shaftfem.io.vtu import write_vtu
-from shaftfem.io.loadcase import load_model
 from shaftfem.beam.statics import solve_statics
+from shaftfem.fe import crosscheck
+from shaftfem.io.loadcase import load_model
+from shaftfem.output.stl import write_stl
+from shaftfem.output.vtu import write_vtu
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -38,7 +39,7 @@ def main(argv=None) -> int:
     args = ap.parse_args(argv)
     model = load_model(args.loadcase)
     st = solve_statics(model)
-    for rep in range(args.repeat):
+    for _rep in range(args.repeat):
         t0 = time.perf_counter()
         field = fe.run(model, args.mesh)
         t_fe = time.perf_counter() - t0
@@ -53,18 +54,30 @@ def main(argv=None) -> int:
             write_stl(model, Path(d) / "shaft.stl")
             t_stl = time.perf_counter() - t0
         i = field.info
-        print(f"{model.name}, mesh {args.mesh} (rung {i['rung']}: {i['fillet_h_over_r']} x fillet radius): "
-              f"{i['elements']} P2 tets, {i['nodes']} nodes, {i['dofs']} DOFs, {len(field.unit_stress)} unit loads, "
-              f"{i['solver']}")
+        print(
+            f"{model.name}, mesh {args.mesh} (rung {i['rung']}: {i['fillet_h_over_r']} x fillet radius): "
+            f"{i['elements']} P2 tets, {i['nodes']} nodes, {i['dofs']} DOFs, {len(field.unit_stress)} unit loads, "
+            f"{i['solver']}"
+        )
         for k, v in i["timings"].items():
             print(f"  {k:12s} {v:7.2f} s")
-        print(f"  {'postprocess':12s} {t_post:7.2f} s\n  {'write_vtu':12s} {t_vtu:7.2f} s\n  {'write_stl':12s} {t_stl:7.2f} s")
+        print(
+            f"  {'postprocess':12s} {t_post:7.2f} s\n  {'write_vtu':12s} {t_vtu:7.2f} s\n"
+            f"  {'write_stl':12s} {t_stl:7.2f} s"
+        )
         print(f"  FE stage {t_fe:.1f} s wall, peak RSS {peak_gb():.2f} GB")
         peak = max(res.values(), key=lambda r: r.max_von_mises)
-        print(f"  peak von Mises {peak.max_von_mises / 1e6:.1f} MPa at "
-              f"{[round(v * 1e3, 1) for v in peak.max_von_mises_at]} mm")
-        print("  keyseat peaks, von Mises MPa:", "  ".join(f"{c}: " + ", ".join(
-            f"{k} {v.max_von_mises / 1e6:.1f}" for k, v in r.features.items()) for c, r in res.items()))
+        print(
+            f"  peak von Mises {peak.max_von_mises / 1e6:.1f} MPa at "
+            f"{[round(v * 1e3, 1) for v in peak.max_von_mises_at]} mm"
+        )
+        print(
+            "  keyseat peaks, von Mises MPa:",
+            "  ".join(
+                f"{c}: " + ", ".join(f"{k} {v.max_von_mises / 1e6:.1f}" for k, v in r.features.items())
+                for c, r in res.items()
+            ),
+        )
     return 0
 
 

@@ -14,6 +14,7 @@ Printed per mesh: the rungs used, elements, DOFs, wall time, bending Kt (max |σ
 nominal), torsion Kts (max principal / nominal shear), and the von Mises ratios of both,
 so each preset's accuracy is the distance from the finest mesh.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -27,7 +28,7 @@ import numpy as np
 from shaftfem import fe
 from shaftfem.fe import mesh as M
 from shaftfem.fe.field import principal, von_mises
-from shaftfem.model import Case, Keyseat, Load, Material, Model, Segment, Shaft, Support
+from shaftfem.model import Case, Finish, Keyseat, Load, Material, Model, Segment, Shaft, Support
 
 STEEL = Material("steel", E=205e9, nu=0.29, Sut=400e6, Sy=300e6, density=7850)
 F, ARM, T = 1000.0, 0.040, 100.0
@@ -43,9 +44,11 @@ def keyseat_model(kind: str) -> tuple[Model, float, float]:
         ks = Keyseat("k", 0.120, 0.045, 0.004, 0.0025, 0.0, "end-milled", 0.0002)
     shaft = Shaft(kind, (Segment(0.0, 0.240, od, idd),), (ks,))
     sup = (Support("A", 0.010, 0.010), Support("B", 0.230, 0.010, axial=True))
-    cases = {"bending": Case("bending", (Load("P1", 0.010 + ARM, 0.010, Fy=-F), Load("P2", 0.230 - ARM, 0.010, Fy=-F))),
-             "torsion": Case("torsion", (Load("T1", 0.025, 0.010, torque=T), Load("T2", 0.215, 0.010, torque=-T)))}
-    return Model(kind, Path(f"{kind}.yaml"), shaft, STEEL, "machined", 0.99, sup, cases), od, idd
+    cases = {
+        "bending": Case("bending", (Load("P1", 0.010 + ARM, 0.010, Fy=-F), Load("P2", 0.230 - ARM, 0.010, Fy=-F))),
+        "torsion": Case("torsion", (Load("T1", 0.025, 0.010, torque=T), Load("T2", 0.215, 0.010, torque=-T))),
+    }
+    return Model(kind, Path(f"{kind}.yaml"), shaft, STEEL, Finish.everywhere("machined"), 0.99, sup, cases), od, idd
 
 
 def main(argv=None) -> int:
@@ -71,10 +74,12 @@ def main(argv=None) -> int:
             reg = field.regions["keyseat:k"]
             sb, st = field.stress(m.cases["bending"])[reg], field.stress(m.cases["torsion"])[reg]
             rungs = f"{field.info['rung']}/{field.info['end_rung']}"
-            print(f"  {mesh:8s} {rungs:>6s} {field.info['elements']:9d} {field.info['dofs']:8d} {dt:8.1f}"
-                  f"   {np.abs(sb[:, 0]).max() / s_nom:6.3f}   {principal(st)[:, 0].max() / t_nom:6.3f}"
-                  f"  {von_mises(sb).max() / s_nom:6.3f}  {von_mises(st).max() / (math.sqrt(3) * t_nom):6.3f}",
-                  flush=True)
+            print(
+                f"  {mesh:8s} {rungs:>6s} {field.info['elements']:9d} {field.info['dofs']:8d} {dt:8.1f}"
+                f"   {np.abs(sb[:, 0]).max() / s_nom:6.3f}   {principal(st)[:, 0].max() / t_nom:6.3f}"
+                f"  {von_mises(sb).max() / s_nom:6.3f}  {von_mises(st).max() / (math.sqrt(3) * t_nom):6.3f}",
+                flush=True,
+            )
     return 0
 
 

@@ -12,18 +12,17 @@
    nodal stress is an average); the median over a band of nodes is held to 5 % at the outer
    surface and 10 % at the bore, whose curvature is twice as coarse in h/R (measured +3 %, -6 %).
 """
+
 from __future__ import annotations
 
 import numpy as np
 import pytest
+from test_fe_plain import ID, OD, plain_model
 
-from shaftfem import fe
 from shaftfem.fe import mesh as M
 from shaftfem.fe.assembly import from_shaft_mesh
 from shaftfem.fe.field import FEField, von_mises_coordinates
 from shaftfem.fe.gradient import normal_gradient
-
-from test_fe_plain import ID, OD, plain_model
 
 
 @pytest.fixture(scope="module")
@@ -35,14 +34,14 @@ def tube_mesh():
 
 def _middle(nodes, surface):
     x = nodes[surface, 0]
-    return surface[(x > 0.26) & (x < 0.34)]     # plain tube, 2 D from every seat
+    return surface[(x > 0.26) & (x < 0.34)]  # plain tube, 2 D from every seat
 
 
 def test_linear_field_is_differentiated_exactly(tube_mesh):
     nodes, cells, surface, h = tube_mesh
     s = np.zeros((len(nodes), 6))
-    s[:, 0] = nodes[:, 1]                        # σxx = y (Pa, per unit load)
-    s[:, 3] = 2.0 * nodes[:, 0] - nodes[:, 2]    # σxy = 2x - z
+    s[:, 0] = nodes[:, 1]  # σxx = y (Pa, per unit load)
+    s[:, 3] = 2.0 * nodes[:, 0] - nodes[:, 2]  # σxy = 2x - z
     field = FEField(nodes=nodes, surface=surface, unit_stress={("u", "T"): s}, cells=cells)
     ng = normal_gradient(field, surface)
     d, n = ng.unit[("u", "T")], ng.normal
@@ -52,7 +51,7 @@ def test_linear_field_is_differentiated_exactly(tube_mesh):
     X = nodes[ng.nodes[mid]]
     r = np.hypot(X[:, 1], X[:, 2])
     radial = np.column_stack([np.zeros(len(X)), X[:, 1] / r, X[:, 2] / r])
-    sign = np.where(r > (OD + ID) / 4, 1.0, -1.0)            # outward: away from the axis at od, towards it at id
+    sign = np.where(r > (OD + ID) / 4, 1.0, -1.0)  # outward: away from the axis at od, towards it at id
     angle = np.arccos(np.clip((n[mid] * radial).sum(1) * sign, -1.0, 1.0))
     assert angle.max() < (h / (ID / 2)) ** 2 / 2 and np.median(angle) < 1e-3
 
@@ -66,9 +65,8 @@ def test_interior_nodes_are_refused(tube_mesh):
 
 
 @pytest.mark.slow
-def test_torsion_of_a_tube_gives_G_one_over_radius():
-    m = plain_model()
-    field = fe.run(m, "default")
+def test_torsion_of_a_tube_gives_G_one_over_radius(plain_tube_default):
+    m, _, field = plain_tube_default
     sel = _middle(field.nodes, field.surface)
     ng = normal_gradient(field, sel)
     case = m.cases["c"]

@@ -1,10 +1,11 @@
 """Key checks against Shigley's Example 7-6 (9th ed.) and DIN 6892 method C, derived here."""
+
 import math
 
 import pytest
 
 from shaftfem.assess.keys import check_key
-from shaftfem.model import Case, Key, Keyseat, Load, Material, Model, Segment, Shaft, Support
+from shaftfem.model import Case, Finish, Key, Keyseat, Load, Material, Model, Segment, Shaft, Support
 
 IN, LBF = 0.0254, 4.4482216152605
 
@@ -17,7 +18,17 @@ def model_with_key(d, b, h, L, T, Sy_key, n_keys=1, profile="end-milled", depth=
     smat = Material("shaft", 207e9, 0.3, 600e6, 500e6, 7800)
     case = Case("c", (Load("hub", 0.2, L, torque=T), Load("out", 0.4, 0.02, torque=-T)))
     key = Key("key", tuple(s.name for s in seats), h, kmat, sharing=sharing, form=form)
-    return Model("m", None, shaft, smat, "machined", 0.99, (Support("A", 0.05), Support("B", 0.35)), {"c": case}, (key,))
+    return Model(
+        "m",
+        None,
+        shaft,
+        smat,
+        Finish.everywhere("machined"),
+        0.99,
+        (Support("A", 0.05), Support("B", 0.35)),
+        {"c": case},
+        (key,),
+    )
 
 
 def test_shigley_example_7_6():
@@ -61,8 +72,9 @@ def test_key_fatigue_where_the_torque_alternates(tmp_path):
     # τ swings between 0 and τmax = 2T/(d·b·L): τa = τm = τmax/2 (d 32, b 4, L 45 mm; DIGEST shaft 3).
     from conftest import LOADCASES
     from helpers import check_json
-    from shaftfem.assess.fatigue import key_fatigue_fos
+
     from shaftfem.io.materials import from_library
+    from shaftfem.strength.keys import key_fatigue_fos
 
     rc, res = check_json(LOADCASES / "cvt_rear_axle.yaml", tmp_path)
     kf = res["keys"]["disc keys"]["fatigue"]
@@ -76,7 +88,8 @@ def test_key_fatigue_where_the_torque_alternates(tmp_path):
     rc, res = check_json(LOADCASES / "jackshaft.yaml", tmp_path / "j")
     d, b, L = 0.019, 0.0254 * 3 / 32, 0.030
     assert res["keys"]["cvt keys"]["fatigue"]["tau_a_MPa"] == pytest.approx(
-        (41.106 - 10.013) / (d * b * L) / 1e6, rel=1e-5)
+        (41.106 - 10.013) / (d * b * L) / 1e6, rel=1e-5
+    )
 
 
 def test_crushing_on_the_hub_side_of_the_cvt_disc_keys():
@@ -85,7 +98,7 @@ def test_crushing_on_the_hub_side_of_the_cvt_disc_keys():
     2T/(d·1.5·l) = 142 MPa on the full length and 156 MPa on a form-A key's l - b = 41 mm."""
     T, d, b, h, L, t1 = 153.58, 0.032, 0.004, 0.004, 0.045, 0.0025
     full = model_with_key(d, b, h, L, T, 205e6, depth=t1, form="B")
-    a = model_with_key(d, b, h, L, T, 205e6, depth=t1)            # end-milled keyseat: form A
+    a = model_with_key(d, b, h, L, T, 205e6, depth=t1)  # end-milled keyseat: form A
     rb, ra = check_key(full, full.keys[0]), check_key(a, a.keys[0])
     assert rb.worst.crushing_hub == pytest.approx(2 * T / (d * 0.0015 * L), rel=1e-12)
     assert rb.worst.crushing_hub / 1e6 == pytest.approx(142.2, abs=0.05)
@@ -100,25 +113,30 @@ def test_crushing_on_the_hub_side_of_the_cvt_disc_keys():
 
 def test_din6885_standard_fills_the_key_and_checks_the_keyseat(tmp_path):
     """DIN 6885-1: a 30 mm shaft takes an 8 x 7 key, t1 4.0 mm; its keyseat must be 8 wide, 4 deep."""
-    import shaftfem
     from helpers import base_case, write_case
 
-    d = base_case()   # 600 mm 30/24 tube with a 4 x 2 keyseat
+    import shaftfem
+
+    d = base_case()  # 600 mm 30/24 tube with a 4 x 2 keyseat
     d["shaft"]["segments"] = [{"length": 600, "od": 30, "id": 0}]
     d["shaft"]["keyseats"][0].update(width=8, depth=4)
     d["keys"][0] = {"name": "hub key", "keyseats": ["hub-a"], "standard": "DIN 6885 A", "material": "SS 304"}
     k = shaftfem.load(write_case(tmp_path, d)).keys[0]
     assert (k.height, k.t1, k.form) == (0.007, 0.004, "A")
     d["shaft"]["keyseats"][0].update(width=6)
-    with pytest.raises(shaftfem.InputError, match=r"keys\[0\]\.standard: keyseat 'hub-a' is 6 mm wide, the key 8 mm "
-                                                   r"\(DIN 6885-1 for d 30 mm: 8 × 7, t1 4 mm\)"):
+    with pytest.raises(
+        shaftfem.InputError,
+        match=r"keys\[0\]\.standard: keyseat 'hub-a' is 6 mm wide, the key 8 mm "
+        r"\(DIN 6885-1 for d 30 mm: 8 × 7, t1 4 mm\)",
+    ):
         shaftfem.load(write_case(tmp_path, d, "b.yaml"))
-    d["keys"][0]["width"] = 6                                   # a non-standard width, declared
+    d["keys"][0]["width"] = 6  # a non-standard width, declared
     assert shaftfem.load(write_case(tmp_path, d, "c.yaml")).keys[0].height == 0.007
 
 
 def test_a_non_standard_key_is_noted():
     from conftest import LOADCASES
+
     import shaftfem
 
     m = shaftfem.load(LOADCASES / "cvt_rear_axle.yaml")

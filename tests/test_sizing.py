@@ -1,4 +1,4 @@
-"""`shaftfem size` and shaftfem.sizing: the paper's sizing, impossible targets, catalogue, re-check.
+"""`shaftfem size` and shaftfem.studies.sizing: the paper's sizing, impossible targets, catalogue, re-check.
 
 Sources: DIGEST shaft 3, "Do for 48 MPa, accel. (K 0.8): 33 mm (check 33.66)" and "braking: 33.5 mm
 (check 33.79)" — the paper printed rounded-down diameters; the DIGEST check column re-solves its
@@ -6,19 +6,19 @@ equation. Tolerance 0.5 % (the issue). The model-level sizing uses the vehicle-d
 the paper's free body (mounted_weights: as-paper), so the section of full bending is the bearing
 section the hand calculation uses.
 """
-from importlib import resources
+
 import json
 import math
 from dataclasses import replace
+from importlib import resources
 
 import pytest
 import yaml
-
-from shaftfem.studies import sizing
-from shaftfem.io.loadcase import load_model
-
 from conftest import GEOMETRY, LOADCASES
 from helpers import run_cli, write_case
+
+from shaftfem.io.loadcase import load_model
+from shaftfem.studies import sizing
 
 REL = 5e-3
 
@@ -31,15 +31,14 @@ def paper_cvt(tmp_path_factory):
     d["vehicle"] = dict(d["vehicle"], mounted_weights="as-paper", load_path="paper")
     d["vehicle"]["cases"] = {k: v for k, v in d["vehicle"]["cases"].items() if k in ("acceleration", "braking")}
     d["fatigue"] = {"cycle": ["acceleration", "braking"], "rotating": True}
-    d.pop("duty", None)                  # its lap names the top-speed case this variant leaves out
+    d.pop("duty", None)  # its lap names the top-speed case this variant leaves out
     d["shaft"] = str(GEOMETRY / "cvt_rear_axle.yaml")
     path = write_case(tmp, d, "cvt_paper.yaml")
     return path, load_model(path)
 
 
 def only(model, *cases):
-    return replace(model, cases={c: model.cases[c] for c in cases},
-                   fatigue=replace(model.fatigue, cycle=(cases[0],)))
+    return replace(model, cases={c: model.cases[c] for c in cases}, fatigue=replace(model.fatigue, cycle=(cases[0],)))
 
 
 def test_required_od_closed_form():
@@ -67,8 +66,9 @@ def test_size_reproduces_the_paper(paper_cvt):
 def test_size_cli_paper(paper_cvt, tmp_path):
     path, _ = paper_cvt
     js = tmp_path / "s.json"
-    rc = run_cli(["size", path, "--allowable-stress", "48", "--k", "0.8", "--cases", "braking",
-                  "--no-fe", "--json", js])
+    rc = run_cli(
+        ["size", path, "--allowable-stress", "48", "--k", "0.8", "--cases", "braking", "--no-fe", "--json", js]
+    )
     assert rc == 0
     out = json.loads(js.read_text())
     assert out["od_mm"] == pytest.approx(33.79, rel=REL)
@@ -110,8 +110,19 @@ def test_chosen_section_passes_check(tmp_path):
     geo = yaml.safe_load((GEOMETRY / "cvt_rear_axle.yaml").read_text())
     geo["segments"] = [{"length": 880, "od": res.od * 1e3, "id": res.id * 1e3}]
     d["shaft"] = geo
-    rc = run_cli(["check", write_case(tmp_path, d), "--no-fe", "--no-report", "--quiet", "--out", tmp_path / "o",
-                  "--json", tmp_path / "r.json"])
+    rc = run_cli(
+        [
+            "check",
+            write_case(tmp_path, d),
+            "--no-fe",
+            "--no-report",
+            "--quiet",
+            "--out",
+            tmp_path / "o",
+            "--json",
+            tmp_path / "r.json",
+        ]
+    )
     assert rc == 0
     r = json.loads((tmp_path / "r.json").read_text())
     assert r["verdict"] == "pass"
@@ -119,9 +130,10 @@ def test_chosen_section_passes_check(tmp_path):
     assert r["fatigue"]["fos"] == pytest.approx(res.fos["fatigue"], rel=1e-4)
 
 
-def test_catalogue_picks_the_lightest_passing_tube():
+def _assert_lightest_passing(tubes):
+    """The sizer's pick from ``tubes`` passes, and brute force: every lighter tube of the list fails
+    a check or its keyseat ligament."""
     m = load_model(LOADCASES / "cvt_rear_axle.yaml")
-    tubes = sizing.load_catalogue()
     res = sizing.size(m, target_fos=1.5, catalogue=tubes)
     chosen = res.chosen_tube
     assert chosen is not None and res.fos["fatigue"] >= 1.5
@@ -133,9 +145,23 @@ def test_catalogue_picks_the_lightest_passing_tube():
             lig = sizing.min_ligament_of(trial)
             fos = check(trial) if lig >= sizing.MIN_LIGAMENT - 1e-12 else None
             assert fos is None or min(fos[c] for c in ("static", "fatigue", "key")) < 1.5, t["designation"]
+    return res
+
+
+def test_catalogue_picks_the_lightest_passing_tube_of_two_sizes():
+    """The fast twin of the next test: the shipped list's 48 and 50 mm tubes (16 walls)."""
+    tubes = [t for t in sizing.load_catalogue() if round(t["od"] * 1e3) in (48, 50)]
+    assert len(tubes) == 16
+    _assert_lightest_passing(tubes)
     # the shipped list names its source
     text = (resources.files("shaftfem") / "data" / "tubes.yaml").read_text()
     assert "source:" in text and "EN 10305-1" in text
+
+
+@pytest.mark.slow
+def test_catalogue_picks_the_lightest_passing_tube():
+    """The whole shipped list (113 tubes, each a closed-form check, and again by brute force)."""
+    _assert_lightest_passing(sizing.load_catalogue())
 
 
 def test_vary_id_finds_the_largest_bore():
@@ -168,9 +194,12 @@ def test_size_confirmed_by_fe(tmp_path):
     m = load_model(LOADCASES / "cvt_rear_axle.yaml")
     seat = replace(m, keys=tuple(replace(k, fe_torque="seat") for k in m.keys))
     res = sizing.size(seat, target_fos=1.5, vary="od", k=0.8, confirm_fe=True, mesh="coarse", od_range=(0.016, 0.12))
-    assert res.confirm["fe"] is True       # the 3D re-check ran (a failure of it raises)
+    assert res.confirm["fe"] is True  # the 3D re-check ran (a failure of it raises)
     assert res.confirm["pass"]
-    with pytest.raises(sizing.SizingError, match=r"the 3D FE check failed the closed-form optimum at [\d.]+/[\d.]+ mm "
-                                                 r"fatigue [\d.]+ \(closed form [\d.]+\).*no od up to 120 mm") as e:
+    with pytest.raises(
+        sizing.SizingError,
+        match=r"the 3D FE check failed the closed-form optimum at [\d.]+/[\d.]+ mm "
+        r"fatigue [\d.]+ \(closed form [\d.]+\).*no od up to 120 mm",
+    ) as e:
         sizing.size(m, target_fos=1.5, vary="od", k=0.8, confirm_fe=True, mesh="coarse", od_range=(0.016, 0.12))
-    assert str(e.value).count("no od up to") == 1        # said once, however many FE re-checks led there
+    assert str(e.value).count("no od up to") == 1  # said once, however many FE re-checks led there

@@ -1,4 +1,5 @@
 """`shaftfem sweep` (issue 14): design documents, rows equal to `shaftfem check`, Dask, errors, resume."""
+
 from __future__ import annotations
 
 import json
@@ -10,12 +11,11 @@ import time
 
 import pytest
 import yaml
+from conftest import LOADCASES
+from helpers import run_cli
 
 from shaftfem.io.sweepdoc import design_hash, designs, parse_vary, resolved, set_path
 from shaftfem.studies.sweep import sweep
-
-from conftest import LOADCASES
-from helpers import run_cli
 
 CVT = LOADCASES / "cvt_rear_axle.yaml"
 
@@ -27,7 +27,7 @@ def test_vary_specs_and_key_paths():
         with pytest.raises(ValueError):
             parse_vary(bad)
     doc = resolved(CVT)
-    assert isinstance(doc["shaft"], dict)                     # the shaft file inlined
+    assert isinstance(doc["shaft"], dict)  # the shaft file inlined
     set_path(doc, "od", 33.0)
     assert all(s["od"] == 33.0 for s in doc["shaft"]["segments"])
     set_path(doc, "cases.braking.loads[1].torque", 120.0)
@@ -97,12 +97,29 @@ def test_bad_vary_is_exit_2_and_nothing_written(tmp_path, capsys):
 @pytest.mark.slow
 def test_a_killed_sweep_resumes_with_its_finished_designs(tmp_path):
     """Kill the sweep (SIGKILL, no clean-up) once its first design is cached; the restart takes the
-    finished designs from the cache (their rows unchanged) and runs only the rest."""
+    finished design from the cache (its row unchanged) and runs only the other (two designs: the
+    fewest that show both, each a CVT coarse FE solve)."""
     out = tmp_path / "sw"
-    args = ["sweep", str(CVT), "--vary", "od=32:34:1", "--fe", "--mesh", "coarse", "--workers", "1",
-            "--out", str(out), "--quiet"]
-    proc = subprocess.Popen([sys.executable, "-m", "shaftfem.cli", *args], stdout=subprocess.DEVNULL,
-                            stderr=subprocess.DEVNULL, start_new_session=True)
+    args = [
+        "sweep",
+        str(CVT),
+        "--vary",
+        "od=32:33:1",
+        "--fe",
+        "--mesh",
+        "coarse",
+        "--workers",
+        "1",
+        "--out",
+        str(out),
+        "--quiet",
+    ]
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "shaftfem.cli", *args],
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
+        start_new_session=True,
+    )
     cache = out / "cache"
     t0 = time.time()
     while time.time() - t0 < 300 and not (cache.is_dir() and list(cache.glob("*.json"))):
@@ -110,9 +127,9 @@ def test_a_killed_sweep_resumes_with_its_finished_designs(tmp_path):
     os.killpg(proc.pid, signal.SIGKILL)
     proc.wait()
     done = {p.stem: json.loads(p.read_text()) for p in cache.glob("*.json")}
-    assert 1 <= len(done) < 3 and not (out / "sweep.json").exists()
-    res = sweep(CVT, [parse_vary("od=32:34:1")], fe=True, mesh="coarse", workers=1, out=out)
-    assert res.reused == len(done) and res.computed == 3 - len(done)
+    assert len(done) == 1 and not (out / "sweep.json").exists()
+    res = sweep(CVT, [parse_vary("od=32:33:1")], fe=True, mesh="coarse", workers=1, out=out)
+    assert res.reused == 1 and res.computed == 1
     for r in res.rows:
         if r["hash"] in done:
             assert r == done[r["hash"]]

@@ -1,4 +1,5 @@
-"""The Python API: load a load-case file, check it, write its report.
+"""The Python API: load a load-case file, check it, write its report; size a section, compare
+designs, sweep varied inputs (what the commands of the same names do, without their files).
 
 >>> import shaftfem
 >>> model = shaftfem.load("loadcases/jackshaft.yaml")
@@ -6,16 +7,21 @@
 >>> result.verdict in ("pass", "fail")
 True
 """
+
 from __future__ import annotations
 
 from pathlib import Path
 
 import shaftfem.assess.pipeline as pipeline
-import shaftfem.io.results as results
+import shaftfem.output.results as results
+import shaftfem.studies.compare as compare_study
+import shaftfem.studies.sizing as sizing
+import shaftfem.studies.sweep as sweep_study
 from shaftfem.io.atomic import OutputSet
 from shaftfem.io.loadcase import load_model
-from shaftfem.io.results import Result
+from shaftfem.io.sweepdoc import parse_vary
 from shaftfem.model import Model
+from shaftfem.output.results import Result
 
 
 def load(path) -> Model:
@@ -44,8 +50,9 @@ def load(path) -> Model:
     return load_model(path)
 
 
-def check(model, fe: bool = True, mesh: str = "default", progress=None, on_stage=None,
-          remedies: bool = False) -> Result:
+def check(
+    model, fe: bool = True, mesh: str = "default", progress=None, on_stage=None, remedies: bool = False
+) -> Result:
     """Run every check of a model: statics, closed form, keys, (3D FE), fatigue, verdict.
 
     Parameters
@@ -89,7 +96,7 @@ def check(model, fe: bool = True, mesh: str = "default", progress=None, on_stage
     hook = None if on_stage is None else (lambda name, a: on_stage(name, Result.of(a)))
     result = Result.of(pipeline.run(model, fe=fe, mesh=mesh, progress=progress, on_stage=hook))
     if remedies:
-        import shaftfem.studies.remedy as remedy   # scipy's optimizers only when asked
+        import shaftfem.studies.remedy as remedy  # scipy's optimizers only when asked
 
         result.remedies = remedy.remedies(result, progress=progress)
         result.remedies_status = "computed" if result.verdict == "fail" else "not needed"
@@ -127,9 +134,99 @@ def start_figures(result: Result, *, png: bool = False, folder=None):
     >>> (files["report"].parent / "plots" / "shaft.pdf").is_file()
     True
     """
-    from shaftfem.reporting.early import EarlyFigures   # not matplotlib: the job imports it
+    from shaftfem.reporting.early import EarlyFigures  # not matplotlib: the job imports it
 
     return EarlyFigures(result, png=png, folder=folder)
+
+
+def check_and_report(
+    model,
+    out_dir,
+    *,
+    fe: bool = True,
+    mesh: str = "default",
+    pdf: bool = True,
+    png: bool = False,
+    progress=None,
+    command: str | None = None,
+    on_open=None,
+    remedies: bool = False,
+) -> Result:
+    """:func:`check` and :func:`report` arranged as ``shaftfem check`` runs them: the output folder
+    is locked from the start, the STL is written in a child beside the FE stage, the report's
+    imports warm up beside the meshing, and the figures the FE stage fixes are drawn beside the
+    fatigue stage (:func:`start_figures`); every file is published at the end, all or none.
+
+    Parameters
+    ----------
+    model : Model or str or path-like
+        A validated model, or the path of a load-case file.
+    out_dir : path-like
+        The output folder (results.json, report.pdf, plots/, and with FE the VTU and STL).
+    fe, mesh, progress
+        As :func:`check`.
+    pdf, png
+        As :func:`report` (``pdf=False``: results.json and the fields only, as ``--no-report``).
+    command : str, optional
+        The command line the output set's record names.
+    on_open : callable, optional
+        ``on_open(output_set)`` once the folder is locked (the CLI registers what a signal leaves).
+    remedies : bool
+        As :func:`check`: each failing check's remedies and the all-checks remedy.
+
+    Returns
+    -------
+    Result
+        As :func:`check`; ``files`` lists what was written.
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> r = check_and_report("loadcases/jackshaft.yaml", tempfile.mkdtemp(), fe=False, pdf=False)
+    >>> r.verdict, sorted(r.files)[:1]
+    ('pass', ['results'])
+    """
+    from shaftfem.output.stl import write_stl
+    from shaftfem.reporting.background import Background, stop_all
+    from shaftfem.reporting.early import Warmup
+
+    model = model if isinstance(model, Model) else load(model)
+    say = progress or (lambda msg: None)
+    out = Path(out_dir)
+    with output_set(out, command=command or "shaftfem.check_and_report") as outs:
+        if on_open is not None:
+            on_open(outs)
+        outs.on_abort(stop_all)  # the STL's and the figures' children first
+        # the STL needs only the model: written beside the FE stage's single-threaded parts
+        stl = Background(write_stl, model, outs.path("shaft.stl")) if fe else None
+        # after the fork above: the report's imports and matplotlib's first use beside the meshing,
+        # once the STL is written
+        warm = Warmup(after=stl) if pdf else None
+        early = []  # the figures the FE stage fixes, drawn beside the fatigue stage
+
+        def on_stage(name, partial):
+            if name == "fe" and warm is not None:
+                warm.join()
+                early.append(start_figures(partial, png=png, folder=outs.staging / ".early"))
+
+        result = check(model, fe=fe, mesh=mesh, progress=progress, on_stage=on_stage, remedies=remedies)
+        if pdf:
+            say("report: plots and report.pdf")
+        if stl is not None:
+            result.files["stl"] = out / "shaft.stl"
+        if warm is not None:
+            warm.join()
+        report(
+            result,
+            out,
+            pdf=pdf,
+            png=png,
+            stl=stl is None,
+            early=next(iter(early), None),
+            outputs=outs,
+            wait=[stl] if stl is not None else [],
+        )
+    return result
 
 
 def output_set(out_dir, command: str = "shaftfem.report") -> OutputSet:
@@ -140,8 +237,19 @@ def output_set(out_dir, command: str = "shaftfem.report") -> OutputSet:
     return OutputSet(out_dir, "results.json", legacy=results.REPORT_FILES, command=command)
 
 
-def report(result: Result, out_dir, *, pdf: bool = True, plots: bool = True, fields: bool = True,
-           png: bool = False, stl: bool = True, early=None, outputs: OutputSet | None = None, wait=()) -> dict:
+def report(
+    result: Result,
+    out_dir,
+    *,
+    pdf: bool = True,
+    plots: bool = True,
+    fields: bool = True,
+    png: bool = False,
+    stl: bool = True,
+    early=None,
+    outputs: OutputSet | None = None,
+    wait=(),
+) -> dict:
     """Write a result's files into ``out_dir``, all of them or none.
 
     Every file is written into a staging folder and published with results.json last, which
@@ -194,15 +302,14 @@ def report(result: Result, out_dir, *, pdf: bool = True, plots: bool = True, fie
     ['results']
     """
     # the writers (matplotlib, meshio, trimesh: 0.8 s of imports) only when files are written
-    from shaftfem.io.stl import write_stl
-    from shaftfem.io.vtu import write_vtu
-    from shaftfem.reporting.pdf import write_report
-
     import shaftfem.reporting.background as background
+    from shaftfem.output.stl import write_stl
+    from shaftfem.output.vtu import write_vtu
+    from shaftfem.reporting.pdf import write_report
 
     out = Path(out_dir)
     outs = outputs if outputs is not None else output_set(out).open()
-    outs.on_abort(background.stop_all)      # the report's children, before their staging folder goes
+    outs.on_abort(background.stop_all)  # the report's children, before their staging folder goes
     try:
         result.run = {"id": outs.run_id}
         side, local = [], []
@@ -213,13 +320,12 @@ def report(result: Result, out_dir, *, pdf: bool = True, plots: bool = True, fie
             result.files["vtu"] = out / "stress.vtu"
             if stl:
                 stl_path = outs.path("shaft.stl")
-                local.append(lambda: write_stl(result.model, stl_path))   # gmsh: not in a forked child
+                local.append(lambda: write_stl(result.model, stl_path))  # gmsh: not in a forked child
                 result.files["stl"] = out / "shaft.stl"
         result.files["results"] = out / "results.json"
         if pdf:
             # the VTU in the report's worker process, the STL here, both beside the report's figures
-            write_report(result, outs.staging, plot_files=plots, png=png, side_jobs=side, local_jobs=local,
-                         early=early)
+            write_report(result, outs.staging, plot_files=plots, png=png, side_jobs=side, local_jobs=local, early=early)
             result.files["report"] = out / "report.pdf"
         else:
             for job in side + local:
@@ -234,3 +340,94 @@ def report(result: Result, out_dir, *, pdf: bool = True, plots: bool = True, fie
         if outs.state != "committed":
             outs.abort()
     return dict(result.files)
+
+
+def _model(model) -> Model:
+    return model if isinstance(model, Model) else load(model)
+
+
+def size(model, target_fos=None, **kw) -> sizing.SizingResult:
+    """The lightest uniform tube that meets the safety factors (``shaftfem size``).
+
+    Parameters
+    ----------
+    model : Model or str or path-like
+        A validated model, or the path of a load-case file.
+    target_fos : float or dict, optional
+        One FOS for every check, {check: FOS}, or None (the file's ``required_fos``).
+    **kw
+        As :func:`shaftfem.studies.sizing.size`: ``vary`` ("od", "id", "both"), ``k`` (id/od),
+        ``checks``, ``criterion``, ``catalogue``, ``confirm_fe``, ``mesh`` ...
+
+    Returns
+    -------
+    SizingResult
+        ``od``, ``id`` (m), ``fos`` per check, ``mass`` (kg), what limits it.
+
+    Examples
+    --------
+    The manual axle's 35 mm tube with the largest bore that keeps a static FOS of 1.5:
+
+    >>> r = size("loadcases/manual_rear_axle.yaml", target_fos=1.5, vary="id", checks=("static",))
+    >>> round(r.od * 1e3, 1), 27.5 < r.id * 1e3 < 28.0, r.fos["static"] >= 1.5
+    (35.0, True, True)
+    """
+    return sizing.size(_model(model), target_fos=target_fos, **kw)
+
+
+def compare(paths, fe: bool = False, mesh: str = "default", progress=None) -> dict:
+    """Designs side by side (``shaftfem compare``): each file through :func:`check`.
+
+    Parameters
+    ----------
+    paths : list of str or path-like
+        Two or more load-case files.
+    fe, mesh, progress
+        As :func:`check` (the closed form alone by default, as the command).
+
+    Returns
+    -------
+    dict
+        The comparison record the command writes as compare.json: ``designs`` (one summary each,
+        in order) and ``answer`` (which is lighter, which is stronger, by how much).
+
+    Examples
+    --------
+    >>> c = compare(["loadcases/manual_rear_axle.yaml", "loadcases/cvt_rear_axle.yaml"])
+    >>> [d["verdict"] for d in c["designs"]]
+    ['fail', 'fail']
+    """
+    paths = [Path(p) for p in paths]
+    record, _ = compare_study.compare(paths, [load(p) for p in paths], fe=fe, mesh=mesh, progress=progress)
+    return record
+
+
+def sweep(path, vary, fe: bool = False, mesh: str = "default", **kw) -> sweep_study.SweepResult:
+    """Every combination of varied inputs (``shaftfem sweep``), one check each.
+
+    Parameters
+    ----------
+    path : str or path-like
+        The load-case file the designs vary.
+    vary : list of str
+        ``--vary`` specs: ``"od=30:34:2"`` (start:stop:step, mm) or ``"od=30,32"``, a key path of the
+        file for any other input.
+    fe, mesh
+        As :func:`check`.
+    **kw
+        As :func:`shaftfem.studies.sweep.sweep`: ``workers``, ``out`` (its cache folder) ...
+
+    Returns
+    -------
+    SweepResult
+        ``rows`` (one per design, in the order of the product) and how many came from the cache.
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> with tempfile.TemporaryDirectory() as tmp:
+    ...     res = sweep("loadcases/cvt_rear_axle.yaml", ["od=32,34"], workers=1, out=tmp)
+    >>> [r["values"] for r in res.rows]
+    [{'od': 32.0}, {'od': 34.0}]
+    """
+    return sweep_study.sweep(Path(path), [parse_vary(v) for v in vary], fe=fe, mesh=mesh, **kw)

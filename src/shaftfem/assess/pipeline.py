@@ -1,27 +1,32 @@
 """Runs the stages in order and keeps their typed outputs together; no stage logic lives here."""
+
 from __future__ import annotations
 
 import math
 import time
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
-import shaftfem.assess.fatigue as fatigue_stage
 import shaftfem.assess.din743 as din743_stage
 import shaftfem.assess.duty as duty_stage
+import shaftfem.assess.fatigue as fatigue_stage
 import shaftfem.beam.dynamics as dynamics_stage
 import shaftfem.fe.memory as fe_memory
 import shaftfem.fe.mesh as fe_mesh
 import shaftfem.fe.system as fe_system
-from shaftfem.fe.convergence import ConvergenceStudy, Level, study
 from shaftfem.assess.basis import StrengthBasis, strength_basis
 from shaftfem.assess.keys import check_keys
 from shaftfem.assess.static import StaticCheck, static_checks
 from shaftfem.assess.verdict import Check, checks, verdict
 from shaftfem.beam.statics import Statics, solve_statics
 from shaftfem.beam.stresses import ClosedForm, closed_form
+from shaftfem.fe.convergence import ConvergenceStudy, Level, study
 from shaftfem.fe.crosscheck import fe_case_results
 from shaftfem.loads.acceleration import RacingLife, life_hours
 from shaftfem.model import Model
+
+if TYPE_CHECKING:
+    from shaftfem.fe.field import FEField
 
 
 @dataclass
@@ -32,17 +37,17 @@ class Assessment:
     statics: Statics
     closed: ClosedForm
     keys: dict
-    fe_field: object | None = None
+    fe_field: FEField | None = None
     fe_cases: dict | None = None
-    fatigue: object | None = None
-    dynamics: object | None = None
-    static: tuple[StaticCheck, ...] = ()   # every static check; the smallest FOS governs
+    fatigue: fatigue_stage.FatigueResult | None = None
+    dynamics: dynamics_stage.DynamicsCheck | None = None
+    static: tuple[StaticCheck, ...] = ()  # every static check; the smallest FOS governs
     checks: tuple[Check, ...] = ()
     racing_life: RacingLife | None = None  # the fatigue life in hours of racing (a vehicle section)
-    duty: object | None = None             # assess.duty.DutyResult: damage and life of the duty block
+    duty: duty_stage.DutyResult | None = None  # damage and life of the duty block
     convergence: ConvergenceStudy | None = None  # with mesh "converged": the peaks per level, extrapolated
-    din743: object | None = None           # assess.din743.Din743Result: DIN 743 beside Shigley (fatigue.standards)
-    basis: StrengthBasis | None = None     # the materials' strength basis; the checks on the minimum
+    din743: din743_stage.Din743Result | None = None  # DIN 743 beside Shigley (fatigue.standards)
+    basis: StrengthBasis | None = None  # the materials' strength basis; the checks on the minimum
     timings: dict = field(default_factory=dict)
     warnings: list = field(default_factory=list)
 
@@ -75,17 +80,17 @@ def _timed(timings: dict, name: str, fn, *args, **kw):
     return out
 
 
-STAGES = ("fe",)   # the stages ``on_stage`` of :func:`run` is called after
-
-
-def run(model: Model, fe: bool = True, mesh: str = "default", progress=None, on_stage=None) -> Assessment:
+def run(
+    model: Model, fe: bool = True, mesh: str = "default", progress=None, on_stage=None, dynamics: bool = True
+) -> Assessment:
     """Statics -> closed form -> keys -> dynamics -> (FE) -> fatigue -> verdict.
 
     ``progress`` takes a one-line message. ``on_stage(name, assessment)`` is called with the
-    assessment so far once a stage of :data:`STAGES` is done: "fe" when the FE has run (statics,
+    assessment so far once a stage is done (one: "fe", when the FE has run: statics,
     closed form, keys, dynamics, ``fe_field`` and ``fe_cases`` are final; fatigue has not run),
     so that work on them can start beside the rest (the CLI draws the FE figures there). A stage
-    that fails raises; nothing is skipped silently.
+    that fails raises; nothing is skipped silently. ``dynamics=False`` leaves out the critical
+    speeds and bearing slopes (and their checks): :func:`closed_form_checks` needs neither.
     """
     say = progress or (lambda msg: None)
     hook = on_stage or (lambda name, a: None)
@@ -94,7 +99,8 @@ def run(model: Model, fe: bool = True, mesh: str = "default", progress=None, on_
     cf = _timed(tm, "closed_form", closed_form, model, st)
     keys = _timed(tm, "keys", check_keys, model)
     a = Assessment(model, st, cf, keys, timings=tm)
-    a.dynamics = _timed(tm, "dynamics", dynamics_stage.check, model, st)
+    if dynamics:
+        a.dynamics = _timed(tm, "dynamics", dynamics_stage.check, model, st)
     fat = None
     if fe and mesh == "converged":
         a.fe_field, a.fe_cases, fat, a.convergence = _run_converged(model, st, say, tm)
@@ -126,9 +132,17 @@ def _racing_life(model: Model, fatigue) -> RacingLife | None:
     return life_hours(fatigue.life_cycles, model.vehicle, model.drivetrain, rotating=rotating)
 
 
-CROSS_CHECK_WARN = 0.01   # FE against the closed form at a plain station: the target is 0.5 %
-WARN_WORDS = ("do not apply", "not apply", "extrapolat", "outside", "not converged", "clamped",  # noqa: E501
-              "strength basis", "instead of the direct solver")
+CROSS_CHECK_WARN = 0.01  # FE against the closed form at a plain station: the target is 0.5 %
+WARN_WORDS = (
+    "do not apply",
+    "not apply",
+    "extrapolat",
+    "outside",
+    "not converged",
+    "clamped",  # noqa: E501
+    "strength basis",
+    "instead of the direct solver",
+)
 
 
 def _warnings(a: Assessment) -> list[str]:
@@ -141,9 +155,11 @@ def _warnings(a: Assessment) -> list[str]:
     for case, fc in (a.fe_cases or {}).items():
         for k in fc.cross_check:
             if k.rel_error_with_shear is not None and abs(k.rel_error_with_shear) > CROSS_CHECK_WARN:
-                notes.append(f"cross-check outside 1 %: case {case}, x = {k.x * 1e3:.1f} mm, FE "
-                             f"{k.rel_error_with_shear:+.2%} against the closed form with shear "
-                             f"({k.distance_d:.1f} diameters from the nearest disturbance)")
+                notes.append(
+                    f"cross-check outside 1 %: case {case}, x = {k.x * 1e3:.1f} mm, FE "
+                    f"{k.rel_error_with_shear:+.2%} against the closed form with shear "
+                    f"({k.distance_d:.1f} diameters from the nearest disturbance)"
+                )
     notes += _convergence_notes(a.convergence)
     if a.basis is not None and a.basis.warning:
         notes.append(a.basis.warning)
@@ -162,13 +178,17 @@ def _convergence_notes(c: ConvergenceStudy | None) -> list[str]:
     for ks, per in c.peaks.items():
         bad = {case: r for case, r in per.items() if r.trend in ("oscillating", "diverging")}
         for case, r in bad.items():
-            out.append(f"mesh convergence: keyseat {ks}, case {case}: peak not converged, "
-                       f"{r.trend} ({', '.join(f'{v / 1e6:.1f}' for v in r.values)} MPa over the levels; "
-                       f"band +/-{r.rel_error:.1%})")
+            out.append(
+                f"mesh convergence: keyseat {ks}, case {case}: peak not converged, "
+                f"{r.trend} ({', '.join(f'{v / 1e6:.1f}' for v in r.values)} MPa over the levels; "
+                f"band +/-{r.rel_error:.1%})"
+            )
     r = c.fatigue_fos
     if r is not None and r.trend in ("oscillating", "diverging"):
-        out.append(f"mesh convergence: FE fatigue FOS not converged, {r.trend} "
-                   f"({', '.join(f'{v:.3g}' for v in r.values)} over the levels)")
+        out.append(
+            f"mesh convergence: FE fatigue FOS not converged, {r.trend} "
+            f"({', '.join(f'{v:.3g}' for v in r.values)} over the levels)"
+        )
     return out
 
 
@@ -181,8 +201,8 @@ def _run_fe(model: Model, mesh: str, say, tm: dict):
     return field_
 
 
-CONVERGENCE_LEVELS = 3          # meshes of a converged check: the default one, then refined twice
-CONVERGENCE_RATIO = 2 ** 0.5    # fillet sizes shrink by this per level (the fillet elements double)
+CONVERGENCE_LEVELS = 3  # meshes of a converged check: the default one, then refined twice
+CONVERGENCE_RATIO = 2**0.5  # fillet sizes shrink by this per level (the fillet elements double)
 
 
 def _run_converged(model: Model, st, say, tm: dict):
@@ -197,10 +217,14 @@ def _run_converged(model: Model, st, say, tm: dict):
     keys = ["default"] + [fe_memory.refine_key(CONVERGENCE_RATIO**k) for k in range(1, CONVERGENCE_LEVELS)]
     for k in range(CONVERGENCE_LEVELS):
         say(f"mesh convergence: level {k + 1} of {CONVERGENCE_LEVELS}")
-        field_ = fe_cases = fat = None      # the last level's are the check's: free the others' first
+        field_ = fe_cases = fat = None  # the last level's are the check's: free the others' first
         t = time.perf_counter()
-        field_ = fe_system.run(model, mesh="default" if k == 0 else presets[k], progress=say,
-                               plan=fe_memory.Plan("converged", tuple(keys[k:])))
+        field_ = fe_system.run(
+            model,
+            mesh="default" if k == 0 else presets[k],
+            progress=say,
+            plan=fe_memory.Plan("converged", tuple(keys[k:])),
+        )
         t1 = time.perf_counter()
         fe_cases = fe_case_results(model, st, field_)
         t2 = time.perf_counter()
@@ -209,11 +233,22 @@ def _run_converged(model: Model, st, say, tm: dict):
             spent[key] += v
         i = field_.info
         presets = presets or fe_mesh.refinement_levels(i, CONVERGENCE_LEVELS, CONVERGENCE_RATIO)
-        levels.append(Level(presets[k].refine, i["fillet_h_over_r"] / presets[k].refine,
-                            i["end_fillet_h_over_r"] / presets[k].refine, i["elements"], i["dofs"],
-                            round(time.perf_counter() - t, 3)))
-        peaks.append({ks: {c: fc.features[ks].max_von_mises for c, fc in fe_cases.items()}
-                      for ks in next(iter(fe_cases.values())).features})
+        levels.append(
+            Level(
+                presets[k].refine,
+                i["fillet_h_over_r"] / presets[k].refine,
+                i["end_fillet_h_over_r"] / presets[k].refine,
+                i["elements"],
+                i["dofs"],
+                round(time.perf_counter() - t, 3),
+            )
+        )
+        peaks.append(
+            {
+                ks: {c: fc.features[ks].max_von_mises for c, fc in fe_cases.items()}
+                for ks in next(iter(fe_cases.values())).features
+            }
+        )
         fos.append(fat.fe.min_fos if fat.fe is not None else None)
     # the stages' parts are the finest level's; fe_total, post-processing and fatigue sum every level
     for key, v in (field_.info.get("timings") or {}).items():
@@ -228,7 +263,7 @@ def closed_form_checks(model: Model) -> dict:
     """Closed-form safety factors of a model (no FE): static, fatigue, key (min over groups). Static
     and fatigue are the verdict's: with DIN 743 first in ``fatigue.standards``, its S_F and S_D (and
     the Shigley FOS where a DIN row is not valid) count too."""
-    a = run(model, fe=False)
+    a = run(model, fe=False, dynamics=False)
     key = min((k.fos for k in a.keys.values()), default=float("inf"))
     fat = min((c.fos for c in a.checks if c.name.startswith("fatigue")), default=a.fatigue.fos)
     static = min([a.static_fos] + [c.fos for c in a.checks if c.name.startswith("static (")])

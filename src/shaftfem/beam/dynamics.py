@@ -16,6 +16,7 @@ designs of that type (a deep-groove ball bearing takes 0.001 to 0.003 rad with i
 clearance); a bearing whose catalogue states less takes ``slope_limit``. A support without a
 type is taken as a deep-groove ball bearing, the type of a kart axle's pillow blocks.
 """
+
 from __future__ import annotations
 
 import math
@@ -26,34 +27,7 @@ import scipy.linalg as sla
 
 from shaftfem.model import Material, Shaft
 from shaftfem.model.vehicle import mounted_masses
-
-# Shigley 9th ed. Table 7-2, typical maximum ranges for slopes at bearings (rad), by the table's names
-BEARING_SLOPE_LIMITS = {
-    "tapered roller": (0.0005, 0.0012),
-    "cylindrical roller": (0.0008, 0.0012),
-    "deep-groove ball": (0.001, 0.003),
-    "spherical ball": (0.026, 0.052),
-    "self-aligning ball": (0.026, 0.052),
-}
-DEFAULT_BEARING = "deep-groove ball"
-
-
-def _spelling(name: str) -> str:
-    return " ".join(str(name).lower().replace("-", " ").replace("_", " ").split())
-
-
-_BEARING_NAMES = {_spelling(k): k for k in BEARING_SLOPE_LIMITS} | {"self align ball": "self-aligning ball"}
-
-
-def bearing_type(name) -> str | None:
-    """The Table 7-2 name of a bearing type as a user may spell it (case, hyphens and underscores
-    free), or None for a type the table does not list.
-
-    >>> bearing_type("Deep-Groove-Ball"), bearing_type("self_aligning ball"), bearing_type("skate")
-    ('deep-groove ball', 'self-aligning ball', None)
-    """
-    return _BEARING_NAMES.get(_spelling(name)) if isinstance(name, str) else None
-
+from shaftfem.strength.bearings import BEARING_SLOPE_LIMITS, DEFAULT_BEARING, bearing_type
 
 TOL = 1e-9
 
@@ -77,8 +51,9 @@ class CriticalSpeeds:
 
 def _nodes(shaft: Shaft, points, n_elements: int) -> np.ndarray:
     L = shaft.length
-    xs = np.concatenate([[0.0, L], [s.x0 for s in shaft.segments], np.asarray(points, float),
-                         np.linspace(0.0, L, n_elements + 1)])
+    xs = np.concatenate(
+        [[0.0, L], [s.x0 for s in shaft.segments], np.asarray(points, float), np.linspace(0.0, L, n_elements + 1)]
+    )
     xs = np.unique(np.round(xs, 12))
     return xs[np.concatenate([[True], np.diff(xs) > TOL])]
 
@@ -91,16 +66,22 @@ def beam_matrices(shaft: Shaft, material: Material, nodes: np.ndarray):
     EI = material.E * np.array([s.I for s in segs])
     rA = material.density * np.array([s.area for s in segs])
     one = np.ones_like(h)
-    ke = (EI / h**3)[:, None, None] * np.array([
-        [12 * one, 6 * h, -12 * one, 6 * h],
-        [6 * h, 4 * h**2, -6 * h, 2 * h**2],
-        [-12 * one, -6 * h, 12 * one, -6 * h],
-        [6 * h, 2 * h**2, -6 * h, 4 * h**2]]).transpose(2, 0, 1)
-    me = (rA * h / 420)[:, None, None] * np.array([
-        [156 * one, 22 * h, 54 * one, -13 * h],
-        [22 * h, 4 * h**2, 13 * h, -3 * h**2],
-        [54 * one, 13 * h, 156 * one, -22 * h],
-        [-13 * h, -3 * h**2, -22 * h, 4 * h**2]]).transpose(2, 0, 1)
+    ke = (EI / h**3)[:, None, None] * np.array(
+        [
+            [12 * one, 6 * h, -12 * one, 6 * h],
+            [6 * h, 4 * h**2, -6 * h, 2 * h**2],
+            [-12 * one, -6 * h, 12 * one, -6 * h],
+            [6 * h, 2 * h**2, -6 * h, 4 * h**2],
+        ]
+    ).transpose(2, 0, 1)
+    me = (rA * h / 420)[:, None, None] * np.array(
+        [
+            [156 * one, 22 * h, 54 * one, -13 * h],
+            [22 * h, 4 * h**2, 13 * h, -3 * h**2],
+            [54 * one, 13 * h, 156 * one, -22 * h],
+            [-13 * h, -3 * h**2, -22 * h, 4 * h**2],
+        ]
+    ).transpose(2, 0, 1)
     n = 2 * len(nodes)
     K = np.zeros((n, n))
     M = np.zeros((n, n))
@@ -123,8 +104,9 @@ def _system(shaft, material, support_x, masses, n_elements):
     return nodes, K, M, free
 
 
-def critical_speeds(shaft: Shaft, material: Material, support_x, masses=(), n_modes: int = 3,
-                    n_elements: int = 120) -> CriticalSpeeds:
+def critical_speeds(
+    shaft: Shaft, material: Material, support_x, masses=(), n_modes: int = 3, n_elements: int = 120
+) -> CriticalSpeeds:
     """Bending critical speeds (rad/s) of the shaft on simple supports at ``support_x`` (m).
 
     ``masses``: [(name, x m, mass kg)] mounted as point masses (their rotary inertia neglected).
@@ -143,8 +125,9 @@ def critical_speeds(shaft: Shaft, material: Material, support_x, masses=(), n_mo
     return CriticalSpeeds(1.0 / np.sqrt(mu), nodes, shapes)
 
 
-def rayleigh_speed(shaft: Shaft, material: Material, support_x, masses=(), g: float = 9.80665,
-                   n_elements: int = 120) -> float:
+def rayleigh_speed(
+    shaft: Shaft, material: Material, support_x, masses=(), g: float = 9.80665, n_elements: int = 120
+) -> float:
     """Rayleigh's first critical speed (rad/s) from the static deflection under gravity.
 
     ω² = (Fᵀy)/(yᵀ·M·y) with F the weights (shaft and mounted masses, consistent) and y = K⁻¹F:
@@ -169,6 +152,8 @@ def slope_limit(btype: str | None, given: float | None) -> tuple[float, str]:
     if given is not None:
         return given, "given"
     t = bearing_type(btype or DEFAULT_BEARING)
+    if t is None:
+        raise ValueError(f"bearing type {btype!r} is not in Shigley's Table 7-2 ({', '.join(BEARING_SLOPE_LIMITS)})")
     lo, hi = BEARING_SLOPE_LIMITS[t]
     return hi, f"Shigley 9th ed. Table 7-2, {t} {lo:g}-{hi:g} rad (the upper end)"
 
@@ -179,7 +164,9 @@ def support_limits(model) -> dict:
     d = model.drivetrain
     out = {}
     for s in model.supports:
-        given = s.slope_limit if s.slope_limit is not None else (d.bearing_slope_limit if d and s.type is None else None)
+        given = (
+            s.slope_limit if s.slope_limit is not None else (d.bearing_slope_limit if d and s.type is None else None)
+        )
         btype = s.type or (d.bearing_type if d else None)
         lim, src = slope_limit(btype, given)
         if s.type is None and (d is None or d.bearing_type is None) and given is None:
@@ -203,11 +190,11 @@ class DynamicsCheck:
     margin_required: float
     masses: list
     slopes: dict
-    slope_limit: float                  # of the support that governs the slope check
+    slope_limit: float  # of the support that governs the slope check
     slope_limit_source: str
     modes: CriticalSpeeds | None = None
     notes: list = field(default_factory=list)
-    limits: dict = field(default_factory=dict)   # support -> (limit rad, source)
+    limits: dict = field(default_factory=dict)  # support -> (limit rad, source)
 
     @property
     def margin(self) -> float | None:
@@ -269,8 +256,19 @@ def check(model, statics, masses=None, max_operating: float | None = None) -> Dy
     slopes = bearing_slopes(model, statics)
     if not masses:
         notes.append("no mounted masses: the shaft alone")
-    out = DynamicsCheck(cs.first, ray, max_operating, d.critical_speed_margin if d else 2.0, list(masses),
-                        slopes, 0.0, "", cs, notes, limits)
+    out = DynamicsCheck(
+        cs.first,
+        ray,
+        max_operating,
+        d.critical_speed_margin if d else 2.0,
+        list(masses),
+        slopes,
+        0.0,
+        "",
+        cs,
+        notes,
+        limits,
+    )
     gov = out.slope_ratio[2] or model.supports[0].name
     out.slope_limit, out.slope_limit_source = limits[gov]
     return out

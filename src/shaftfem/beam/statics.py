@@ -15,6 +15,7 @@ Sign conventions (internal forces act on the part left of the cut, from the part
   T  = −Σ_left Ti,  N = −Σ_left Fxi (tension > 0)
 so that σx(y, z) = −Mz·y/I + My·z/I + N/A.
 """
+
 from __future__ import annotations
 
 import math
@@ -32,13 +33,13 @@ N_STATIONS = 200  # uniform intervals of the output diagrams (plus every load, s
 class SectionLoads:
     """Internal forces at a section, SI units (N, N·m); arrays for many sections at once."""
 
-    x: float
-    Vy: float
-    Vz: float
-    Mz: float
-    My: float
-    T: float
-    Fx: float
+    x: float | np.ndarray
+    Vy: float | np.ndarray
+    Vz: float | np.ndarray
+    Mz: float | np.ndarray
+    My: float | np.ndarray
+    T: float | np.ndarray
+    Fx: float | np.ndarray
 
     def row(self, i: int) -> "SectionLoads":
         """The loads of section ``i`` of an array result, as floats (as ``at`` gives one section).
@@ -166,8 +167,8 @@ def _beam_nodes(shaft: Shaft, points: list[float], n_grid: int = 0) -> np.ndarra
     reproduce, so no further nodes are needed (and fewer keep the beam matrix well conditioned).
     """
     L = shaft.length
-    xs = [0.0, L, *[s.x0 for s in shaft.segments], *points, *np.linspace(0, L, n_grid + 1)]
-    xs = np.unique(np.round(np.asarray(xs, float), 12))
+    given = [0.0, L, *[s.x0 for s in shaft.segments], *points, *np.linspace(0, L, n_grid + 1)]
+    xs = np.unique(np.round(np.asarray(given, float), 12))
     keep = np.concatenate([[True], np.diff(xs) > TOL])
     return xs[keep]
 
@@ -182,10 +183,18 @@ def _hermite_stiffness(nodes: np.ndarray, EI: np.ndarray):
     n = len(nodes)
     K = np.zeros((2 * n, 2 * n))
     for e, (h, ei) in enumerate(zip(np.diff(nodes), EI)):
-        k = ei / h**3 * np.array([[12, 6 * h, -12, 6 * h],
-                                  [6 * h, 4 * h * h, -6 * h, 2 * h * h],
-                                  [-12, -6 * h, 12, -6 * h],
-                                  [6 * h, 2 * h * h, -6 * h, 4 * h * h]])
+        k = (
+            ei
+            / h**3
+            * np.array(
+                [
+                    [12, 6 * h, -12, 6 * h],
+                    [6 * h, 4 * h * h, -6 * h, 2 * h * h],
+                    [-12, -6 * h, 12, -6 * h],
+                    [6 * h, 2 * h * h, -6 * h, 4 * h * h],
+                ]
+            )
+        )
         d = slice(2 * e, 2 * e + 4)
         K[d, d] += k
     return K
@@ -249,7 +258,7 @@ def _hermite_interp(nodes, w, th, x):
     h = nodes[e + 1] - nodes[e]
     s = (x - nodes[e]) / h
     N1, N2 = 1 - 3 * s**2 + 2 * s**3, h * (s - 2 * s**2 + s**3)
-    N3, N4 = 3 * s**2 - 2 * s**3, h * (-s**2 + s**3)
+    N3, N4 = 3 * s**2 - 2 * s**3, h * (-(s**2) + s**3)
     d = N1 * w[e] + N2 * th[e] + N3 * w[e + 1] + N4 * th[e + 1]
     dN1, dN2 = (-6 * s + 6 * s**2) / h, 1 - 4 * s + 3 * s**2
     dN3, dN4 = (6 * s - 6 * s**2) / h, -2 * s + 3 * s**2
@@ -294,8 +303,23 @@ def solve_case(model: Model, case: Case, beam: BeamSolver) -> CaseStatics:
     def arr(attr):
         return np.array([getattr(s, attr) for s in secs])
 
-    return CaseStatics(case.name, reactions, forces, xs, sides, arr("Vy"), arr("Vz"),
-                       arr("Mz"), arr("My"), arr("T"), arr("Fx"), dy, dz, sy, sz)
+    return CaseStatics(
+        case.name,
+        reactions,
+        forces,
+        xs,
+        sides,
+        arr("Vy"),
+        arr("Vz"),
+        arr("Mz"),
+        arr("My"),
+        arr("T"),
+        arr("Fx"),
+        dy,
+        dz,
+        sy,
+        sz,
+    )
 
 
 def solve_statics(model: Model) -> Statics:

@@ -5,6 +5,7 @@ The FE stage solves one right-hand side per (load, component) with a unit value
 angle of a rotating shaft, is then a linear combination of these fields, which is what
 the fatigue stage needs. Stress components are ordered xx, yy, zz, xy, yz, xz (Pa).
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass, field
@@ -23,8 +24,7 @@ def _load_values(load) -> dict[str, float]:
 def von_mises(s: np.ndarray) -> np.ndarray:
     """Von Mises stress of (..., 6) tensors in Voigt order xx, yy, zz, xy, yz, xz."""
     xx, yy, zz, xy, yz, xz = np.moveaxis(s, -1, 0)
-    return np.sqrt(0.5 * ((xx - yy) ** 2 + (yy - zz) ** 2 + (zz - xx) ** 2)
-                   + 3.0 * (xy**2 + yz**2 + xz**2))
+    return np.sqrt(0.5 * ((xx - yy) ** 2 + (yy - zz) ** 2 + (zz - xx) ** 2) + 3.0 * (xy**2 + yz**2 + xz**2))
 
 
 def von_mises_coordinates(s: np.ndarray) -> np.ndarray:
@@ -107,24 +107,33 @@ def largest_principal(s: np.ndarray) -> tuple[int, float]:
 def principal(s: np.ndarray) -> np.ndarray:
     """Principal stresses (..., 3), descending, of (..., 6) Voigt tensors."""
     xx, yy, zz, xy, yz, xz = np.moveaxis(s, -1, 0)
-    t = np.stack([np.stack([xx, xy, xz], -1),
-                  np.stack([xy, yy, yz], -1),
-                  np.stack([xz, yz, zz], -1)], -2)
+    t = np.stack([np.stack([xx, xy, xz], -1), np.stack([xy, yy, yz], -1), np.stack([xz, yz, zz], -1)], -2)
     return np.linalg.eigvalsh(t)[..., ::-1]
 
 
-def _unit(store: dict, name: str, comp: str, value: float, rows=None):
-    """value × the unit field of (name, comp) (its ``rows`` only, if given); a negative torque of a
-    keyed hub takes its own field (name, "T-"), the unit torque of −1 N·m through the other flank
-    (fe.flank)."""
+def unit_column(store: dict, name: str, comp: str, value: float) -> tuple[tuple[str, str], float]:
+    """The unit load (its key in ``store``) and the factor on it that make ``value`` of (name, comp):
+    a negative torque of a keyed hub takes its own unit load (name, "T-"), −1 N·m through the other
+    flank (fe.flank), with the factor −value; every other load (name, comp) × value.
+
+    >>> unit_column({("hub", "T"): 0, ("hub", "T-"): 0}, "hub", "T", -20.0)
+    (('hub', 'T-'), 20.0)
+    >>> unit_column({("hub", "T"): 0}, "hub", "T", -20.0)
+    (('hub', 'T'), -20.0)
+    """
     if comp == "T" and value < 0 and (name, "T-") in store:
-        value, comp = -value, "T-"
-    u = store[(name, comp)]
-    return value * (u if rows is None else u[rows])
+        return (name, "T-"), -value
+    return (name, comp), value
 
 
-def combine(store: dict, case: Case, rotate: float = 0.0, parts: tuple[str, ...] = COMPONENTS,
-            rows=None) -> np.ndarray:
+def _unit(store: dict, name: str, comp: str, value: float, rows=None):
+    """value × the unit field of (name, comp) (its ``rows`` only, if given; :func:`unit_column`)."""
+    key, factor = unit_column(store, name, comp, value)
+    u = store[key]
+    return factor * (u if rows is None else u[rows])
+
+
+def combine(store: dict, case: Case, rotate: float = 0.0, parts: tuple[str, ...] = COMPONENTS, rows=None) -> np.ndarray:
     """Σ value·unit field over the case's loads (``store``: (load name, component) -> array).
 
     ``rotate`` (rad) turns every transverse force about +x by that angle, which is
@@ -172,8 +181,7 @@ class FEField:
     cells: np.ndarray | None = None
     regions: dict = field(default_factory=dict)
 
-    def stress(self, case: Case, rotate: float = 0.0, parts: tuple[str, ...] = COMPONENTS,
-               nodes=None) -> np.ndarray:
+    def stress(self, case: Case, rotate: float = 0.0, parts: tuple[str, ...] = COMPONENTS, nodes=None) -> np.ndarray:
         """(n, 6) nodal stress of a case, Pa (at ``nodes`` only, if given: (len(nodes), 6))."""
         return combine(self.unit_stress, case, rotate, parts, rows=nodes)
 
@@ -189,9 +197,7 @@ class FEField:
             for comp in COMPONENTS:
                 if v[comp] == 0.0:
                     continue
-                unit = {k: np.asarray(r) for k, r in self.unit_reaction[(load.name, comp)].items()}
-                if comp == "T" and v[comp] < 0 and (load.name, "T-") in self.unit_reaction:
-                    unit = {k: -np.asarray(r) for k, r in self.unit_reaction[(load.name, "T-")].items()}
-                for sup, r in unit.items():
-                    out[sup] = out.get(sup, 0.0) + v[comp] * r
+                key, factor = unit_column(self.unit_reaction, load.name, comp, v[comp])
+                for sup, r in self.unit_reaction[key].items():
+                    out[sup] = out.get(sup, 0.0) + factor * np.asarray(r)
         return out

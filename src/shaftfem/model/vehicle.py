@@ -3,6 +3,7 @@
 Plain data with the derived quantities a designer writes by hand (axle load, overall ratio,
 pitch radius); the loads they generate are :mod:`shaftfem.loads.vehicle`'s.
 """
+
 from __future__ import annotations
 
 import math
@@ -18,11 +19,18 @@ LOAD_PATH = ("chain_pull", "tyre_forces", "caliper", "lateral")
 
 # the paper's rolling resistance a_r = Cr·g = a0 + a2·v² (eqs. 18-20, b = 20 psi; v in km/h):
 # shaftfem.loads.acceleration derives the numbers
-ROLLING_A0 = 0.562    # m/s²
+ROLLING_A0 = 0.562  # m/s²
 ROLLING_A2 = 6.75e-6  # m/s² per (km/h)²
 DEFAULT_G = 9.80665  # m/s², standard gravity (the paper uses 9.8: say so in the file)
 DEFAULT_HUB_WIDTH = 0.040  # m
 DEFAULT_SEAT_WIDTH = 0.030  # m (the load-case default seat width)
+
+
+def _given(value: float | None, key: str) -> float:
+    """``value``, which the reader requires for the loads that use it (ValueError names ``key``)."""
+    if value is None:
+        raise ValueError(f"{key} is required for this load")
+    return value
 
 
 @dataclass(frozen=True)
@@ -59,7 +67,6 @@ class Vehicle:
     acceleration_note: str = ""
     brake_deceleration: float | None = None  # m/s²
     brake_torque: float | None = None  # N·m (None: m·d·rg)
-    brake_from_speed: float | None = None  # m/s
     hubs: dict | None = None  # {"left": x, "right": x}
     hub_width: float = DEFAULT_HUB_WIDTH
     wheel_mass: float = 0.0
@@ -71,15 +78,21 @@ class Vehicle:
 
     def rear_axle_load(self, a: float) -> float:
         """Dynamic rear-axle load (both wheels), N: m·g·wr + m·a·hcg/Lwb."""
-        m = self.mass
-        return m * self.g * self.rear_weight_fraction + m * a * self.cg_height / self.wheelbase
+        m = _given(self.mass, "vehicle.mass")
+        wr = _given(self.rear_weight_fraction, "vehicle.rear_weight_fraction")
+        hcg, lwb = _given(self.cg_height, "vehicle.cg_height"), _given(self.wheelbase, "vehicle.wheelbase")
+        return m * self.g * wr + m * a * hcg / lwb
 
     @property
     def braking_torque(self) -> float:
         """Tb, N·m: given, or m·d·rg (all braking on the rear axle)."""
         if self.brake_torque is not None:
             return self.brake_torque
-        return self.mass * self.brake_deceleration * self.wheel_radius
+        return (
+            _given(self.mass, "vehicle.mass")
+            * _given(self.brake_deceleration, "vehicle.brake_deceleration")
+            * _given(self.wheel_radius, "vehicle.wheel_radius")
+        )
 
 
 @dataclass(frozen=True)
@@ -152,11 +165,11 @@ class Drivetrain:
     def to_shaft(self, sel: float) -> float:
         """Overall ratio engine -> this shaft for a gear or CVT ratio ``sel``."""
         r = self.primary_reduction * sel
-        return r * self.sprocket_ratio if self.shaft == "rear-axle" else r
+        return r * _given(self.sprocket_ratio, "drivetrain.sprocket_ratio") if self.shaft == "rear-axle" else r
 
     def drive_torque(self, sel: float) -> float:
         """Engine maximum torque at this shaft, N·m: Te·Pr·sel(·Sr)·η."""
-        return self.engine.max_torque * self.to_shaft(sel) * self.efficiency
+        return _given(self.engine.max_torque, "drivetrain.engine.max_torque") * self.to_shaft(sel) * self.efficiency
 
     def sprocket_teeth(self) -> int | None:
         """Teeth of the sprocket on this shaft (driven on the axle, driver on a jackshaft)."""
@@ -183,7 +196,6 @@ def pitch_diameter(pitch: float, teeth: int) -> float:
     return pitch / math.sin(math.pi / teeth)
 
 
-
 def mounted_masses(v: Vehicle | None, d: Drivetrain) -> list:
     """[(name, x m, mass kg)] on the shaft: sprocket, disc, carried CVT, wheels (if given)."""
     out = []
@@ -193,4 +205,3 @@ def mounted_masses(v: Vehicle | None, d: Drivetrain) -> list:
     if d.shaft == "rear-axle" and v is not None and v.hubs and v.wheel_mass > 0:
         out += [(f"wheel-{w}", x, v.wheel_mass) for w, x in v.hubs.items()]
     return out
-
