@@ -494,8 +494,26 @@ REPORT_FILES = ("report.pdf", "stress.vtu", "shaft.stl", "plots/*.pdf", "plots/*
 
 
 def dumps(res: dict) -> str:
-    """The results file's text of a results dict."""
-    return json.dumps(res, indent=1, default=_json_default) + "\n"
+    """The results file's text of a results dict: valid JSON whatever a value overflowed to (an
+    infinite float is written as :func:`significant` writes it, 'infinite' or '-infinite'; NaN as
+    null), never JSON's non-standard Infinity or NaN.
+
+    >>> dumps({"slope": [float("inf"), -float("inf"), float("nan"), 1.5]})
+    '{\\n "slope": [\\n  "infinite",\\n  "-infinite",\\n  null,\\n  1.5\\n ]\\n}\\n'
+    """
+    return json.dumps(_finite(res), indent=1, default=_json_default, allow_nan=False) + "\n"
+
+
+def _finite(v):
+    if isinstance(v, (np.ndarray, np.generic)):
+        v = v.tolist()
+    if isinstance(v, float) and not math.isfinite(v):
+        return None if math.isnan(v) else ("infinite" if v > 0 else "-infinite")
+    if isinstance(v, dict):
+        return {k: _finite(x) for k, x in v.items()}
+    if isinstance(v, (list, tuple)):
+        return [_finite(x) for x in v]
+    return v
 
 
 def write(res: dict, path: Path) -> None:
