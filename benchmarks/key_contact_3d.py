@@ -29,7 +29,7 @@ import scipy.sparse as sp
 from shaftfem.fe.assembly import Faces, facet_quad, fe_mesh, full_from_upper, load_vector, stiffness
 from shaftfem.fe.flank import Flank, flank_torque_vector
 from shaftfem.fe.geometry import gmsh_session
-from shaftfem.fe.keycontact import KeySection, contact_pattern, tri_p2
+from shaftfem.fe.keycontact import KeySection, contact_pattern, split_bodies, tri_p2
 from shaftfem.fe.recovery import nodal_stress
 from shaftfem.model import Keyseat
 
@@ -156,18 +156,9 @@ def build(gmsh, args):
 
 
 def split(X, tets, body, faces):
-    new = np.full((3, len(X)), -1, dtype=np.int64)
-    nodes, n = [], 0
-    for bd in (SHAFT, KEY, HUB):
-        used = np.unique(tets[body == bd])
-        new[bd, used] = np.arange(n, n + len(used))
-        nodes.append(X[used])
-        n += len(used)
-    out = np.empty_like(tets)
-    for bd in (SHAFT, KEY, HUB):
-        out[body == bd] = new[bd][tets[body == bd]]
+    nodes, out, new = split_bodies(X, tets, body)
     pairs = [(a, b, new[a][f], new[b][f]) for (a, b), f in faces]
-    return np.vstack(nodes), out, pairs
+    return nodes, out, pairs
 
 
 def contact_operator(nodes, tets, body, pairs):

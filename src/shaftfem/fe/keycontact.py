@@ -258,19 +258,32 @@ def section_mesh(sec: KeySection, h_fillet: float | None = None) -> Section2D:
     return _split(sec, X, np.vstack(tri), np.concatenate(body), curves, h_fillet)
 
 
-def _split(sec: KeySection, X, tri, body, curves, h_fillet) -> Section2D:
-    """Give every body its own copy of the nodes it shares with another; pair the shared edges."""
+def split_bodies(X: np.ndarray, cells: np.ndarray, body: np.ndarray):
+    """Give each body (SHAFT, KEY, HUB: ``body`` per cell) its own copy of the nodes it shares with
+    another, so that contact can open between them: (nodes in body order, the cells renumbered,
+    new (3, len(X)): each body's number of an old node, -1 where the body does not use it).
+
+    >>> X = np.arange(4.0)[:, None]
+    >>> nodes, cells, new = split_bodies(X, np.array([[0, 1], [1, 2]]), np.array([SHAFT, KEY]))
+    >>> nodes.ravel().tolist(), cells.tolist()
+    ([0.0, 1.0, 1.0, 2.0], [[0, 1], [2, 3]])
+    """
     new = np.full((3, len(X)), -1, dtype=np.int64)
-    nodes = []
-    n = 0
+    nodes, n = [], 0
     for bd in (SHAFT, KEY, HUB):
-        used = np.unique(tri[body == bd])
+        used = np.unique(cells[body == bd])
         new[bd, used] = np.arange(n, n + len(used))
         nodes.append(X[used])
         n += len(used)
-    tris = np.empty_like(tri)
+    out = np.empty_like(cells)
     for bd in (SHAFT, KEY, HUB):
-        tris[body == bd] = new[bd][tri[body == bd]]
+        out[body == bd] = new[bd][cells[body == bd]]
+    return np.vstack(nodes), out, new
+
+
+def _split(sec: KeySection, X, tri, body, curves, h_fillet) -> Section2D:
+    """Give every body its own copy of the nodes it shares with another; pair the shared edges."""
+    nodes, tris, new = split_bodies(X, tri, body)
     interfaces, shaft_edges = [], {}
     for c, bodies, e in curves:
         if len(bodies) == 2:
@@ -279,9 +292,7 @@ def _split(sec: KeySection, X, tri, body, curves, h_fillet) -> Section2D:
         if SHAFT in bodies:
             name = _shaft_curve(sec, X[e[len(e) // 2, 2]])
             shaft_edges.setdefault(name, []).append(new[SHAFT][e])
-    return Section2D(
-        sec, np.vstack(nodes), tris, body, interfaces, {k: np.vstack(v) for k, v in shaft_edges.items()}, h_fillet
-    )
+    return Section2D(sec, nodes, tris, body, interfaces, {k: np.vstack(v) for k, v in shaft_edges.items()}, h_fillet)
 
 
 def _shaft_curve(sec: KeySection, pt: np.ndarray) -> str:
