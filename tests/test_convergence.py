@@ -117,7 +117,15 @@ def test_converged_check_reports_every_keyseat_per_level(tmp_path):
     assert [lv["refine"] for lv in c["levels"]] == pytest.approx([1.0, R2, 2.0])
     els = [lv["elements"] for lv in c["levels"]]
     assert els == sorted(els) and els[-1] > 1.8 * els[0]
-    assert res["mesh"]["elements"] == els[-1] and res["mesh"]["preset"] == "converged"
+    assert res["mesh"]["preset"] == "converged"
+    # the levels are the submodels' (one per keyed hub or shoulder), each at its own three meshes
+    sub = res["mesh"]["submodels"]
+    assert sub["windows"] and all(len(w["levels"]) == 3 for w in sub["windows"])
+    for k, lv in enumerate(c["levels"]):
+        assert lv["elements"] == sum(w["levels"][k]["elements"] for w in sub["windows"])
+    # beams at the cuts: within 1 % of the stress at the features (the cut at 153 mm carries 0.79 MPa,
+    # where the thin-wall shear term of the closed form is 3 % off in itself)
+    assert all(abs(cc["error_of_nominal"]) < 0.01 for cc in sub["cut_checks"])
     for ks, per in c["features"].items():
         for case, r in per.items():
             assert len(r["values_MPa"]) == 3 and r["error_MPa"] > 0

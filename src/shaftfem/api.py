@@ -62,10 +62,11 @@ def check(
     fe : bool
         Run the 3D finite-element stage (as ``shaftfem check`` does; False = ``--no-fe``).
     mesh : {"coarse", "default", "fine", "converged"}
-        Mesh density preset of the 3D stage. "converged" solves the default mesh and two meshes
-        refined at the fillets and reports each keyseat's peak and the fatigue FOS extrapolated
-        with an error bar (``mesh.convergence`` in the results); the finest level's results are
-        the check's.
+        Mesh density preset of the 3D stage. "converged" solves the shaft on the coarse mesh and a
+        submodel around each keyed hub and shoulder (fe.submodel) on the default mesh and two
+        meshes refined at its fillets, and reports each keyseat's peak and the fatigue FOS
+        extrapolated with an error bar (``mesh.convergence``, ``mesh.submodels`` in the results);
+        the finest level's results are the check's.
     progress : callable, optional
         Called with one-line progress messages.
     on_stage : callable, optional

@@ -12,7 +12,7 @@ import shaftfem.assess.duty as duty_stage
 import shaftfem.assess.fatigue as fatigue_stage
 import shaftfem.beam.dynamics as dynamics_stage
 import shaftfem.fe.memory as fe_memory
-import shaftfem.fe.mesh as fe_mesh
+import shaftfem.fe.submodel as fe_submodel
 import shaftfem.fe.system as fe_system
 from shaftfem.assess.basis import StrengthBasis, strength_basis
 from shaftfem.assess.keys import check_keys
@@ -161,6 +161,8 @@ def _warnings(a: Assessment) -> list[str]:
                     f"({k.distance_d:.1f} diameters from the nearest disturbance)"
                 )
     notes += _convergence_notes(a.convergence)
+    if a.fe_field is not None:
+        notes += _cut_notes(a.fe_field.info)
     if a.basis is not None and a.basis.warning:
         notes.append(a.basis.warning)
     out = []
@@ -183,12 +185,40 @@ def _convergence_notes(c: ConvergenceStudy | None) -> list[str]:
                 f"{r.trend} ({', '.join(f'{v / 1e6:.1f}' for v in r.values)} MPa over the levels; "
                 f"band +/-{r.rel_error:.1%})"
             )
+        case, r = max(per.items(), key=lambda kv: kv[1].values[-1])  # the keyseat's largest peak
+        if case not in bad and r.rel_error > BAND_TARGET:
+            out.append(
+                f"mesh convergence: keyseat {ks}, case {case}: peak {r.estimate / 1e6:.1f} MPa with a band of "
+                f"+/-{r.rel_error:.1%}, wider than the {BAND_TARGET:.0%} aimed at (not converged to that)"
+            )
     r = c.fatigue_fos
     if r is not None and r.trend in ("oscillating", "diverging"):
         out.append(
             f"mesh convergence: FE fatigue FOS not converged, {r.trend} "
             f"({', '.join(f'{v:.3g}' for v in r.values)} over the levels)"
         )
+    elif r is not None and r.rel_error > BAND_TARGET:
+        out.append(
+            f"mesh convergence: FE fatigue FOS {r.estimate:.3g} with a band of +/-{r.rel_error:.1%}, wider than "
+            f"the {BAND_TARGET:.0%} aimed at (not converged to that)"
+        )
+    return out
+
+
+CUT_WARN = 0.01  # a submodel's cut: the global FE off the closed form by this much of the window's stress
+
+
+def _cut_notes(info: dict) -> list[str]:
+    """Submodel cuts where the global FE is not the beam the cut tractions assume."""
+    out = []
+    for c in info.get("cut_checks") or []:
+        e = c.error_of_nominal
+        if e is not None and abs(e) > CUT_WARN:
+            out.append(
+                f"submodel cut at {c.x * 1e3:.1f} mm, case {c.case}: the global FE is {e:+.1%} of the window's "
+                f"stress off the closed form there: the cut's section forces are not beam-like, the submodel's "
+                f"peaks are not converged to better than that"
+            )
     return out
 
 
@@ -201,45 +231,57 @@ def _run_fe(model: Model, mesh: str, say, tm: dict):
     return field_
 
 
-CONVERGENCE_LEVELS = 3  # meshes of a converged check: the default one, then refined twice
+CONVERGENCE_LEVELS = 3  # meshes of each submodel in a converged check: the default one, then refined twice
 CONVERGENCE_RATIO = 2**0.5  # fillet sizes shrink by this per level (the fillet elements double)
+BAND_TARGET = 0.02  # a converged check's peaks and FE fatigue FOS: the error band aimed at
 
 
 def _run_converged(model: Model, st, say, tm: dict):
-    """The FE and fatigue stages on the default mesh and on CONVERGENCE_LEVELS - 1 meshes
-    refined at the fillets only (same grading, same sizes elsewhere): each keyseat's peak per
-    case and the FE fatigue FOS per level, extrapolated (fe.convergence). The finest level's
-    field, FE results and fatigue are the check's. Returns (field, fe_cases, fatigue, study)."""
-    levels, peaks, fos = [], [], []
-    spent = {"fe_total": 0.0, "fe_postprocess": 0.0, "fatigue": 0.0}
-    presets = None
-    # the meshes still to solve, for the memory guard (fe.memory): the first level checks them all
-    keys = ["default"] + [fe_memory.refine_key(CONVERGENCE_RATIO**k) for k in range(1, CONVERGENCE_LEVELS)]
+    """The FE and fatigue stages with feature submodels (fe.submodel): the whole shaft on the coarse
+    mesh, then each window (keyed hubs, shoulders) on the default mesh's sizes (its budget shared by the
+    windows, fe.submodel.first_level) and CONVERGENCE_LEVELS - 1
+    meshes refined at its fillets only (same rung and grading, same sizes elsewhere), loaded by the
+    global model's reactions and the beam's section forces at its cuts. Each keyseat's peak per case
+    and the FE fatigue FOS of every level's patched field are extrapolated (fe.convergence); the
+    finest level's field, FE results and fatigue are the check's. Returns (field, fe_cases,
+    fatigue, study)."""
+    t0 = time.perf_counter()
+    glob = fe_system.run(model, mesh="coarse", progress=say, plan=fe_memory.Plan("converged", ("coarse",)))
+    wins = fe_submodel.windows(model)
+    tm["fe_global"] = round(time.perf_counter() - t0, 4)
+    levels, peaks, fos, per_window = [], [], [], {w.name: [] for w in wins}
+    presets: dict = {}
+    spent = {"fe_total": time.perf_counter() - t0, "fe_postprocess": 0.0, "fatigue": 0.0}
+    field_ = fe_cases = fat = None
     for k in range(CONVERGENCE_LEVELS):
-        say(f"mesh convergence: level {k + 1} of {CONVERGENCE_LEVELS}")
+        say(f"mesh convergence: level {k + 1} of {CONVERGENCE_LEVELS} ({len(wins)} submodels)")
         field_ = fe_cases = fat = None  # the last level's are the check's: free the others' first
         t = time.perf_counter()
-        field_ = fe_system.run(
-            model,
-            mesh="default" if k == 0 else presets[k],
-            progress=say,
-            plan=fe_memory.Plan("converged", tuple(keys[k:])),
-        )
+        subs = []
+        for w in wins:
+            sm = fe_submodel.solve(
+                model, glob, w, presets[w.name][k] if k else fe_submodel.first_level(w, wins), progress=say
+            )
+            if k == 0:  # its first mesh's rung, kept on the finer levels
+                presets[w.name] = fe_submodel.levels(sm, CONVERGENCE_LEVELS, CONVERGENCE_RATIO)
+            per_window[w.name].append(sm.field.info)
+            subs.append(sm)
+        field_ = fe_submodel.patch(glob, subs)
+        del subs
         t1 = time.perf_counter()
         fe_cases = fe_case_results(model, st, field_)
         t2 = time.perf_counter()
         fat = fatigue_stage.evaluate(model, st, field_)
         for key, v in (("fe_total", t1 - t), ("fe_postprocess", t2 - t1), ("fatigue", time.perf_counter() - t2)):
             spent[key] += v
-        i = field_.info
-        presets = presets or fe_mesh.refinement_levels(i, CONVERGENCE_LEVELS, CONVERGENCE_RATIO)
+        infos = [per_window[w.name][k] for w in wins]
         levels.append(
             Level(
-                presets[k].refine,
-                i["fillet_h_over_r"] / presets[k].refine,
-                i["end_fillet_h_over_r"] / presets[k].refine,
-                i["elements"],
-                i["dofs"],
+                CONVERGENCE_RATIO**k,
+                min(i["fillet_h_over_r"] / i["refine"] for i in infos),
+                min(i["end_fillet_h_over_r"] / i["refine"] for i in infos),
+                sum(i["elements"] for i in infos),
+                sum(i["dofs"] for i in infos),
                 round(time.perf_counter() - t, 3),
             )
         )
@@ -250,12 +292,22 @@ def _run_converged(model: Model, st, say, tm: dict):
             }
         )
         fos.append(fat.fe.min_fos if fat.fe is not None else None)
-    # the stages' parts are the finest level's; fe_total, post-processing and fatigue sum every level
-    for key, v in (field_.info.get("timings") or {}).items():
-        tm[f"fe_{key}"] = v
+    for key, v in (glob.info.get("timings") or {}).items():
+        tm[f"fe_global_{key}"] = v
     tm.update({key: round(v, 4) for key, v in spent.items()})
     at = tuple(float(c) for c in fat.fe.coords[fat.fe.imin]) if fat.fe is not None else None
-    field_.info["preset"] = "converged"
+    field_.info.update(
+        {
+            "nodes": int(len(field_.nodes)),
+            "elements": int(len(field_.cells)),
+            "dofs": int(3 * len(field_.nodes)),
+            "preset": "converged",
+            "budget_limited": False,
+            "warnings": [w for w in field_.info.get("warnings", []) if not w.startswith(fe_system.BUDGET_WARNING)],
+            "submodels": [{"window": w, "levels": per_window[w.name]} for w in wins],
+            "cut_checks": fe_submodel.cut_checks(model, st, glob, wins),
+        }
+    )
     return field_, fe_cases, fat, study(CONVERGENCE_RATIO, levels, peaks, fos, at)
 
 

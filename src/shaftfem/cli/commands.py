@@ -50,8 +50,9 @@ def _parser() -> argparse.ArgumentParser:
         "--mesh",
         choices=("coarse", "default", "fine", "converged"),
         default="default",
-        help="mesh density preset; converged: the default mesh and two meshes refined at the "
-        "fillets, each keyseat's peak and the fatigue FOS extrapolated with an error bar",
+        help="mesh density preset; converged: the shaft on the coarse mesh and a submodel around "
+        "each keyed hub and shoulder on the default mesh and two meshes refined at its fillets, each "
+        "keyseat's peak and the fatigue FOS extrapolated with an error bar",
     )
     c.add_argument("--out", type=Path, help="output folder (default reports/<loadcase stem>/)")
     c.add_argument("--json", type=Path, help="also write the results JSON here")

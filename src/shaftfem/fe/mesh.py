@@ -111,11 +111,12 @@ class ShaftMesh:
     info: dict = field(default_factory=dict)
 
 
-def refinement_levels(info: dict, levels: int = 3, ratio: float = 2**0.5) -> list[Preset]:
+def refinement_levels(info: dict, levels: int = 3, ratio: float = 2**0.5, base: Preset | None = None) -> list[Preset]:
     """The presets of a local convergence study around a mesh made with ``info``
-    (:attr:`ShaftMesh.info`, a named preset's): level k keeps its rungs (so its grading)
-    and every size away from the fillets, and divides the fillet sizes by ratio^k."""
-    base = PRESETS[info["preset"]]
+    (:attr:`ShaftMesh.info`) from preset ``base`` (default: the named preset of ``info``): level k
+    keeps its rungs (so its grading) and every size away from the fillets, and divides the fillet
+    sizes by ratio^k."""
+    base = base or PRESETS[info["preset"]]
     return [replace(base, fixed=info["rung"], refine=ratio**k, budget=math.inf) for k in range(levels)]
 
 

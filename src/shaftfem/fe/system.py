@@ -122,6 +122,33 @@ class FESystem:
     analysis: Analysis | None = None  # PARDISO's analysis of Ku, run while the rest was assembled
 
 
+def unit_load_columns(model: Model, fm: FEMesh, want=None) -> tuple[dict, dict, dict, dict]:
+    """The unit load vectors of a model's loads on mesh ``fm``: {(load name, component): (ndofs,)}
+    (a keyed hub's torque through its keys, "T" and "T-", fe.flank; only the keys in ``want`` if
+    given), the facet quadrature and unit traction patterns of every seat group, and where each
+    torque enters (text). The keyed hubs' contact solutions must have been started (fe.flank)."""
+    seat_by = {s.group: s for s in G.seats(model)}
+    quads = {g: facet_quad(fm, fm.groups[g]) for g in seat_by}
+    pats = {g: seat_patterns(quads[g], seat_by[g].x) for g in seat_by}
+    flanks = flank_loads(model, [s for s in seat_by.values() if s.kind == "hub"])
+    kq = {
+        fl.keyseat.name: facet_quad(fm, fm.groups[G.KEYSEAT + fl.keyseat.name]) for fls in flanks.values() for fl in fls
+    }
+    cols, torque_input = {}, {}
+    for n in _load_names(model):
+        g = G.HUB + n
+        for c in COMPONENTS:
+            if c == "T" and n in flanks:  # through its keys: a field for each sense of the torque
+                for side, key in ((+1, "T"), (-1, "T-")):
+                    if want is None or (n, key) in want:
+                        cols[(n, key)] = flank_torque_vector(fm, flanks[n], kq, quads[g], seat_by[g].x, side)
+            elif want is None or (n, c) in want:
+                cols[(n, c)] = load_vector(fm, quads[g], pats[g][c])
+        if any(ld.name == n and ld.torque != 0 for cs in model.cases.values() for ld in cs.loads):
+            torque_input[n] = describe(flanks[n]) if n in flanks else _seat_text(model, seat_by[g])
+    return cols, quads, pats, torque_input
+
+
 def build_system(
     model: Model, mesh: str | M.Preset = "default", progress=None, analyse: bool = True, plan: memory.Plan | None = None
 ) -> FESystem:
@@ -158,32 +185,14 @@ def build_system(
     say(f"assembling {fm.ndofs} DOFs")
     started = []
     Ku = stiffness(fm, mat.E, mat.nu, on_pattern=(lambda *b: started.append(start_analysis(*b))) if analyse else None)
-    seat_by = {s.group: s for s in G.seats(model)}
-    quads = {g: facet_quad(fm, fm.groups[g]) for g in seat_by}
-    pats = {g: seat_patterns(quads[g], seat_by[g].x) for g in seat_by}
     t_w = time.perf_counter()
     contact.result()
     timings["key_contact"] = t_c + time.perf_counter() - t_w  # the section meshes and the wait for the solve
-    flanks = flank_loads(model, [s for s in seat_by.values() if s.kind == "hub"])
-    kq = {
-        fl.keyseat.name: facet_quad(fm, fm.groups[G.KEYSEAT + fl.keyseat.name]) for fls in flanks.values() for fl in fls
-    }
-    keys, cols, torque_input = [], [], {}
-    for n in _load_names(model):
-        g = G.HUB + n
-        for c in COMPONENTS:
-            if c == "T" and n in flanks:  # through its keys: a field for each sense of the torque
-                for side, key in ((+1, "T"), (-1, "T-")):
-                    cols.append(flank_torque_vector(fm, flanks[n], kq, quads[g], seat_by[g].x, side))
-                    keys.append((n, key))
-            else:
-                cols.append(load_vector(fm, quads[g], pats[g][c]))
-                keys.append((n, c))
-        if any(ld.name == n and ld.torque != 0 for cs in model.cases.values() for ld in cs.loads):
-            torque_input[n] = describe(flanks[n]) if n in flanks else _seat_text(model, seat_by[g])
-    F = np.empty((fm.ndofs, len(cols)), order="F")  # column-major: the solver's right-hand sides
-    for j, col in enumerate(cols):
-        F[:, j] = col
+    columns, quads, pats, torque_input = unit_load_columns(model, fm)
+    keys = list(columns)
+    F = np.empty((fm.ndofs, len(keys)), order="F")  # column-major: the solver's right-hand sides
+    for j, key in enumerate(keys):
+        F[:, j] = columns.pop(key)
     rows, row_names = [], []
     ax = _support_of(model)
     for s in model.supports:
@@ -303,13 +312,16 @@ def _seat_text(model: Model, seat: G.Seat) -> str:
     return f"seat: tangential traction on the hub seat ({why})"
 
 
+BUDGET_WARNING = "keyseat fillets meshed at"  # the start of the note of a budget-limited mesh
+
+
 def mesh_warnings(model: Model, sm: M.ShaftMesh) -> list[str]:
     """What a reader of the FE peaks must know about the mesh."""
     out = []
     i = sm.info
     if i.get("budget_limited"):
         out.append(
-            f"keyseat fillets meshed at {i['fillet_h_over_r']:g} x their radius along their length "
+            f"{BUDGET_WARNING} {i['fillet_h_over_r']:g} x their radius along their length "
             f"and {i['end_fillet_h_over_r']:g} x at their ends (mesh ladder rung {i['rung']}/"
             f"{i['end_rung']}, the '{i['preset']}' budget's limit): fillet peaks not converged "
             f"to better than a few % (benchmarks/README.md)"

@@ -20,6 +20,7 @@ from shaftfem.assess.din743 import STANDARD as DIN743_STANDARD
 from shaftfem.assess.din743 import surface_rz
 from shaftfem.assess.local_strain import SN_FLOOR
 from shaftfem.assess.pipeline import Assessment
+from shaftfem.fe.submodel import CUT_FEATURE_D, CUT_SEAT_D
 from shaftfem.io.atomic import atomic_write
 from shaftfem.output.fmt import mm, mpa, shown
 from shaftfem.output.remedies import remedies_json
@@ -381,6 +382,8 @@ def build(a: Assessment, source: Path | None = None) -> dict:
         res["mesh"] = mesh_facts(a.fe_field)
         if a.convergence is not None:
             res["mesh"]["convergence"] = convergence_json(a.convergence)
+        if a.fe_field.info.get("submodels"):
+            res["mesh"]["submodels"] = submodels_json(a.fe_field.info)
         res["fe_loads"] = {
             "torque_input": dict(a.fe_field.info.get("torque_input", {})),
             "note": "a keyed hub's torque enters through its keys (the sense of the torque picks "
@@ -447,8 +450,8 @@ def convergence_json(c) -> dict:
     """``mesh.convergence``: the levels, each keyseat's von Mises peak per case and level with its
     Richardson estimate and error band (MPa), and the FE fatigue FOS at the governing node."""
     out = {
-        "method": "local refinement of every fillet (sizes / ratio per level, grading and all other "
-        "sizes kept); Richardson extrapolation with Roache's GCI band (Fs 1.25 with an "
+        "method": "feature submodels (mesh.submodels), each refined at its fillets (sizes / ratio per "
+        "level, grading and all other sizes kept); Richardson extrapolation with Roache's GCI band (Fs 1.25 with an "
         "observed order, else the finest level with Fs 3 on the half-range of the levels)",
         "ratio": c.ratio,
         "levels": [
@@ -471,6 +474,49 @@ def convergence_json(c) -> dict:
         if c.fatigue_at is not None:
             out["fatigue_fos"]["at_mm"] = [v * 1e3 for v in c.fatigue_at]
     return out
+
+
+def submodels_json(info: dict) -> dict:
+    """``mesh.submodels``: each feature submodel (fe.submodel) with its extent, the zone whose
+    stresses it gives, its cuts and its meshes per level; ``cut_checks``: the global FE against the
+    closed form at every cut and case (is the shaft a beam there?), relative to the closed form there
+    and to the window's nominal stress at its features."""
+
+    def level(i: dict) -> dict:
+        keys = ("refine", "rung", "fillet_h_over_r", "end_fillet_h_over_r", "elements", "dofs", "solver")
+        return {k: i[k] for k in keys} | {"seconds": round(i["seconds"], 3)}
+
+    return {
+        "method": "the whole shaft on the coarse mesh; around each keyseat and shoulder a 3D submodel cut "
+        f"at least {CUT_FEATURE_D:g} diameters from its features and {CUT_SEAT_D:g} from any seat or step, "
+        "loaded by the seats inside it, the global reactions of its bearings and, on its "
+        "cut faces, the beam's section forces as Saint-Venant tractions (exact resultants), solved "
+        "free-free; its stresses replace the global ones inside its zone",
+        "windows": [
+            {
+                "name": s["window"].name,
+                "x0_mm": _mm(s["window"].x0),
+                "x1_mm": _mm(s["window"].x1),
+                "zone_mm": [_mm(v) for v in s["window"].zone],
+                "cuts_mm": [_mm(v) for v in s["window"].cuts],
+                "features": list(s["window"].features),
+                "levels": [level(i) for i in s["levels"]],
+            }
+            for s in info["submodels"]
+        ],
+        "cut_checks": [
+            {
+                "x_mm": _mm(c.x),
+                "case": c.case,
+                "fe_MPa": _mpa(c.fe_von_mises),
+                "closed_form_MPa": _mpa(c.closed_form_von_mises),
+                "rel_error": None if c.rel_error is None else significant(c.rel_error),
+                "window_nominal_MPa": _mpa(c.nominal),
+                "error_of_nominal": None if c.error_of_nominal is None else significant(c.error_of_nominal),
+            }
+            for c in info["cut_checks"]
+        ],
+    }
 
 
 def mesh_facts(field) -> dict:
