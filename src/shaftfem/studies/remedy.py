@@ -49,6 +49,7 @@ from shaftfem.studies.sizing import (
     HUB_OD_RATIO,
     MIN_LIGAMENT,
     SizingError,
+    grown_hubs,
     mass,
     min_ligament_of,
     uniform_section,
@@ -138,14 +139,9 @@ def apply(model: Model, values: dict) -> Model:
 
 
 def hubs_for(model: Model, od: float) -> dict:
-    """The hub ods (key paths) that a tube of outer diameter ``od`` needs: every keyed hub keeps
-    at least HUB_OD_RATIO × od ({} where the hubs are large enough or not given)."""
-    out = {}
-    for cname, case in model.cases.items():
-        for i, ld in enumerate(case.loads):
-            if ld.hub is not None and ld.hub.od < HUB_OD_RATIO * od - 1e-12:
-                out[f"cases.{cname}.loads[{i}].hub.od"] = HUB_OD_RATIO * od
-    return out
+    """The hub ods a tube of outer diameter ``od`` needs, as key paths of :func:`apply`
+    (:func:`~shaftfem.studies.sizing.grown_hubs`; {} where the hubs are large enough or not given)."""
+    return {f"cases.{name}.loads[{i}].hub.od": v for (name, i), v in grown_hubs(model, od).items()}
 
 
 class _Evaluator:

@@ -80,18 +80,39 @@ HUB_OD_RATIO = 1.5  # a grown tube's keyed hubs keep at least this od/d (a choic
 # body is commonly 1.5-2 d; the 3D key contact needs a hub around the shaft)
 
 
+def grown_hubs(model: Model, od: float) -> dict[tuple[str, int], float]:
+    """The keyed hubs a tube of outer diameter ``od`` (m) grows: (case name, load index) -> the hub's
+    new od, HUB_OD_RATIO × od, for every given hub (``loads[].hub``) smaller than that (m).
+
+    >>> from shaftfem.io.loadcase import load_model
+    >>> m = load_model("loadcases/cvt_rear_axle.yaml")
+    >>> sorted({round(v * 1e3, 1) for v in grown_hubs(m, 0.040).values()})
+    [60.0]
+    >>> grown_hubs(m, 0.001)
+    {}
+    """
+    return {
+        (name, i): HUB_OD_RATIO * od
+        for name, case in model.cases.items()
+        for i, ld in enumerate(case.loads)
+        if ld.hub is not None and ld.hub.od < HUB_OD_RATIO * od - 1e-12  # 1e-12 m: a hub at the ratio stays
+    }
+
+
 def with_hubs(model: Model, od: float) -> Model:
-    """The model with every given hub (``loads[].hub``) at least HUB_OD_RATIO × od: a tube grown
-    past its hubs' bore is checked with hubs around it (m)."""
-    cases = {}
-    for name, case in model.cases.items():
-        loads = tuple(
-            replace(ld, hub=replace(ld.hub, od=HUB_OD_RATIO * od))
-            if ld.hub is not None and ld.hub.od < HUB_OD_RATIO * od
-            else ld
-            for ld in case.loads
+    """The model with the hubs :func:`grown_hubs` grows: a tube grown past its hubs' bore is checked
+    with hubs around it (m)."""
+    grown = grown_hubs(model, od)
+    cases = {
+        name: replace(
+            case,
+            loads=tuple(
+                replace(ld, hub=replace(ld.hub, od=grown[name, i])) if (name, i) in grown else ld
+                for i, ld in enumerate(case.loads)
+            ),
         )
-        cases[name] = replace(case, loads=loads)
+        for name, case in model.cases.items()
+    }
     return replace(model, cases=cases)
 
 
