@@ -1,5 +1,6 @@
 """The Python API: load a load-case file, check it, write its report; size a section, compare
-designs, sweep varied inputs (what the commands of the same names do, without their files).
+designs, sweep varied inputs (what the commands of the same names do; the ``*_and_report``
+functions also write their files, as the commands do).
 
 >>> import shaftfem
 >>> model = shaftfem.load("loadcases/jackshaft.yaml")
@@ -10,6 +11,7 @@ True
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 from pathlib import Path
 
 import shaftfem.assess.pipeline as pipeline
@@ -17,9 +19,11 @@ import shaftfem.output.results as results
 import shaftfem.studies.compare as compare_study
 import shaftfem.studies.sizing as sizing
 import shaftfem.studies.sweep as sweep_study
+from shaftfem._version import __version__
 from shaftfem.io.atomic import OutputSet
 from shaftfem.io.loadcase import load_model
-from shaftfem.io.sweepdoc import parse_vary
+from shaftfem.io.sweepdoc import SWEEP_FILES, designs, parse_vary
+from shaftfem.io.sweepdoc import write_outputs as write_sweep_outputs
 from shaftfem.model import Model
 from shaftfem.output.results import Result
 
@@ -402,6 +406,64 @@ def compare(paths, fe: bool = False, mesh: str = "default", progress=None) -> di
     return record
 
 
+def compare_and_report(
+    paths,
+    out_dir,
+    *,
+    models=None,
+    fe: bool = False,
+    mesh: str = "default",
+    progress=None,
+    remedies: bool = False,
+    command: str | None = None,
+    on_open=None,
+) -> dict:
+    """:func:`compare` with its files, as ``shaftfem compare`` writes them: compare.json (the
+    record, last), compare.pdf (table, answer, chart, moment diagrams), compare.png and
+    compare_moments.png, published in ``out_dir`` all or none.
+
+    Parameters
+    ----------
+    paths : list of str or path-like
+        Two or more load-case files.
+    out_dir : path-like
+        The output folder (locked while the designs run).
+    models : list of Model, optional
+        The validated model of each path (the command has read them); default :func:`load` each.
+    fe, mesh, progress
+        As :func:`compare`.
+    remedies : bool
+        Each failing design's remedies (as :func:`check`).
+    command : str, optional
+        The command line the output set's record names.
+    on_open : callable, optional
+        ``on_open(output_set)`` once the folder is locked (the CLI registers what a signal leaves).
+
+    Returns
+    -------
+    dict
+        The record as compare.json holds it: that of :func:`compare`, with ``files`` and ``run``.
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> out = Path(tempfile.mkdtemp())
+    >>> c = compare_and_report(["loadcases/manual_rear_axle.yaml", "loadcases/cvt_rear_axle.yaml"], out)
+    >>> sorted(p.name for p in out.iterdir() if not p.name.startswith("."))  # not the folder's lock
+    ['compare.json', 'compare.pdf', 'compare.png', 'compare_moments.png']
+    """
+    from shaftfem.reporting.compare import COMPARE_FILES, write_outputs  # matplotlib: only here
+
+    paths = [Path(p) for p in paths]
+    models = [load(p) for p in paths] if models is None else list(models)
+    command = command or "shaftfem.compare_and_report " + " ".join(map(str, paths))
+    with OutputSet(out_dir, "compare.json", legacy=COMPARE_FILES, command=command) as outs:
+        if on_open is not None:
+            on_open(outs)
+        record, _ = compare_study.compare(paths, models, fe=fe, mesh=mesh, progress=progress, remedies=remedies)
+        return write_outputs(record, outs)
+
+
 def sweep(path, vary, fe: bool = False, mesh: str = "default", **kw) -> sweep_study.SweepResult:
     """Every combination of varied inputs (``shaftfem sweep``), one check each.
 
@@ -431,3 +493,121 @@ def sweep(path, vary, fe: bool = False, mesh: str = "default", **kw) -> sweep_st
     [{'od': 32.0}, {'od': 34.0}]
     """
     return sweep_study.sweep(Path(path), [parse_vary(v) for v in vary], fe=fe, mesh=mesh, **kw)
+
+
+def sweep_plan(path, vary) -> list:
+    """The parsed ``--vary`` specs of a sweep of ``path``: [(key path, [values])]; every path must
+    name a number of the file (what :func:`sweep_and_report` checks before it writes anything).
+
+    Raises
+    ------
+    ValueError, KeyError
+        With a one-line message: a spec that does not parse, a key path the file does not have.
+
+    Examples
+    --------
+    >>> sweep_plan("loadcases/cvt_rear_axle.yaml", ["od=32:36:2"])
+    [('od', [32.0, 34.0, 36.0])]
+    """
+    varies = [parse_vary(v) for v in vary]
+    designs(Path(path), [(p, v[:1]) for p, v in varies])  # every path names a number of the file
+    return varies
+
+
+@dataclass
+class SweepReport:
+    """What :func:`sweep_and_report` ran and wrote: the designs' rows (``result``), the rows on the
+    Pareto front (indices), the lightest design that passes every check (its row, or None) and
+    the files (sweep.json, sweep.csv, pareto.pdf)."""
+
+    result: sweep_study.SweepResult
+    pareto: list
+    lightest: dict | None
+    files: dict
+
+
+def sweep_and_report(
+    path,
+    vary,
+    out_dir,
+    *,
+    fe: bool = False,
+    mesh: str = "default",
+    workers: int | None = None,
+    scheduler: str | None = None,
+    write_designs: bool = False,
+    progress=None,
+    command: str | None = None,
+    on_open=None,
+) -> SweepReport:
+    """:func:`sweep` with its files, as ``shaftfem sweep`` writes them: sweep.json (the settings,
+    the Pareto front, the lightest feasible design and every row; the record, last), sweep.csv
+    and the Pareto plot (pareto.pdf, pareto.png), published in ``out_dir`` all or none; the designs' cache
+    in ``out_dir``/cache (a second run reuses it), their results.json with ``write_designs``.
+
+    Parameters
+    ----------
+    path : str or path-like
+        The load-case file the designs vary.
+    vary : list of str
+        ``--vary`` specs (:func:`sweep_plan`, which checks them first: nothing is written if one is bad).
+    out_dir : path-like
+        The output folder.
+    fe, mesh, workers, scheduler, write_designs, progress
+        As :func:`shaftfem.studies.sweep.sweep`.
+    command : str, optional
+        The command line the output set's record names.
+    on_open : callable, optional
+        ``on_open(output_set)`` once the folder is locked (the CLI registers what a signal leaves).
+
+    Returns
+    -------
+    SweepReport
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> out = Path(tempfile.mkdtemp())
+    >>> rep = sweep_and_report("loadcases/cvt_rear_axle.yaml", ["od=32,34"], out, workers=1)
+    >>> sorted(p.name for p in out.iterdir() if p.is_file() and not p.name.startswith("."))
+    ['pareto.pdf', 'pareto.png', 'sweep.csv', 'sweep.json']
+    """
+    from shaftfem.reporting import figures as plots  # matplotlib: only here
+
+    path, out = Path(path), Path(out_dir)
+    varies = sweep_plan(path, vary)
+    with OutputSet(
+        out, "sweep.json", legacy=SWEEP_FILES, command=command or f"shaftfem.sweep_and_report {path}"
+    ) as outs:
+        if on_open is not None:
+            on_open(outs)
+        res = sweep_study.sweep(
+            path,
+            varies,
+            fe=fe,
+            mesh=mesh,
+            workers=workers,
+            scheduler=scheduler,
+            out=out,
+            write_designs=write_designs,
+            progress=progress,
+        )
+        front = sweep_study.pareto_front(res.rows)
+        best = sweep_study.lightest_feasible(res.rows)
+        meta = {
+            "schema": "shaftfem-sweep/1",
+            "version": __version__,
+            "file": str(path),
+            "vary": {p: v for p, v in varies},
+            "fe": fe,
+            "mesh": mesh if fe else None,
+            "workers": res.workers,
+            "reused": res.reused,
+            "computed": res.computed,
+            "pareto": [res.rows[i]["hash"] for i in front],
+            "lightest_feasible": None if best is None else best["hash"],
+        }
+        with plots.style():
+            plots.save(plots.fig_pareto(res.rows, front), outs.staging, "pareto")
+        js, csv_path = write_sweep_outputs(outs, res.rows, meta)
+    return SweepReport(res, front, best, {"json": js, "csv": csv_path, "pareto": out / "pareto.pdf"})

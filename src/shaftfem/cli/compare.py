@@ -16,10 +16,9 @@ import json
 import sys
 from pathlib import Path
 
+import shaftfem.api as api
 import shaftfem.cli.common as common
 from shaftfem.cli.common import EXIT_INPUT, EXIT_OK, Progress, load_or_report, outputs_note
-from shaftfem.io.atomic import OutputSet
-from shaftfem.studies.compare import compare
 
 
 def add_parser(sub) -> None:
@@ -40,32 +39,28 @@ def add_parser(sub) -> None:
 
 
 def cmd_compare(args) -> int:
-
     if len(args.files) < 2:
         print("shaftfem compare: give two or more load-case files", file=sys.stderr)
         return EXIT_INPUT
     models = [load_or_report(f) for f in args.files]  # every file is checked: all problems at once
     if any(m is None for m in models):
         return EXIT_INPUT
-    say = Progress(args.quiet)
-    from shaftfem.reporting.compare import COMPARE_FILES, text_table, write_outputs  # matplotlib: only here
-
-    with OutputSet(
-        args.out, "compare.json", legacy=COMPARE_FILES, command="shaftfem compare " + " ".join(map(str, args.files))
-    ) as outs:
-        outputs_note(outs)
-        cmp, _ = compare(
-            args.files,
-            models,
-            fe=args.fe,
-            mesh=args.mesh,
-            progress=say,
-            remedies=common.remedies_wanted(args.no_remedy),
-        )
-        cmp = write_outputs(cmp, outs)
+    cmp = api.compare_and_report(
+        args.files,
+        args.out,
+        models=models,
+        fe=args.fe,
+        mesh=args.mesh,
+        progress=Progress(args.quiet),
+        remedies=common.remedies_wanted(args.no_remedy),
+        command="shaftfem compare " + " ".join(map(str, args.files)),
+        on_open=outputs_note,
+    )
     if args.format == "json":
         print(json.dumps(cmp, indent=1))
     else:
+        from shaftfem.reporting.compare import text_table
+
         print(text_table(cmp, color=sys.stdout.isatty()))
         print(f"\ncompare: {args.out / 'compare.pdf'}, {args.out / 'compare.json'}, {args.out / 'compare.png'}")
     return EXIT_OK

@@ -10,11 +10,8 @@ from __future__ import annotations
 import sys
 from pathlib import Path
 
-from shaftfem._version import __version__
+import shaftfem.api as api
 from shaftfem.cli.common import EXIT_INPUT, EXIT_OK, Progress, interrupt_note, load_or_report
-from shaftfem.io.atomic import OutputSet
-from shaftfem.io.sweepdoc import SWEEP_FILES, designs, parse_vary, write_outputs
-from shaftfem.studies.sweep import lightest_feasible, pareto_front, sweep
 
 
 def add_parser(sub) -> None:
@@ -47,48 +44,26 @@ def cmd_sweep(args) -> int:
         print("shaftfem sweep: --workers must be 1 or more", file=sys.stderr)
         return EXIT_INPUT
     try:
-        varies = [parse_vary(v) for v in args.vary]
-        designs(args.file, [(p, v[:1]) for p, v in varies])  # every path names a number of the file
+        api.sweep_plan(args.file, args.vary)
     except (ValueError, KeyError) as e:
         print(f"shaftfem sweep: {e.args[0]}", file=sys.stderr)
         return EXIT_INPUT
     out = args.out or Path("reports") / f"{args.file.stem}-sweep"
-    say = Progress(args.quiet)
-    with OutputSet(out, "sweep.json", legacy=SWEEP_FILES, command=f"shaftfem sweep {args.file}") as outs:
-        interrupt_note(lambda: _resume_note(out))
-        res = sweep(
-            args.file,
-            varies,
-            fe=args.fe,
-            mesh=args.mesh,
-            workers=args.workers,
-            scheduler=args.scheduler,
-            out=out,
-            write_designs=args.write_designs,
-            progress=say,
-        )
-        front = pareto_front(res.rows)
-        best = lightest_feasible(res.rows)
-        meta = {
-            "schema": "shaftfem-sweep/1",
-            "version": __version__,
-            "file": str(args.file),
-            "vary": {p: v for p, v in varies},
-            "fe": args.fe,
-            "mesh": args.mesh if args.fe else None,
-            "workers": res.workers,
-            "reused": res.reused,
-            "computed": res.computed,
-            "pareto": [res.rows[i]["hash"] for i in front],
-            "lightest_feasible": None if best is None else best["hash"],
-        }
-        from shaftfem.reporting import figures as plots  # matplotlib: only here
-
-        with plots.style():
-            fig = plots.fig_pareto(res.rows, front)
-            plots.save(fig, outs.staging, "pareto")
-        js, csv_path = write_outputs(outs, res.rows, meta)
-    print(_table(res.rows, front))
+    rep = api.sweep_and_report(
+        args.file,
+        args.vary,
+        out,
+        fe=args.fe,
+        mesh=args.mesh,
+        workers=args.workers,
+        scheduler=args.scheduler,
+        write_designs=args.write_designs,
+        progress=Progress(args.quiet),
+        command=f"shaftfem sweep {args.file}",
+        on_open=lambda outs: interrupt_note(lambda: _resume_note(out)),
+    )
+    res, best = rep.result, rep.lightest
+    print(_table(res.rows, rep.pareto))
     print("")
     print(
         "lightest feasible design: "
@@ -102,7 +77,7 @@ def cmd_sweep(args) -> int:
     )
     print(
         f"sweep: {len(res.rows)} designs ({res.reused} reused, {res.computed} run; {res.workers}); "
-        f"{js}, {csv_path}, {out / 'pareto.pdf'}"
+        f"{rep.files['json']}, {rep.files['csv']}, {rep.files['pareto']}"
     )
     return EXIT_OK
 
