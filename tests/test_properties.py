@@ -196,6 +196,14 @@ def test_fuzzed_din743_and_local_strain_blocks_give_a_result_or_a_key_path(rnd):
     _through_load(rnd, ("din743", "local strain"))
 
 
+def test_the_vanishing_youngs_modulus_hypothesis_found_is_rejected(tmp_path):
+    """The example the block above found: the local-strain seed with E drawn as 1.3e-264 MPa ran to
+    bearing slopes of 3.3e266 rad; a stiffness no shaft has is an input error at material.E."""
+    doc = fuzz.SEEDS["local strain"]()
+    doc["material"]["E"] = 1.3e-264
+    assert fuzz.outcome(fuzz.write(tmp_path, doc, {})) == ("rejected", "material.E")
+
+
 @KIND
 @given(RANDOMS)
 def test_fuzzed_yaml_text_gives_a_result_or_a_file_level_problem(rnd):

@@ -272,6 +272,21 @@ CASES = {
         "fatigue.sn",
         "AISI 1020 as rolled has none",
     ),
+    # a vanishing stiffness or section (the beam's slopes grow as 1/(E·I)): Hypothesis drew E = 1.3e-264 MPa
+    # (bearing slopes 3.3e266 rad); E typed in GPa where MPa goes; od or a wall below what a shaft can be
+    "E vanishingly small": (_set(["material"], {**INLINE, "E": 1.3e-264}), "material.E", "implausibly small"),
+    "E given in GPa": (_set(["material"], {**INLINE, "E": 207}), "material.E", "implausibly small"),
+    "Sut/E beyond the uniform material law": (
+        _set(["material"], {**INLINE, "E": 45000}),
+        "material.E",
+        "beyond the uniform material law",
+    ),
+    "od below 1 mm": (
+        lambda d: d["shaft"].update(segments=[{"length": 600, "od": 0.03}]),
+        "shaft.segments[0].od",
+        "below 1 mm",
+    ),
+    "wall below 0.01 mm": (_set(["shaft", "segments", 0, "id"], 29.995), "shaft.segments[0].id", "below 0.01 mm"),
     "geometry file name with a NUL byte": (_set(["shaft"], "geom\x00.yaml"), "shaft", "not found"),
     "geometry file name too long": (_set(["shaft"], "g" * 5000), "shaft", "not found"),
 }

@@ -15,7 +15,7 @@ import shaftfem.io.materials as materials
 import shaftfem.loads.vehicle as vehicle_loads
 from shaftfem.io.duty import read_duty
 from shaftfem.io.presets import preset, preset_names
-from shaftfem.io.reader import PLAUSIBLE, Reader, describe, fmt_mm, join, named_file
+from shaftfem.io.reader import PLAUSIBLE, Reader, describe, fmt_mm, join, named_file, show
 from shaftfem.io.units import UnitProblem, shown, to_si
 from shaftfem.io.vehicle import read_bearing_type, read_sections
 from shaftfem.io.yamlfile import read_yaml
@@ -45,7 +45,7 @@ from shaftfem.strength.din743 import CASES as DIN743_CASES
 from shaftfem.strength.din743 import CLASSES as DIN743_CLASSES
 from shaftfem.strength.keys import FORMS, din6885_key
 from shaftfem.strength.sn import specimen_endurance_limit
-from shaftfem.strength.strainlife import DAMAGE_PARAMETERS, NOTCH_RULES
+from shaftfem.strength.strainlife import DAMAGE_PARAMETERS, NOTCH_RULES, UML_MAX_RATIO
 from shaftfem.strength.support import FKM_GROUPS
 
 SURFACES = ("ground", "machined", "cold-drawn", "hot-rolled", "as-forged")
@@ -138,7 +138,11 @@ DEFAULT_SUPPORT_WIDTH = 0.020  # m
 # found by the fuzz corpus); a fillet, where there is one, at least 0.01 mm (below, no mesh)
 MAX_OD_RATIO = 50.0
 MIN_RADIUS = 1e-5  # m
-# Magnitudes (SI) beyond which a value is a typo, not a shaft: keeps overflow out of the solvers.
+# floors below which a number is a slip of the units, not a shaft: the beam's slopes grow as
+# 1/(E·I), so a fuzzed E of 1.3e-264 MPa gave bearing slopes of 3.3e266 rad (and the strain-life
+# estimate a negative ductility), a solid od of 1e-60 mm overflowed; the wall at least MIN_RADIUS
+MIN_OD = 1e-3  # m
+MIN_E = 1e9  # Pa: below every metal and engineering polymer a shaft is made of (nylon 2-3 GPa)
 DEFAULT_LOAD_WIDTH = 0.030  # m
 
 
@@ -168,6 +172,14 @@ def read_shaft(node, r: Reader, path: str, source: str) -> Shaft | None:
             r.bad(join(p, "id"), f"bore {fmt_mm(idd)} must be smaller than od {fmt_mm(od)}")
             ok = False
             continue
+        if idd > 0 and (od - idd) / 2 < MIN_RADIUS - 1e-12:
+            r.bad(
+                join(p, "id"),
+                f"wall {fmt_mm((od - idd) / 2)} (bore {fmt_mm(idd)} in od {fmt_mm(od)}) is below "
+                f"{fmt_mm(MIN_RADIUS)}: not a tube (check the units)",
+            )
+            ok = False
+            continue
         segments.append(Segment(x0, L, od, idd, fil))
         x0 += L
     if not ok:
@@ -179,6 +191,12 @@ def read_shaft(node, r: Reader, path: str, source: str) -> Shaft | None:
                 join(join(join(path, "segments"), i), "od"),
                 f"od {fmt_mm(b.od)} is less than 1/{MAX_OD_RATIO:g} of the largest ({fmt_mm(big)}): not a step of "
                 f"one shaft (check the units)",
+            )
+            return None
+        if b.od < MIN_OD:
+            r.bad(
+                join(join(join(path, "segments"), i), "od"),
+                f"od {fmt_mm(b.od)} is below {fmt_mm(MIN_OD)}: not a shaft this tool checks (check the units)",
             )
             return None
         if 0 < b.fillet < MIN_RADIUS:
@@ -319,6 +337,13 @@ def read_material(node, r: Reader, path: str) -> Material | None:
     if m is None:
         return None
     E = r.num(m, "E", "stress", path, positive=True)
+    if E is not None and E < MIN_E:
+        r.bad(
+            join(path, "E"),
+            f"Young's modulus {show(m['E'], 'stress')} is implausibly small for a shaft material (below "
+            f"{MIN_E / 1e6:g} MPa; steel is about 200000 MPa): check the units",
+        )
+        E = None
     nu = r.num(m, "nu", "dimensionless", path, lo=0.0, hi=0.4999)
     Sut = r.num(m, "Sut", "stress", path, positive=True)
     Sy = r.num(m, "Sy", "stress", path, positive=True)
@@ -340,6 +365,15 @@ def read_material(node, r: Reader, path: str) -> Material | None:
             join(join(path, "cyclic"), "sigma_f"),
             f"fatigue strength coefficient {cyc.sigma_f / 1e6:.4g} MPa is below the endurance limit S'e "
             f"{floor / 1e6:.4g} MPa (Shigley eq. 6-8): sigma_f is the fatigue strength at one reversal",
+        )
+        return None
+    if cyc is None and Sut / E >= UML_MAX_RATIO:
+        # the local strain approach would estimate the cyclic constants from Sut: ψ ≤ 0, no ductility
+        r.bad(
+            join(path, "E"),
+            f"Sut/E {Sut / E:.4g} ({Sut / 1e6:g} MPa / {E / 1e6:g} MPa) lies beyond the uniform material law "
+            f"(Bäumel & Seeger 1990: ψ = 1.375 − 125·Sut/E ≤ 0 from {UML_MAX_RATIO:.4g}) that estimates the "
+            "cyclic constants: give material.cyclic, or check E",
         )
         return None
     group = r.text(m, "group", path, default="steel", choices=tuple(FKM_GROUPS))

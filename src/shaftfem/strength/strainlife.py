@@ -115,6 +115,9 @@ def component_curve(curve: CyclicCurve, S: float, N: float) -> CyclicCurve:
     )
 
 
+UML_MAX_RATIO = 1.375 / 125.0  # Rm/E at which the uniform material law's ψ reaches 0 (no ductility left)
+
+
 def uniform_material_law(Rm: float, E: float) -> CyclicCurve:
     """Cyclic and strain-life constants of an unalloyed or low-alloy steel estimated from Rm.
 
@@ -136,6 +139,8 @@ def uniform_material_law(Rm: float, E: float) -> CyclicCurve:
     (600.0, 0.59, 660.0)
     """
     ratio = Rm / E
+    if ratio >= UML_MAX_RATIO:
+        raise ValueError(f"Rm/E {ratio:.4g} is beyond the uniform material law (psi <= 0 from {UML_MAX_RATIO:.4g})")
     psi = 1.0 if ratio <= 0.003 else 1.375 - 125.0 * ratio
     return CyclicCurve(
         E=E,
@@ -353,4 +358,5 @@ __all__ = [
     "swt_life",
     "two_point_loops",
     "uniform_material_law",
+    "UML_MAX_RATIO",
 ]
