@@ -555,10 +555,8 @@ def sweep_and_report(
         The output folder.
     fe, mesh, workers, scheduler, write_designs, progress
         As :func:`shaftfem.studies.sweep.sweep`.
-    command : str, optional
-        The command line the output set's record names.
-    on_open : callable, optional
-        ``on_open(output_set)`` once the folder is locked (the CLI registers what a signal leaves).
+    command, on_open
+        As :func:`compare_and_report`.
 
     Returns
     -------
