@@ -109,6 +109,35 @@ def fe_chapter(doc: Doc, result: Result) -> None:
     _convergence_table(doc, result)
 
 
+def _submodel_rows(result: Result) -> list[tuple[str, str]]:
+    """Each feature submodel's extent, zone and cuts, and the worst cut check (mesh.submodels)."""
+    info = result.fe_field.info if result.fe_field is not None else {}
+    rows = []
+    for sub in info.get("submodels") or []:
+        w = sub["window"]
+        rows.append(
+            (
+                "submodel",
+                f"{w.name}: shaft {w.x0 * 1e3:.4g}-{w.x1 * 1e3:.4g} mm, stresses used over "
+                f"{w.zone[0] * 1e3:.4g}-{w.zone[1] * 1e3:.4g} mm, cuts at "
+                + (", ".join(f"{x * 1e3:.4g}" for x in w.cuts) or "none")
+                + " mm",
+            )
+        )
+    checks = [c for c in info.get("cut_checks") or [] if c.error_of_nominal is not None]
+    if checks:
+        c = max(checks, key=lambda c: abs(c.error_of_nominal))
+        rows.append(
+            (
+                "cut check",
+                f"global FE against the closed form at the cuts: worst {c.error_of_nominal:+.2%} of the "
+                f"window's stress ({c.x * 1e3:.4g} mm, {c.case}: {c.fe_von_mises / 1e6:.3g} against "
+                f"{c.closed_form_von_mises / 1e6:.3g} MPa)",
+            )
+        )
+    return rows
+
+
 def _convergence_table(doc: Doc, result: Result) -> None:
     """The converged check's levels and each keyseat's peak per level, extrapolated with its band."""
     c = result.convergence
@@ -125,7 +154,8 @@ def _convergence_table(doc: Doc, result: Result) -> None:
                     for k, v in enumerate(lv)
                 ),
             )
-        ],
+        ]
+        + _submodel_rows(result),
         size=7.0,
         key_w=0.8,
     )
