@@ -1,6 +1,6 @@
 """shaftfem's hand-vectorised P2 stiffness is scikit-fem's generic ``linear_elasticity`` form.
 
-Source of the claim: benchmarks/README.md ("Stiffness: sorted element nodes ..., one batched
+Source of the claim: benchmarks/HISTORY.md ("Stiffness: sorted element nodes ..., one batched
 matmul for all gradient products, node-pair blocks summed by one key sort + bincounts ...
 against 34-39 s for scikit-fem's generic `linear_elasticity` form (same matrix to
 3.5e-16)"), and the module docstring of the FE stage ("the same matrix as scikit-fem's

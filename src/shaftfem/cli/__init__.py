@@ -14,7 +14,7 @@ def run() -> int:
     """The ``shaftfem`` command: :func:`main` on ``sys.argv``, for a process that ends with it.
 
     The heap is frozen before the interpreter exits, so that its last garbage collection does
-    not walk the check's objects again (0.4 s of the CVT axle's check, benchmarks/README.md).
+    not walk the check's objects again (0.4 s of the CVT axle's check, benchmarks/HISTORY.md).
 
     A command a signal stopped inside a call into gmsh or MKL (left running in a helper thread,
     model.interrupts.blocking) ends at once with ``os._exit`` once its message is out: that call

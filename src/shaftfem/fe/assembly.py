@@ -154,7 +154,7 @@ def inverse_3x3(J: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     det J expanded along the first row.
 
     numpy's ``linalg.inv`` and ``det`` call LAPACK once per matrix, whose setup dominates at 3x3:
-    4-11x slower on the stacks of element Jacobians here (benchmarks/README.md). Agrees with them
+    4-11x slower on the stacks of element Jacobians here (benchmarks/HISTORY.md). Agrees with them
     to a few ulps times the condition number (tests/test_fe_assembly.py); raises LinAlgError, as
     they do, if a matrix is singular.
 

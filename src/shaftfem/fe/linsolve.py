@@ -460,7 +460,7 @@ def release_freed_heap() -> bool:
     whether it could. glibc keeps freed blocks below its mmap threshold (which rises to 32 MB
     as large arrays are freed) in the heap: on the CVT axle the assembly's temporaries kept
     130-190 MB resident through PARDISO's factorisation, the peak of memory (2.52-2.59 -> 2.39 GB,
-    benchmarks/README.md). False (nothing done) off glibc.
+    benchmarks/HISTORY.md). False (nothing done) off glibc.
 
     >>> import platform
     >>> release_freed_heap() == (platform.libc_ver()[0] == "glibc")

@@ -16,7 +16,7 @@ from pathlib import Path
 
 from shaftfem.reporting.background import Background
 
-NICE = 10  # the child yields the cores to the check's own threads (benchmarks/README.md)
+NICE = 10  # the child yields the cores to the check's own threads (benchmarks/HISTORY.md)
 
 
 def early_figure(stem: str) -> bool:
@@ -99,7 +99,7 @@ class Warmup:
     stage nor the figure children (forked later: they inherit all of it) pay for it. A check
     starts it beside its meshing, which keeps one core busy once the STL's child (``after``, a
     :class:`~shaftfem.reporting.background.Background`) is done: the thread waits for that
-    child first (benchmarks/README.md). Nothing is written; a failure is left to the report,
+    child first (benchmarks/HISTORY.md). Nothing is written; a failure is left to the report,
     which raises it.
 
     :meth:`join` before any fork (a child must not inherit an import in progress) and before
