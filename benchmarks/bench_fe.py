@@ -5,7 +5,7 @@
 Runs shaftfem.fe.run (geometry, mesh, assembly, factor, solve of every unit load,
 stresses) and the FE post-processing (crosscheck.fe_case_results), then writes the VTU
 and the STL, and prints each stage's wall time and the process's peak resident memory.
-Target for the CVT axle at the default mesh: under 60 s, under 4 GB.
+Target for the CVT axle at the default mesh (issue 13): the whole check under 25 s and 2.5 GB.
 """
 
 from __future__ import annotations

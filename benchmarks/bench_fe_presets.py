@@ -9,7 +9,7 @@ torsion, as in tests/test_fe_keyseat.py:
 - tube: the CVT axle's 32/25 tube with its DIN 6885 4x2.5x45 mm keyseat, r = 0.2 mm, 1 mm
   ligament above the bore.
 A mesh is a preset name or "k/e": rung k along the fillets, rung e at their toroidal
-ends (what a preset picks for a given budget; the CVT axle's default is 5/2).
+ends (what a preset picks for a given budget; the CVT axle's default is 4/2).
 Printed per mesh: the rungs used, elements, DOFs, wall time, bending Kt (max |σx| /
 nominal), torsion Kts (max principal / nominal shear), and the von Mises ratios of both,
 so each preset's accuracy is the distance from the finest mesh.

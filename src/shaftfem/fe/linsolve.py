@@ -459,7 +459,7 @@ def release_freed_heap() -> bool:
     """Give the C heap's free pages back to the operating system (glibc's ``malloc_trim``);
     whether it could. glibc keeps freed blocks below its mmap threshold (which rises to 32 MB
     as large arrays are freed) in the heap: on the CVT axle the assembly's temporaries kept
-    130-190 MB resident through PARDISO's factorisation, the peak of memory (2.52-2.59 -> 2.39 GB,
+    130-190 MB resident through PARDISO's factorisation, the peak of memory (2.44-2.56 -> 2.39 GB,
     benchmarks/HISTORY.md). False (nothing done) off glibc.
 
     >>> import platform

@@ -32,7 +32,7 @@ from shaftfem.model import InputError, interrupts
 from shaftfem.model.hooks import checkpoint
 from shaftfem.output.results import Result, significant, write
 
-FE_WORKER_GB = 4.0  # one FE check at the default mesh, with margin (CVT axle: 2.45 GB peak, benchmarks/README.md)
+FE_WORKER_GB = 4.0  # one FE check at the default mesh, with margin (CVT axle: 2.39-2.42 GB peak, benchmarks/README.md)
 CF_WORKER_GB = 0.5  # a closed-form check
 
 
