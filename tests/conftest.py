@@ -20,6 +20,20 @@ def pytest_addoption(parser):
     )
 
 
+RUNSLOW = False  # --runslow given (set before the test modules are imported)
+
+
+def pytest_configure(config):
+    global RUNSLOW
+    RUNSLOW = bool(config.getoption("--runslow"))
+
+
+def examples(full: int, fast: int) -> int:
+    """Hypothesis's max_examples for a property: ``full`` in the full run (--runslow, CI), ``fast``
+    in the fast one, for properties that the full run also covers by its seeded corpus."""
+    return full if RUNSLOW else fast
+
+
 def pytest_collection_modifyitems(config, items):
     if config.getoption("--runslow"):
         return
@@ -36,6 +50,45 @@ def jackshaft_coarse():
     import shaftfem
 
     return shaftfem.check(LOADCASES / "jackshaft.yaml", mesh="coarse")
+
+
+@pytest.fixture(scope="session")
+def jackshaft_coarse_report(jackshaft_coarse, tmp_path_factory):
+    """(files as ``shaftfem.report`` returned them, results.json dict, output folder) of
+    :func:`jackshaft_coarse` written with its report, plots, VTU and STL: the real-FE report test,
+    the paper shafts' FE files test and the killed-FE-check tests' previous set read it."""
+    import json
+
+    import shaftfem
+
+    out = tmp_path_factory.mktemp("jackshaft_coarse") / "out"
+    files = shaftfem.report(jackshaft_coarse, out)
+    return files, json.loads((out / "results.json").read_text()), out
+
+
+@pytest.fixture(scope="session")
+def paper_report(tmp_path_factory):
+    """``paper_report(stem)``: (Result, results.json dict, output folder) of the closed-form check
+    (``fe=False``) of loadcases/<stem>.yaml with its report and plots as ``shaftfem.report`` writes
+    them (report.pdf, plots/*.pdf, no PNG); each stem built once per run, on first use (the report
+    tests of tests/test_report.py, test_duty.py and test_din743.py read the same build). Read-only:
+    a test that changes the Result copies it first."""
+    import json
+
+    import shaftfem
+
+    built: dict = {}
+
+    def get(stem: str):
+        if stem not in built:
+            result = shaftfem.check(LOADCASES / f"{stem}.yaml", fe=False)
+            out = tmp_path_factory.mktemp(f"report_{stem}")
+            get.files[stem] = shaftfem.report(result, out)  # what report returned: kind -> path
+            built[stem] = (result, json.loads((out / "results.json").read_text()), out)
+        return built[stem]
+
+    get.files = {}
+    return get
 
 
 @pytest.fixture(scope="session")

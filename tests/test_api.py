@@ -49,9 +49,12 @@ def test_input_error_carries_the_cli_lines(tmp_path, capsys):
     assert not (tmp_path / "out").exists()
 
 
-def test_report_writes_the_files_it_lists(tmp_path):
-    r = shaftfem.check(LOADCASES / "manual_rear_axle.yaml", fe=False)
-    files = shaftfem.report(r, tmp_path / "rep", plots=False)
+def test_report_writes_the_files_it_lists(paper_report):
+    """shaftfem.report of the closed-form manual axle (the session's build, tests/conftest.py, which
+    keeps what report returned)."""
+    r, _, out = paper_report("manual_rear_axle")
+    files = paper_report.files["manual_rear_axle"]
+    assert files == r.files and files["report"] == out / "report.pdf"
     assert set(files) == {"results", "report"}
     assert all(p.is_file() for p in files.values())
     on_disk = json.loads(files["results"].read_text())

@@ -497,11 +497,13 @@ def test_results_keys(cvt, tmp_path):
     assert "din743" not in shaftfem.check(write_case(tmp_path, case), fe=False).to_dict()
 
 
-def test_report_has_the_din743_table(cvt, tmp_path):
+def test_report_has_the_din743_table(paper_report):
+    """The session's closed-form CVT report (tests/conftest.py): the CVT axle's file lists din743."""
     from pdftools import pdf_text
 
-    shaftfem.report(cvt, tmp_path / "rep")
-    text = " ".join(pdf_text(tmp_path / "rep" / "report.pdf").split())  # table cells wrap
+    r, _, out = paper_report("cvt_rear_axle")
+    assert r.din743 is not None
+    text = " ".join(pdf_text(out / "report.pdf").split())  # table cells wrap
     assert "DIN 743-1/-2/-3, beside Shigley" in text and "Shigley FOS" in text
     assert "Where DIN 743 does not apply" in text and "DIN 743 does not apply at keyseat disc-a" in text
 

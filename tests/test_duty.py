@@ -222,22 +222,19 @@ def test_bad_duty_input_is_one_line_with_its_key_path(tmp_path, capsys, duty, wh
     assert not (tmp_path / "out").exists()
 
 
-def test_report_has_the_duty_page_and_figure(tmp_path):
+def test_report_has_the_duty_page_and_figure(paper_report):
     """Section 3.7 prints the block's damage and life as results.json gives them, one row per event,
-    and the duty figure is written beside the report."""
+    and the duty figure is written beside the report (the session's CVT report, tests/conftest.py)."""
     import re
 
     from pdftools import pdf_text
 
-    import shaftfem
-
-    r = shaftfem.check(LOADCASES / "cvt_rear_axle.yaml", fe=False)
-    shaftfem.report(r, tmp_path)
-    text = re.sub(r"\s+", " ", pdf_text(tmp_path / "report.pdf"))
+    r, _, out = paper_report("cvt_rear_axle")
+    text = re.sub(r"\s+", " ", pdf_text(out / "report.pdf"))
     js = r.to_dict()["fatigue"]["duty"]
     assert "3.7 Duty cycle" in text and "Events of the block and their damage" in text
     assert f"damage per block {js['damage_per_block']:.4g}" in text
-    assert text.count("braking") >= 8 and (tmp_path / "plots" / "duty.pdf").is_file()
+    assert text.count("braking") >= 8 and (out / "plots" / "duty.pdf").is_file()
 
 
 def test_fe_history_reproduces_the_closed_form_on_a_plain_shaft():

@@ -10,8 +10,10 @@ typed outputs (SI, converted here) and, for names and file facts, from results.j
 
 from __future__ import annotations
 
+import contextlib
 import copy
 import dataclasses
+import io
 import json
 import math
 import re
@@ -25,7 +27,6 @@ from pdftools import render_pages
 from PIL import Image
 from pypdf import PdfReader
 
-import shaftfem
 from shaftfem.assess.verdict import Check
 from shaftfem.reporting import pdf as report
 from shaftfem.reporting.layout import Doc, Header
@@ -67,12 +68,10 @@ def pdf_text(path) -> str:
 
 
 @pytest.fixture(scope="module", params=CASES)
-def made(request, tmp_path_factory):
-    """(Result, results.json dict, output folder) of one paper case, written as `check` does."""
-    result = shaftfem.check(LOADCASES / f"{request.param}.yaml", fe=False)
-    out = tmp_path_factory.mktemp(request.param)
-    shaftfem.report(result, out)
-    return result, json.loads((out / "results.json").read_text()), out
+def made(request, paper_report):
+    """(Result, results.json dict, output folder) of one paper case, written as `check` does (the
+    session's build, tests/conftest.py)."""
+    return paper_report(request.param)
 
 
 def test_page_count_matches_the_footer_and_the_sections(made):
@@ -169,19 +168,32 @@ def test_plot_files_are_written_beside_the_report(made):
     assert want <= stems
 
 
-def test_png_plots_on_demand(tmp_path):
+@pytest.fixture(scope="module")
+def cli_png_open(tmp_path_factory):
+    """(exit status, stdout, output folder) of `shaftfem check jackshaft.yaml --no-fe --quiet --png
+    --open`: one report build for the PNG test and the open-hint test."""
+    out = tmp_path_factory.mktemp("cli") / "out"
+    buf = io.StringIO()
+    with contextlib.redirect_stdout(buf):
+        rc = run_cli(["check", LOADCASES / "jackshaft.yaml", "--no-fe", "--quiet", "--png", "--out", out, "--open"])
+    return rc, buf.getvalue(), out
+
+
+def test_png_plots_on_demand(cli_png_open):
     """`--png`: every plot also as a 300 dpi PNG, the same figures as the PDFs."""
-    out = tmp_path / "out"
-    assert run_cli(["check", LOADCASES / "jackshaft.yaml", "--no-fe", "--quiet", "--png", "--out", out]) in (0, 1)
+    rc, _, out = cli_png_open
+    assert rc in (0, 1)
     pngs = sorted((out / "plots").glob("*.png"))
     assert {p.stem for p in pngs} == {p.stem for p in (out / "plots").glob("*.pdf")}
     with Image.open(pngs[0]) as im:
         assert im.info["dpi"][0] == pytest.approx(300, abs=1)
 
 
-def test_numbers_are_read_from_the_results_not_recomputed(made, tmp_path):
-    """Change numbers in the Result and the report prints the changed numbers."""
-    result, _, _ = made
+def test_numbers_are_read_from_the_results_not_recomputed(paper_report, tmp_path):
+    """Change numbers in the Result and the report prints the changed numbers. On the CVT axle only
+    (its report has every section the other two have, and the duty, DIN 743 and life-past-yield
+    ones): the property is the report code's, and each case costs a report build."""
+    result, _, _ = paper_report("cvt_rear_axle")
     result = copy.deepcopy(result)
     result.checks = tuple(Check(c.name, 9.87654, c.required) if c.name == "static" else c for c in result.checks)
     first = next(iter(result.model.cases))
@@ -209,12 +221,11 @@ def test_doc_header_takes_explicit_fields_or_the_old_dict():
     ).header == Header("design comparison", "-", "1.2.3", "-", None)
 
 
-def test_check_writes_the_report_and_prints_the_open_hint(tmp_path, capsys):
-    out = tmp_path / "out"
-    rc = run_cli(["check", LOADCASES / "jackshaft.yaml", "--no-fe", "--quiet", "--out", out, "--open"])
+def test_check_writes_the_report_and_prints_the_open_hint(cli_png_open):
+    rc, stdout, out = cli_png_open
     assert rc == 0  # the jackshaft passes every check (summary in README)
     assert (out / "report.pdf").is_file() and (out / "results.json").is_file()
-    line = [ln for ln in capsys.readouterr().out.splitlines() if ln.startswith("open: ")]
+    line = [ln for ln in stdout.splitlines() if ln.startswith("open: ")]
     assert len(line) == 1 and line[0].endswith(str((out / "report.pdf").resolve()))
 
 
@@ -254,19 +265,18 @@ def _blocks(a: np.ndarray, k: int = 8) -> np.ndarray:
     return a[:h, :w].reshape(h // k, k, w // k, k).mean(axis=(1, 3))
 
 
-def test_each_figure_is_drawn_at_its_place_on_its_page(tmp_path):
+def test_each_figure_is_drawn_at_its_place_on_its_page(paper_report):
     """Every figure's own PDF (plots/) appears in report.pdf at its placement: the page rendered
     at 72 dpi, cut at the placement, equals the figure rendered alone, in 8x8-pixel block means,
     within 20 grey levels (of 255). Measured 1-16: the figure lands on a fractional pixel, so its
     anti-aliased edges differ; the same cut 6 px (2 mm) lower differs by 24-121, and a missing
     figure by its own darkest block (checked here to be at least twice the tolerance)."""
-    r = shaftfem.check(LOADCASES / "jackshaft.yaml", fe=False)
-    shaftfem.report(r, tmp_path)
+    r, _, folder = paper_report("jackshaft")
     placements = report.build_pages(r, None, "date", None, [], embed=True).placements
-    assert {p.stem for p in placements} == {p.stem for p in (tmp_path / "plots").glob("*.pdf")}
-    pages = render_pages(tmp_path / "report.pdf", dpi=72)
+    assert {p.stem for p in placements} == {p.stem for p in (folder / "plots").glob("*.pdf")}
+    pages = render_pages(folder / "report.pdf", dpi=72)
     for pl in placements:
-        fig = render_pages(tmp_path / "plots" / f"{pl.stem}.pdf", dpi=72)[0].astype(float)
+        fig = render_pages(folder / "plots" / f"{pl.stem}.pdf", dpi=72)[0].astype(float)
         page = pages[pl.page].astype(float)
         h, w = fig.shape
         x0, y0 = round(72 * pl.x), page.shape[0] - round(72 * pl.y) - h
