@@ -7,6 +7,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from conftest import examples
 from helpers import base_case
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
@@ -109,8 +110,12 @@ def malformed(draw):
     return d
 
 
+# 300 examples in the full run; 100 in the fast one (the full run's seeded corpus, tests/test_fuzz_corpus.py,
+# mutates the same base case's keys in 10 000 more documents)
 @settings(
-    max_examples=int(os.environ.get("SHAFTFEM_FUZZ", 300)), deadline=None, suppress_health_check=[HealthCheck.too_slow]
+    max_examples=int(os.environ.get("SHAFTFEM_FUZZ", examples(300, 100))),
+    deadline=None,
+    suppress_health_check=[HealthCheck.too_slow],
 )
 @given(malformed())
 def test_malformed_input_never_crashes(data):

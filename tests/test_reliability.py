@@ -229,24 +229,60 @@ def test_a_second_run_on_a_locked_folder_is_refused(set_a, tmp_path, capsys):
 
 
 # ------------------------------------------------------------------------------ SIGKILL
-COMMIT = """
-import json, sys
-from shaftfem.io.atomic import OutputSet
-out, tag = sys.argv[1], sys.argv[2]
-with OutputSet(out, "results.json") as run:
-    run.path("report.pdf").write_text("report " + tag)
-    run.path("plots/a.pdf").write_text("a " + tag)
-    if tag == "A":
-        run.path("plots/only-a.pdf").write_text("a figure run B does not draw")
-    run.commit(json.dumps({"run": {"id": run.run_id, "files": run.manifest()}, "tag": tag}))
-"""
+def _commit(out: Path, tag: str) -> None:
+    """An output set of a report and figures, committed (run A also writes a figure run B does not)."""
+    with OutputSet(out, "results.json") as run:
+        run.path("report.pdf").write_text("report " + tag)
+        run.path("plots/a.pdf").write_text("a " + tag)
+        if tag == "A":
+            run.path("plots/only-a.pdf").write_text("a figure run B does not draw")
+        run.commit(json.dumps({"run": {"id": run.run_id, "files": run.manifest()}, "tag": tag}))
+
+
+class Forked:
+    """:func:`_commit` in a child forked from this process (its imports already made: no interpreter to
+    start), in a session of its own, holding at ``pause`` (model.hooks); what ``wait_for`` needs of a
+    Popen."""
+
+    def __init__(self, tmp_path: Path, out: Path, tag: str, pause: str | None = None):
+        self.returncode = None
+        self.pid = os.fork()
+        if self.pid == 0:  # the child: never back into pytest
+            code = 1
+            try:
+                os.setsid()
+                os.environ["SHAFTFEM_TEST_PAUSE_FILE"] = str(tmp_path / "pause.txt")
+                if pause:
+                    os.environ["SHAFTFEM_TEST_PAUSE"] = pause
+                else:
+                    os.environ.pop("SHAFTFEM_TEST_PAUSE", None)
+                _commit(out, tag)
+                code = 0
+            finally:
+                os._exit(code)
+
+    def poll(self):
+        if self.returncode is None:
+            pid, status = os.waitpid(self.pid, os.WNOHANG)
+            if pid:
+                self.returncode = os.waitstatus_to_exitcode(status)
+        return self.returncode
+
+    def wait(self) -> int:
+        if self.returncode is None:
+            self.returncode = os.waitstatus_to_exitcode(os.waitpid(self.pid, 0)[1])
+        return self.returncode
+
+    def communicate(self):
+        self.wait()
+        return "", ""
+
+    def kill(self):
+        os.kill(self.pid, signal.SIGKILL)
 
 
 def _commit_run(tmp_path, out, tag, pause=None):
-    e = {**os.environ, "PYTHONPATH": str(ROOT / "src"), "SHAFTFEM_TEST_PAUSE_FILE": str(tmp_path / "pause.txt")}
-    if pause:
-        e["SHAFTFEM_TEST_PAUSE"] = pause
-    return subprocess.Popen([sys.executable, "-c", COMMIT, str(out), tag], env=e, start_new_session=True)
+    return Forked(tmp_path, out, tag, pause)
 
 
 @pytest.mark.parametrize("point", ["commit:begin", "commit:record-removed", "commit:before-record"])
@@ -430,10 +466,11 @@ def test_a_terminated_sweep_stops_its_dask_workers(tmp_path):
 
 # ------------------------------------------------------------------------------ with FE (slow)
 @pytest.fixture(scope="module")
-def fe_set_a(tmp_path_factory):
-    tmp = tmp_path_factory.mktemp("fe_set_a")
-    out = tmp / "out"
-    assert run_cli(["check", case_file(tmp, "variant A"), "--mesh", "coarse", "--quiet", "--out", out]) in (0, 1)
+def fe_set_a(jackshaft_coarse_report):
+    """A complete previous FE run: the session's coarse jackshaft with its report, VTU and STL
+    (tests/conftest.py; the killed runs are "variant B", so their results and report differ)."""
+    _, res, out = jackshaft_coarse_report
+    assert verify(out) == [] and res["name"] != "variant B"
     return out
 
 

@@ -227,9 +227,12 @@ def test_a_long_verdict_banner_wraps_inside_the_margins(tmp_path):
     assert "number 11 fatigue" in tp.get_text_range()
 
 
-def test_an_fe_confirmation_that_cannot_mesh_leaves_the_remedy_unconfirmed(monkeypatch):
+def test_an_fe_confirmation_that_cannot_mesh_leaves_the_remedy_unconfirmed(computed, monkeypatch):
     # the coarse mesh of a grown design may keep a folded curved element (seen on the CVT axle's 60 mm
-    # all-checks tube, rounded to the results' digits); the check's own result stands and the remedy says why
+    # all-checks tube, rounded to the results' digits); the check's own result stands and the remedy says why.
+    # The all-checks remedy is the module's (a copy: its note is written here), not searched again.
+    import dataclasses
+
     import shaftfem.studies.remedy as remedy
     from shaftfem.assess.pipeline import run
     from shaftfem.fe.mesh import FoldedMesh
@@ -237,7 +240,8 @@ def test_an_fe_confirmation_that_cannot_mesh_leaves_the_remedy_unconfirmed(monke
     a = run(shaftfem.load(CVT), fe=False)
     failing = [c.name for c in a.checks if not c.passed]
     rs = remedy._Remedies(a, False)
-    best = rs.for_all(failing, [])
+    best = dataclasses.replace(next(r for r in computed.remedies if r.check == "all"))
+    assert best.design is not None and best.fe_checks is None
 
     def folded(*args, **kw):
         raise FoldedMesh("mesh has 1 folded elements (min scaled Jacobian -18.1)")
