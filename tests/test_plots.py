@@ -47,7 +47,8 @@ def _texts(fig) -> str:
     return " ".join(t.get_text() for t in fig.findobj(lambda a: hasattr(a, "get_text")))
 
 
-@pytest.mark.parametrize("case", CASES)
+# every figure at 300 dpi costs 4-7 CPU s a shaft: the jackshaft's in the fast run, all three with --runslow
+@pytest.mark.parametrize("case", [c if c == "jackshaft" else pytest.param(c, marks=pytest.mark.slow) for c in CASES])
 def test_every_plot_renders_as_300dpi_png_and_vector_pdf(paper_results, case, tmp_path):
     result = paper_results[case]
     with plots.style():

@@ -252,14 +252,12 @@ def test_report_with_fe_has_the_cross_check_and_contours(fe_report):
 
 
 @pytest.mark.slow
-def test_report_of_a_real_fe_run(tmp_path, jackshaft_coarse):
+def test_report_of_a_real_fe_run(jackshaft_coarse, jackshaft_coarse_report):
     """`check` with the 3D stage (coarse mesh, the jackshaft: the smallest paper shaft) and
-    `report`: the report reads the real FE results and field."""
-    out = tmp_path / "out"
+    `report` (the session's, tests/conftest.py): the report reads the real FE results and field."""
+    files, res, out = jackshaft_coarse_report
     result = jackshaft_coarse
-    files = shaftfem.report(result, out)
     assert files["report"] == out / "report.pdf"
-    res = __import__("json").loads((out / "results.json").read_text())
     assert all("fe" in c for c in res["cases"].values())
     text = re.sub(r"[ \t]+", " ", pdf_text(out / "report.pdf"))
     assert "3D FE not run" not in text
@@ -314,7 +312,8 @@ def _at_fe_stage(result):
     )
 
 
-@pytest.mark.parametrize("fork", [True, False], ids=["forked", "no-fork"])
+# the forked job (what `check` runs) in the fast run; the in-process one too with --runslow (11 CPU s)
+@pytest.mark.parametrize("fork", [True, pytest.param(False, marks=pytest.mark.slow)], ids=["forked", "no-fork"])
 def test_early_figures_are_the_figures_the_report_draws(fe_made, fe_report, tmp_path, monkeypatch, fork):
     """The figures EarlyFigures draws from the result at the FE stage (the shaft, the stress plots,
     the FE von Mises contours) are, drawing for drawing, the ones the report draws from the final
