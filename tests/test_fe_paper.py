@@ -1,7 +1,9 @@
 """The paper's three shafts through `shaftfem check` with the 3D stage, end to end.
 
 The CVT axle runs at the default mesh (what users run); the manual axle and the
-jackshaft at coarse to keep the suite short. Checked: the results carry the contract's
+jackshaft at coarse to keep the suite short. The jackshaft's is the suite's shared coarse
+check written by ``shaftfem.report`` (tests/conftest.py; the API's results JSON is the
+command's, tests/test_api.py), not a third FE solve of it. Checked: the results carry the contract's
 FE keys, the FE bearing reactions equal the beam statics (0.5 %), every plain-section
 cross-check lies within 1 % (the plain-tube accuracy measured in test_fe_plain) of the
 closed form, which is bracketed by leaving the transverse shear out and by adding
@@ -27,6 +29,10 @@ def checked(request, tmp_path_factory):
     stem, mesh = request.param
     if stem == "cvt_rear_axle":  # the suite's CVT run (tests/conftest.py)
         return request.getfixturevalue("cvt_default_results")
+    if stem == "jackshaft":  # the suite's coarse jackshaft check and its files (api.check + api.report)
+        files, res, out = request.getfixturevalue("jackshaft_coarse_report")
+        assert {"vtu", "stl", "results"} <= set(files)
+        return (0 if res["verdict"] == "pass" else 1), res, out
     out = tmp_path_factory.mktemp(stem)
     rc = run_cli(
         [
