@@ -18,6 +18,7 @@ from shaftfem.io.sweepdoc import design_hash, designs, parse_vary, resolved, set
 from shaftfem.studies.sweep import sweep
 
 CVT = LOADCASES / "cvt_rear_axle.yaml"
+JACK = LOADCASES / "jackshaft.yaml"
 
 
 def test_vary_specs_and_key_paths():
@@ -98,13 +99,14 @@ def test_bad_vary_is_exit_2_and_nothing_written(tmp_path, capsys):
 def test_a_killed_sweep_resumes_with_its_finished_designs(tmp_path):
     """Kill the sweep (SIGKILL, no clean-up) once its first design is cached; the restart takes the
     finished design from the cache (its row unchanged) and runs only the other (two designs: the
-    fewest that show both, each a CVT coarse FE solve)."""
+    fewest that show both, each a coarse FE solve of the jackshaft, the smallest paper shaft: the
+    cache and the resume do not depend on the shaft)."""
     out = tmp_path / "sw"
     args = [
         "sweep",
-        str(CVT),
+        str(JACK),
         "--vary",
-        "od=32:33:1",
+        "od=19:20:1",
         "--fe",
         "--mesh",
         "coarse",
@@ -128,7 +130,7 @@ def test_a_killed_sweep_resumes_with_its_finished_designs(tmp_path):
     proc.wait()
     done = {p.stem: json.loads(p.read_text()) for p in cache.glob("*.json")}
     assert len(done) == 1 and not (out / "sweep.json").exists()
-    res = sweep(CVT, [parse_vary("od=32:33:1")], fe=True, mesh="coarse", workers=1, out=out)
+    res = sweep(JACK, [parse_vary("od=19:20:1")], fe=True, mesh="coarse", workers=1, out=out)
     assert res.reused == 1 and res.computed == 1
     for r in res.rows:
         if r["hash"] in done:
