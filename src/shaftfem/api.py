@@ -214,7 +214,14 @@ def check_and_report(
                 warm.join()
                 early.append(start_figures(partial, png=png, folder=outs.staging / ".early"))
 
-        result = check(model, fe=fe, mesh=mesh, progress=progress, on_stage=on_stage, remedies=remedies)
+        try:
+            result = check(model, fe=fe, mesh=mesh, progress=progress, on_stage=on_stage, remedies=remedies)
+        finally:
+            # a check that raises (bad memory, a failed stage) must not leave the warm-up thread
+            # importing while the interpreter shuts down: a daemon thread inside an import at exit
+            # crashed the process (SIGSEGV instead of exit 3, 1 run in 4 under an address-space limit)
+            if warm is not None:
+                warm.join()
         if pdf:
             say("report: plots and report.pdf")
         if stl is not None:
