@@ -250,3 +250,21 @@ def test_an_fe_confirmation_that_cannot_mesh_leaves_the_remedy_unconfirmed(compu
     out = remedy._confirm(rs, best, failing, [], lambda msg: None)
     assert out.fe_checks is None and out.fe_passes is None  # nothing claimed of the FE
     assert "not confirmed with FE: mesh has 1 folded elements" in out.note
+
+
+def test_found_dimensions_are_on_the_drawing_grid(computed):
+    """Every tube od, bore and key length a root-find found is a multiple of 0.01 mm (studies.remedy.GRID),
+    so the remedy is one design, not its round-off: a root 1e-14 m off meshes differently, and the FE
+    confirmation of the same design moved by 4-10 % between two runs before (README, Remedies). The
+    continuous remedies of the CVT axle: tube od (static, bearing slope, fatigue), bore, key length."""
+    from shaftfem.studies.remedy import GRID
+
+    found = {"tube od": "od", "tube bore": "id", "key length": ".length"}  # the searched value (a tube od's
+    # bore is K·od, derived)
+    checked = 0
+    for r in computed.remedies:
+        for path, v in r.values.items():
+            if r.kind in found and (path == found[r.kind] or path.endswith(found[r.kind])):
+                assert abs(v / GRID - round(v / GRID)) < 1e-6, (r.kind, path, v)
+                checked += 1
+    assert checked >= 6  # three tube ods, a bore, two keyseat lengths

@@ -59,6 +59,7 @@ from shaftfem.studies.sizing import (
 FE_MESH = "coarse"  # the FE confirmation's mesh preset
 FE_CONFIRMATIONS = 2  # at most this many FE solves confirm the all-checks remedy
 XTOL = 2e-5  # m: the continuous searches stop within 0.02 mm (then land on the passing side)
+GRID = 1e-5  # m: a found dimension is a multiple of 0.01 mm
 OD_MAX_FACTOR = 2.0  # the od search stops at twice the checked od (as `size`'s default range)
 KEY_LENGTH_MAX_FACTOR = 4.0
 
@@ -183,6 +184,10 @@ def _root(ev, make, names, targets, lo: float, hi: float, increasing: bool):
     if g(near) >= 0:
         return near
     x = brentq(lambda v: max(g(v), -1.0), lo, hi, xtol=XTOL)
+    # on the 0.01 mm grid a drawing dimensions to, rounded towards passing: a root's last digits follow
+    # the round-off of the FOS it was found from (an FE-raised target), and gmsh meshes two designs
+    # 1e-14 apart differently (the FE confirmation of one design moved by 4-10 % between runs)
+    x = (math.ceil if increasing else math.floor)(x / GRID - 1e-9 if increasing else x / GRID + 1e-9) * GRID
     step = XTOL if increasing else -XTOL
     while g(x) < 0:  # land on the passing side of the boundary
         x += step
