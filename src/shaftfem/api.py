@@ -217,17 +217,15 @@ def check_and_report(
         try:
             result = check(model, fe=fe, mesh=mesh, progress=progress, on_stage=on_stage, remedies=remedies)
         finally:
-            # a check that raises (bad memory, a failed stage) must not leave the warm-up thread
-            # importing while the interpreter shuts down: a daemon thread inside an import at exit
-            # crashed the process (SIGSEGV instead of exit 3, 1 run in 4 under an address-space limit)
+            # before the report draws here, and when the check raises (bad memory, a failed stage):
+            # a daemon thread left inside an import at exit crashed the process (SIGSEGV instead of
+            # exit 3, 1 run in 4 under an address-space limit)
             if warm is not None:
                 warm.join()
         if pdf:
             say("report: plots and report.pdf")
         if stl is not None:
             result.files["stl"] = out / "shaft.stl"
-        if warm is not None:
-            warm.join()
         report(
             result,
             out,

@@ -31,13 +31,21 @@ import numpy as np
 import shaftfem.fe.geometry as G
 import shaftfem.fe.memory as memory
 import shaftfem.fe.mesh as M
-from shaftfem.fe.assembly import Faces, FEMesh, facet_quad, from_shaft_mesh, load_vector, solve_pattern, stiffness
+from shaftfem.fe.assembly import (
+    Faces,
+    FEMesh,
+    facet_quad,
+    from_shaft_mesh,
+    load_vector,
+    rigid_modes,
+    solve_pattern,
+    stiffness,
+)
 from shaftfem.fe.crosscheck import closed_form_with_shear, ring_von_mises
 from shaftfem.fe.field import FEField
 from shaftfem.fe.flank import start_contact
 from shaftfem.fe.linsolve import solve_constrained, start_analysis
-from shaftfem.fe.recovery import nodal_stress
-from shaftfem.fe.system import unit_load_columns
+from shaftfem.fe.system import unit_fields, unit_load_columns
 from shaftfem.model import Case, Model, Segment, Shaft
 
 CUT_FEATURE_D = 2.0  # cut at least this many diameters from a feature of the submodel
@@ -194,11 +202,13 @@ def end_faces(fm: FEMesh, x: float, tol: float) -> Faces:
     return Faces(elem[sel], local[sel])
 
 
-def cut_tractions(fm: FEMesh, x_cut: float, target: np.ndarray) -> np.ndarray:
-    """Nodal forces of the Saint-Venant tractions on the end face at x_cut whose resultant about
-    (x_cut, 0, 0) is exactly ``target`` (:func:`cut_basis`)."""
+def cut_loads(fm: FEMesh, x_cut: float) -> np.ndarray:
+    """(ndofs, 6) nodal forces of the Saint-Venant tractions (:func:`cut_basis`) on the end face at
+    x_cut whose resultant about (x_cut, 0, 0) is exactly a unit Fx, Fy, Fz, Mx, My, Mz: a section
+    force's load on the face is this times it (the tractions are linear in the resultant)."""
     q = facet_quad(fm, end_faces(fm, x_cut, 1e-9 + 1e-6 * max(1.0, abs(x_cut))))
-    return load_vector(fm, q, solve_pattern(q, cut_basis(q), target, x_cut))
+    basis = cut_basis(q)
+    return np.column_stack([load_vector(fm, q, solve_pattern(q, basis, e, x_cut)) for e in np.eye(6)])
 
 
 # --------------------------------------------------------------------------- the local solve
@@ -250,32 +260,33 @@ def solve(model: Model, glob: FEField, w: Window, preset: M.Preset | str = "defa
     contact.result()
     inner, quads, pats, _ = unit_load_columns(local, fm, want=set(keys))
     F = np.zeros((fm.ndofs, len(keys)), order="F")
-    bearing = {s.name: s for s in local.supports}
+    # the bearings' unit patterns and the cuts' unit section forces, once; each load column combines them
+    bearing = {
+        (s.name, c): load_vector(fm, quads[G.BEARING + s.name], pats[G.BEARING + s.name][c])
+        for s in local.supports
+        for c in ("Fx", "Fy", "Fz", "T")
+    }
+    cuts = [(x, -1 if x == w.x0 else +1, cut_loads(fm, x - w.x0)) for x in w.cuts]
     for j, key in enumerate(keys):
         if key in inner:
             F[:, j] += inner[key]
         for sname, r in glob.unit_reaction[key].items():  # the reactions of the bearings inside
-            if sname in bearing:
-                g = G.BEARING + sname
-                for c, v in zip(("Fx", "Fy", "Fz", "T"), r):
-                    if v != 0.0:
-                        F[:, j] += v * load_vector(fm, quads[g], pats[g][c])
-        for x_cut in w.cuts:
-            side = -1 if x_cut == w.x0 else +1
-            F[:, j] += cut_tractions(fm, x_cut - w.x0, outside_resultant(model, glob, key, x_cut, side))
+            for c, v in zip(("Fx", "Fy", "Fz", "T"), r):
+                if v != 0.0 and (sname, c) in bearing:
+                    F[:, j] += v * bearing[(sname, c)]
+        for x_cut, side, V in cuts:
+            F[:, j] += V @ outside_resultant(model, glob, key, x_cut, side)
     t_asm = time.perf_counter() - t_all
     sol = solve_constrained(Ku, F, None, fm.nodes, analysis=started[0] if started else None, overwrite_F=True)
     del F
-    S = nodal_stress(fm, sol.U, mat.E, mat.nu)
-    St = np.ascontiguousarray(S.transpose(2, 0, 1))
-    Ut = np.ascontiguousarray(sol.U.T).reshape(len(keys), fm.N, 3)
+    unit_stress, unit_displacement = unit_fields(fm, sol.U, mat.E, mat.nu, keys)
     nodes = fm.nodes.copy()
     nodes[:, 0] += w.x0
     fld = FEField(
         nodes=nodes,
         surface=fm.nodes_of(fm.boundary),
-        unit_stress={k: St[i] for i, k in enumerate(keys)},
-        unit_displacement={k: Ut[i] for i, k in enumerate(keys)},
+        unit_stress=unit_stress,
+        unit_displacement=unit_displacement,
         info={k: sm.info[k] for k in ("preset", "rung", "fillet_h_over_r", "end_fillet_h_over_r", "refine")},
         cells=fm.tets.copy(),
         regions={g: fm.nodes_of(f) for g, f in fm.groups.items()},
@@ -294,30 +305,18 @@ def solve(model: Model, glob: FEField, w: Window, preset: M.Preset | str = "defa
 # --------------------------------------------------------------------------- one field
 
 
-def _rigid(p: np.ndarray, c: np.ndarray) -> np.ndarray:
-    """(n, 3, 6) displacements at points p (n, 3) of unit translations x, y, z and rotations about
-    x, y, z through c."""
-    r = p - c
-    A = np.zeros((len(p), 3, 6))
-    A[:, 0, 0] = A[:, 1, 1] = A[:, 2, 2] = 1.0
-    A[:, 1, 3], A[:, 2, 3] = -r[:, 2], r[:, 1]
-    A[:, 0, 4], A[:, 2, 4] = r[:, 2], -r[:, 0]
-    A[:, 0, 5], A[:, 1, 5] = -r[:, 1], r[:, 0]
-    return A
+def rigid_fit(d: np.ndarray, modes: np.ndarray) -> np.ndarray:
+    """The rigid-body motion (its coefficients on ``modes``, (n, 3, 6): fe.assembly.rigid_modes at
+    the points) that fits the displacements ``d`` (n, 3) best (least squares): what a free-free
+    submodel's field is moved by to sit in the global model's frame.
 
-
-def rigid_fit(d: np.ndarray, at: np.ndarray) -> np.ndarray:
-    """(translation, rotation) (6,) of the rigid-body motion about the points' centroid that fits the
-    displacements ``d`` (n, 3) at ``at`` (n, 3) best (least squares): what a free-free submodel's
-    field is moved by to sit in the global model's frame.
-
+    >>> from shaftfem.fe.assembly import rigid_modes
     >>> p = np.array([[0.0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]])
     >>> d = np.array([1e-3, 0, 0]) + np.cross([0, 0, 1e-4], p - p.mean(axis=0))
-    >>> [float(v) + 0.0 for v in rigid_fit(d, p).round(6)]
+    >>> [float(v) + 0.0 for v in rigid_fit(d, rigid_modes(p).reshape(-1, 3, 6)).round(6)]
     [0.001, 0.0, 0.0, 0.0, 0.0, 0.0001]
     """
-    A = _rigid(at, at.mean(axis=0))
-    coef, *_ = np.linalg.lstsq(A.reshape(-1, 6), d.ravel(), rcond=None)
+    coef, *_ = np.linalg.lstsq(modes.reshape(-1, 6), d.ravel(), rcond=None)
     return coef
 
 
@@ -328,13 +327,11 @@ def _framed(glob: FEField, sub: FEField, zone) -> dict:
 
     g = np.flatnonzero(_inside(glob.nodes[:, 0], zone))
     _, near = cKDTree(sub.nodes).query(glob.nodes[g])
-    p = sub.nodes[near]
-    c = p.mean(axis=0)
-    everywhere = _rigid(sub.nodes, c).reshape(-1, 6)
+    R = rigid_modes(sub.nodes).reshape(-1, 3, 6)
     out = {}
     for key, u in sub.unit_displacement.items():
-        coef = rigid_fit(glob.unit_displacement[key][g] - u[near], p)
-        out[key] = u + (everywhere @ coef).reshape(u.shape)
+        coef = rigid_fit(glob.unit_displacement[key][g] - u[near], R[near])
+        out[key] = u + (R @ coef)
     return out
 
 

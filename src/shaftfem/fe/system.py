@@ -218,6 +218,14 @@ def build_system(
     )
 
 
+def unit_fields(fm: FEMesh, U: np.ndarray, E: float, nu: float, keys: list) -> tuple[dict, dict]:
+    """{key: (N, 6) nodal stress} and {key: (N, 3) displacement} of the solved unit loads U (ndofs,
+    len(keys)): one contiguous block per load, views of one array each (fe.recovery.nodal_stress)."""
+    St = np.ascontiguousarray(nodal_stress(fm, U, E, nu).transpose(2, 0, 1))
+    Ut = np.ascontiguousarray(U.T).reshape(len(keys), fm.N, 3)
+    return {k: St[i] for i, k in enumerate(keys)}, {k: Ut[i] for i, k in enumerate(keys)}
+
+
 def solve_system(system: FESystem, solver: str = "auto", progress=None, keep_loads: bool = True) -> FEField:
     """Factor once, solve every unit load, recover nodal stresses and reactions. ``keep_loads``
     False: the unit loads ``system.F`` become the solver's right-hand sides (overwritten; None
@@ -239,12 +247,9 @@ def solve_system(system: FESystem, solver: str = "auto", progress=None, keep_loa
     timings["solve"] = sol.info["timings"]["solve"]
     t0 = time.perf_counter()
     say("recovering stresses")
-    S = nodal_stress(fm, sol.U, mat.E, mat.nu)
+    unit_stress, unit_displacement = unit_fields(fm, sol.U, mat.E, mat.nu, keys)
     timings["stress"] = time.perf_counter() - t0
     N = fm.N
-    # per load one contiguous (N, 6) and (N, 3) block, kept as views (no copy when already so)
-    St = np.ascontiguousarray(S.transpose(2, 0, 1))
-    Ut = np.ascontiguousarray(sol.U.T).reshape(len(keys), N, 3)
     unit_reaction = {}
     for k, key in enumerate(keys):
         reac = {s.name: np.zeros(4) for s in model.supports}
@@ -291,8 +296,8 @@ def solve_system(system: FESystem, solver: str = "auto", progress=None, keep_loa
     return FEField(
         nodes=fm.nodes.copy(),
         surface=surface,
-        unit_stress={k: St[i] for i, k in enumerate(keys)},
-        unit_displacement={k: Ut[i] for i, k in enumerate(keys)},
+        unit_stress=unit_stress,
+        unit_displacement=unit_displacement,
         info=info,
         unit_reaction=unit_reaction,
         cells=_vtk_cells(fm),

@@ -187,7 +187,8 @@ def _root(ev, make, names, targets, lo: float, hi: float, increasing: bool):
     # on the 0.01 mm grid a drawing dimensions to, rounded towards passing: a root's last digits follow
     # the round-off of the FOS it was found from (an FE-raised target), and gmsh meshes two designs
     # 1e-14 apart differently (the FE confirmation of one design moved by 4-10 % between runs)
-    x = (math.ceil if increasing else math.floor)(x / GRID - 1e-9 if increasing else x / GRID + 1e-9) * GRID
+    k = x / GRID
+    x = (math.ceil(k - 1e-9) if increasing else math.floor(k + 1e-9)) * GRID
     step = XTOL if increasing else -XTOL
     while g(x) < 0:  # land on the passing side of the boundary
         x += step
